@@ -1,0 +1,1 @@
+//! Exact solution checker for a `MilpModel`: worst bound, row and integrality violation (MIPLIB-checker style).

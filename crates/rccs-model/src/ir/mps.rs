@@ -1,0 +1,1 @@
+//! Free-MPS writer and reader for `MilpModel`.

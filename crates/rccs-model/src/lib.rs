@@ -1,0 +1,14 @@
+//! `rccs-model`: scenario files, planar geometry and the solver-agnostic sparse MILP IR of rccs.
+//!
+//! - [`scenario`]: the TOML scenario format, parsed and validated into a [`scenario::Scenario`]
+//!   whose invariants later code can trust.
+//! - [`geometry`]: convex polygons, Minkowski sums, Pontryagin differences, light cones and exact
+//!   segment tests.
+//! - [`ir`]: the sparse MILP intermediate representation every backend solves, with free-MPS I/O
+//!   and an exact solution checker.
+
+#![warn(missing_docs)]
+
+pub mod geometry;
+pub mod ir;
+pub mod scenario;

@@ -1,0 +1,9 @@
+//! `rccs`: the facade crate — re-exports the model (scenario, geometry, IR) and, behind features, the solver backends.
+//!
+//! Plans trajectories for a Robot Chain Control System (a static base, relay robots and a leader
+//! that talk over visible light) as one mixed-integer linear program. See the README.
+
+#![warn(missing_docs)]
+
+pub use rccs_model as model;
+pub use rccs_model::{geometry, ir, scenario};
