@@ -6,9 +6,15 @@
 //!   segment tests.
 //! - [`ir`]: the sparse MILP intermediate representation every backend solves, with free-MPS I/O
 //!   and an exact solution checker.
+//! - [`formulation`]: the paper's MILP, one module per constraint family, with plan decoding.
+//! - [`plan`]: plans (poses, inputs, links, visits per step) as JSON and CSV.
+//! - [`verify`]: the independent plan verifier (continuous geometry, never the MILP rows).
 
 #![warn(missing_docs)]
 
+pub mod formulation;
 pub mod geometry;
 pub mod ir;
+pub mod plan;
 pub mod scenario;
+pub mod verify;

@@ -1,0 +1,71 @@
+//! Family `light_cone`: the receiver inside the transmitter's shrunk cone polytope (`const:cone` + rotation compensation).
+//!
+//! For every candidate link i → j, step k and heading g of the transmitter, each side s of the cone
+//! polytope C̄_g = C_g ∼ B_d (the polytope of DESIGN.md's convention, every side moved inward by
+//! d = ξ_max·Δt; see [`crate::geometry::LightCone::shrunk_polytope`]) gives the row
+//! `P_s·(r_j − r_i) ≤ q_s`, enforced when `b_ori(i,k,g) = 1` and `b_con(i→j,k) = 1`, each with its own
+//! smallest M from the region bounds.
+
+use super::bigm::{add_indicator_le, clean, Indicator};
+use super::{ConstraintFamily, FormulationContext, FormulationError};
+use crate::geometry::HalfSpace;
+use crate::scenario::Scenario;
+
+/// The `light_cone` family.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LightConeFamily;
+
+/// The half-spaces of the shrunk cone polytope for every grid heading (apex at the origin).
+pub fn shrunk_cones(scenario: &Scenario) -> Result<Vec<Vec<HalfSpace>>, FormulationError> {
+    let cone = scenario.light_cone();
+    let d = scenario.shrink_distance();
+    (0..scenario.params.orientations)
+        .map(|g| {
+            cone.shrunk_polytope(scenario.heading_angle(g), d)
+                .map(|p| p.half_spaces())
+                .map_err(|e| FormulationError::Geometry(format!("shrunk light cone: {e}")))
+        })
+        .collect()
+}
+
+impl ConstraintFamily for LightConeFamily {
+    fn name(&self) -> &str {
+        "light_cone"
+    }
+
+    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        let cones = shrunk_cones(ctx.scenario)?;
+        let f = ctx.builder.family(self.name());
+        let b = &mut *ctx.builder;
+        let v = &*ctx.vars;
+        for (&(i, j), links) in &v.link {
+            for (k, &l) in links.iter().enumerate() {
+                for (g, sides) in cones.iter().enumerate() {
+                    let ind = [Indicator::on(v.heading[i][k][g]), Indicator::on(l)];
+                    for (si, h) in sides.iter().enumerate() {
+                        let terms = [
+                            (v.rx[j][k], h.normal.x),
+                            (v.rx[i][k], -h.normal.x),
+                            (v.ry[j][k], h.normal.y),
+                            (v.ry[i][k], -h.normal.y),
+                        ];
+                        let terms: Vec<_> = terms
+                            .into_iter()
+                            .map(|(v, c)| (v, clean(c)))
+                            .filter(|t| t.1 != 0.0)
+                            .collect();
+                        add_indicator_le(
+                            b,
+                            format!("cone_{i}_{j}_{k}_{g}_{si}"),
+                            f,
+                            &terms,
+                            h.offset,
+                            &ind,
+                        )?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

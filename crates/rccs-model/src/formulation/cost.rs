@@ -1,0 +1,91 @@
+//! Family `cost`: N + Σ_k Σ_i (γ_a|a_i(k)| + γ_Δψ|Δψ̄_i(k)|) over every input step 0..N̄−1 (`eq:cost`).
+//!
+//! Absolute values through auxiliary variables: α ≥ a, α ≥ −a and τ ≥ Δψ̄, τ ≥ −Δψ̄, both minimised.
+//! The static base pays no acceleration (its a is fixed at 0) but pays for turning when it rotates.
+
+use super::{ConstraintFamily, FormulationContext, FormulationError};
+use crate::ir::{Sense, VarKind};
+
+/// The `cost` family.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Cost;
+
+impl ConstraintFamily for Cost {
+    fn name(&self) -> &str {
+        "cost"
+    }
+
+    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        let p = &ctx.scenario.params;
+        let base = ctx.scenario.base_index();
+        let f = ctx.builder.family(self.name());
+        let b = &mut *ctx.builder;
+        let v = &mut *ctx.vars;
+        let mut obj = Vec::new();
+        if let Some(n) = v.horizon {
+            obj.push((n, 1.0));
+        }
+        let amax = p.accel_max.abs().max(p.accel_min.abs());
+        let hmax = p.heading_step_max.abs().max(p.heading_step_min.abs());
+        for i in 0..v.n_agents {
+            let (mut aa, mut ha) = (Vec::new(), Vec::new());
+            for k in 0..v.steps {
+                if i != base && p.gamma_accel > 0.0 {
+                    let al = b.add_var(format!("aabs_{i}_{k}"), 0.0, amax, VarKind::Continuous, f);
+                    let a = v.accel[i][k];
+                    b.add_row(
+                        format!("aabs_p_{i}_{k}"),
+                        f,
+                        &[(al, 1.0), (a, -1.0)],
+                        0.0,
+                        f64::INFINITY,
+                    );
+                    b.add_row(
+                        format!("aabs_n_{i}_{k}"),
+                        f,
+                        &[(al, 1.0), (a, 1.0)],
+                        0.0,
+                        f64::INFINITY,
+                    );
+                    obj.push((al, p.gamma_accel));
+                    aa.push(Some(al));
+                } else {
+                    aa.push(None);
+                }
+                let turns = i != base || ctx.scenario.base_rotates;
+                if turns && p.gamma_heading > 0.0 {
+                    let tl = b.add_var(
+                        format!("dpsiabs_{i}_{k}"),
+                        0.0,
+                        hmax,
+                        VarKind::Continuous,
+                        f,
+                    );
+                    let d = v.dpsi[i][k];
+                    b.add_row(
+                        format!("dpsiabs_p_{i}_{k}"),
+                        f,
+                        &[(tl, 1.0), (d, -1.0)],
+                        0.0,
+                        f64::INFINITY,
+                    );
+                    b.add_row(
+                        format!("dpsiabs_n_{i}_{k}"),
+                        f,
+                        &[(tl, 1.0), (d, 1.0)],
+                        0.0,
+                        f64::INFINITY,
+                    );
+                    obj.push((tl, p.gamma_heading));
+                    ha.push(Some(tl));
+                } else {
+                    ha.push(None);
+                }
+            }
+            v.accel_abs.push(aa);
+            v.dpsi_abs.push(ha);
+        }
+        b.set_objective(Sense::Minimize, &obj, 0.0);
+        Ok(())
+    }
+}

@@ -1,0 +1,149 @@
+//! Family `no_facing`: a relay receiver must not face its transmitter (`const:front_1`, `const:front_2`).
+//!
+//! For every candidate link i → j whose receiver j is a relay, at every step, the transmitter must lie
+//! outside the receiver's own (unshrunk) cone polytope C_g for the receiver's heading g: beyond at least
+//! one side s, `P_{g,s}·(r_i − r_j) ≥ q_{g,s}`.
+//! - [`NoFacingEncoding::Paper`]: the paper's rows, n_s binaries per pair, step **and heading**:
+//!   side rows enforced when `b_fro(g,s) = 1` (`const:front_1`), and
+//!   `b_con ≤ Σ_s b_fro(g,s) + (1 − b_ori(j,k,g))` for every g (`const:front_2`).
+//! - [`NoFacingEncoding::Compact`] (default): n_s binaries per pair and step; the side row for (g, s)
+//!   is enforced when `b_fro(s) = 1` **and** `b_ori(j,k,g) = 1`, and `Σ_s b_fro(s) ≥ b_con`. For the
+//!   active heading this is exactly the paper's condition, with n_ψ times fewer binaries.
+
+use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::{ConstraintFamily, FormulationContext, FormulationError, NoFacingEncoding};
+use crate::geometry::HalfSpace;
+use crate::ir::{VarId, VarKind};
+use crate::scenario::Scenario;
+
+/// The `no_facing` family.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoFacing;
+
+/// The half-spaces of the unshrunk cone polytope for every grid heading (apex at the origin).
+pub fn facing_cones(scenario: &Scenario) -> Vec<Vec<HalfSpace>> {
+    let cone = scenario.light_cone();
+    (0..scenario.params.orientations)
+        .map(|g| cone.polytope(scenario.heading_angle(g)).half_spaces())
+        .collect()
+}
+
+fn side_terms(
+    v: &super::Variables,
+    i: usize,
+    j: usize,
+    k: usize,
+    h: &HalfSpace,
+) -> Vec<(VarId, f64)> {
+    let (nx, ny) = (clean(h.normal.x), clean(h.normal.y));
+    [
+        (v.rx[i][k], nx),
+        (v.rx[j][k], -nx),
+        (v.ry[i][k], ny),
+        (v.ry[j][k], -ny),
+    ]
+    .into_iter()
+    .filter(|t| t.1 != 0.0)
+    .collect()
+}
+
+impl ConstraintFamily for NoFacing {
+    fn name(&self) -> &str {
+        "no_facing"
+    }
+
+    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        let s = ctx.scenario;
+        let cones = facing_cones(s);
+        let n_sides = cones.first().map_or(0, Vec::len);
+        let relays = s.relay_indices();
+        let f = ctx.builder.family(self.name());
+        let b = &mut *ctx.builder;
+        let v = &*ctx.vars;
+        for (&(i, j), links) in &v.link {
+            if !relays.contains(&j) {
+                continue;
+            }
+            for (k, &l) in links.iter().enumerate() {
+                let tag = format!("{i}_{j}_{k}");
+                let live_heading = |b: &crate::ir::ModelBuilder, g: usize| {
+                    b.var(v.heading[j][k][g]).is_some_and(|x| x.upper > 0.5)
+                };
+                match ctx.options.no_facing {
+                    NoFacingEncoding::Compact => {
+                        let mut chosen = Vec::new();
+                        for si in 0..n_sides {
+                            let possible = (0..cones.len()).any(|g| {
+                                live_heading(b, g)
+                                    && max_activity(b, &side_terms(v, i, j, k, &cones[g][si]))
+                                        >= cones[g][si].offset - 1e-12
+                            });
+                            if !possible {
+                                continue;
+                            }
+                            let fr =
+                                b.add_var(format!("bfro_{tag}_{si}"), 0.0, 1.0, VarKind::Binary, f);
+                            for (g, sides) in cones.iter().enumerate() {
+                                let h = &sides[si];
+                                add_indicator_ge(
+                                    b,
+                                    format!("front_{tag}_{g}_{si}"),
+                                    f,
+                                    &side_terms(v, i, j, k, h),
+                                    h.offset,
+                                    &[Indicator::on(fr), Indicator::on(v.heading[j][k][g])],
+                                )?;
+                            }
+                            chosen.push((fr, 1.0));
+                        }
+                        chosen.push((l, -1.0));
+                        b.add_row(format!("front_pick_{tag}"), f, &chosen, 0.0, f64::INFINITY);
+                    }
+                    NoFacingEncoding::Paper => {
+                        for (g, sides) in cones.iter().enumerate() {
+                            if !live_heading(b, g) {
+                                continue;
+                            }
+                            let mut chosen = Vec::new();
+                            for (si, h) in sides.iter().enumerate() {
+                                let terms = side_terms(v, i, j, k, h);
+                                if max_activity(b, &terms) < h.offset - 1e-12 {
+                                    continue;
+                                }
+                                let fr = b.add_var(
+                                    format!("bfro_{tag}_{g}_{si}"),
+                                    0.0,
+                                    1.0,
+                                    VarKind::Binary,
+                                    f,
+                                );
+                                add_indicator_ge(
+                                    b,
+                                    format!("front_{tag}_{g}_{si}"),
+                                    f,
+                                    &terms,
+                                    h.offset,
+                                    &[Indicator::on(fr)],
+                                )?;
+                                chosen.push((fr, 1.0));
+                            }
+                            // const:front_2: b_con − Σ_s b_fro(g,s) + b_ori(j,k,g) ≤ 1
+                            let mut row: Vec<(VarId, f64)> =
+                                chosen.iter().map(|&(x, _)| (x, -1.0)).collect();
+                            row.push((l, 1.0));
+                            row.push((v.heading[j][k][g], 1.0));
+                            b.add_row(
+                                format!("front_pick_{tag}_{g}"),
+                                f,
+                                &row,
+                                f64::NEG_INFINITY,
+                                1.0,
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,124 @@
+//! Family `heading_increments`: ψ = Ψᵀ b_ori, wrap-around and increment bounds (`const:disc_1`–`const:ori_increment2`).
+//!
+//! Per robot and input step k in 0..N̄, with ψ(k) = Σ_g ψ̂_g b_ori(i,k,g) as an explicit variable and
+//! Δψ(k) = ψ(k+1) − ψ(k):
+//! - `const:disc_1`: Δψ ≤ π + M·b₁, `const:disc_2`: −Δψ ≤ π + M·b₂ (M = max Δψ − π = π − 2π/n_ψ);
+//! - `const:disc_3` **as corrected by DESIGN.md**: Δψ̄ = Δψ − 2π·b₁ + 2π·b₂. The paper prints
+//!   Δψ̄ = Δψ − 2π(1−b₁) + 2π(1−b₂), which is inverted against `const:disc_1/2` (with b₁ = b₂ = 0, the
+//!   no-wrap case, it would shift by ±2π); so 330° → 0° gives Δψ = −330°, b₂ = 1, Δψ̄ = +30°;
+//! - `const:ori_increment1/2`: Δψ̄ in [Δψ_min, Δψ_max], as the variable's bounds.
+//!
+//! |Δψ̄| for the cost is added by the `cost` family.
+
+use super::bigm::{add_indicator_le, Indicator};
+use super::{ConstraintFamily, FormulationContext, FormulationError};
+use crate::ir::VarKind;
+use std::f64::consts::PI;
+
+/// The `heading_increments` family.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct HeadingIncrements;
+
+impl ConstraintFamily for HeadingIncrements {
+    fn name(&self) -> &str {
+        "heading_increments"
+    }
+
+    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        let s = ctx.scenario;
+        let p = &s.params;
+        let f = ctx.builder.family(self.name());
+        let b = &mut *ctx.builder;
+        let v = &mut *ctx.vars;
+        let n = v.steps;
+        let psi_max = s.heading_angle(p.orientations.saturating_sub(1));
+        for i in 0..v.n_agents {
+            let mut psi = Vec::with_capacity(n + 1);
+            for k in 0..=n {
+                let hk = &v.heading[i][k];
+                // Bounds from the heading binaries' own bounds (fixed headings give a fixed ψ).
+                let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+                for (g, &h) in hk.iter().enumerate() {
+                    if b.var(h).is_some_and(|var| var.upper > 0.5) {
+                        let a = s.heading_angle(g);
+                        lo = lo.min(a);
+                        hi = hi.max(a);
+                    }
+                }
+                if lo > hi {
+                    (lo, hi) = (0.0, psi_max);
+                }
+                let ps = b.add_var(format!("psi_{i}_{k}"), lo, hi, VarKind::Continuous, f);
+                let mut row = vec![(ps, 1.0)];
+                row.extend(
+                    hk.iter()
+                        .enumerate()
+                        .map(|(g, &h)| (h, -s.heading_angle(g)))
+                        .filter(|&(_, c)| c != 0.0),
+                );
+                b.add_row(format!("psi_def_{i}_{k}"), f, &row, 0.0, 0.0);
+                psi.push(ps);
+            }
+            let mut dpsi = Vec::with_capacity(n);
+            let mut wrap = Vec::with_capacity(n);
+            for k in 0..n {
+                let d = b.add_var(
+                    format!("dpsibar_{i}_{k}"),
+                    p.heading_step_min,
+                    p.heading_step_max,
+                    VarKind::Continuous,
+                    f,
+                );
+                let b1 = b.add_var(format!("bdisc1_{i}_{k}"), 0.0, 1.0, VarKind::Binary, f);
+                let b2 = b.add_var(format!("bdisc2_{i}_{k}"), 0.0, 1.0, VarKind::Binary, f);
+                let delta = [(psi[k + 1], 1.0), (psi[k], -1.0)];
+                // const:disc_1: Δψ ≤ π unless b1; const:disc_2: −Δψ ≤ π unless b2.
+                add_indicator_le(
+                    b,
+                    format!("disc1_{i}_{k}"),
+                    f,
+                    &delta,
+                    PI,
+                    &[Indicator::off(b1)],
+                )?;
+                let neg = [(psi[k + 1], -1.0), (psi[k], 1.0)];
+                add_indicator_le(
+                    b,
+                    format!("disc2_{i}_{k}"),
+                    f,
+                    &neg,
+                    PI,
+                    &[Indicator::off(b2)],
+                )?;
+                // const:disc_3 (corrected): Δψ̄ = Δψ − 2π b1 + 2π b2.
+                b.add_row(
+                    format!("disc3_{i}_{k}"),
+                    f,
+                    &[
+                        (d, 1.0),
+                        (psi[k + 1], -1.0),
+                        (psi[k], 1.0),
+                        (b1, 2.0 * PI),
+                        (b2, -2.0 * PI),
+                    ],
+                    0.0,
+                    0.0,
+                );
+                // Valid: both wraps at once would leave Δψ̄ = Δψ, never needed.
+                b.add_row(
+                    format!("disc_excl_{i}_{k}"),
+                    f,
+                    &[(b1, 1.0), (b2, 1.0)],
+                    f64::NEG_INFINITY,
+                    1.0,
+                );
+                dpsi.push(d);
+                wrap.push((b1, b2));
+            }
+            v.psi.push(psi);
+            v.dpsi.push(dpsi);
+            v.wrap.push(wrap);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,185 @@
+//! Family `line_of_sight`: an active link's segment misses every obstacle (`const:LOS`), in three encodings.
+//!
+//! LOS rows apply to every unordered pair {a, b} that can hold a link in either direction, at every step,
+//! for every (original, not grown) obstacle:
+//! - [`LosEncoding::SeparatingLines`] (default, safe): a direction set U (the n_ψ grid directions plus
+//!   the obstacle's face normals not already among them); for each u a binary λ_u with
+//!   `u·r_a ≥ h(u)` and `u·r_b ≥ h(u)` when λ_u = 1, h(u) the obstacle's support function; and
+//!   `Σ_u λ_u ≥ b_con` for each direction of the pair. Both endpoints lie beyond a line that has the
+//!   whole obstacle on its other side, so the segment provably misses it.
+//! - [`LosEncoding::Faces`] (safe): the same with U = the obstacle's face normals.
+//! - [`LosEncoding::Sampled`] (unsafe, the paper's reference [EJC]): points at λ = t/(n+1) along the
+//!   segment, each outside the obstacle through one of its faces (one binary per point and face).
+//!
+//! Directions that no position in the endpoints' bounds can satisfy are not created.
+
+use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::{grid_directions, ConstraintFamily, FormulationContext, FormulationError, LosEncoding};
+use crate::geometry::{ConvexPolygon, Vec2};
+use crate::ir::{VarId, VarKind};
+use crate::scenario::Scenario;
+use std::collections::BTreeSet;
+
+/// The `line_of_sight` family.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LineOfSight;
+
+/// The separating directions of `obstacle` under `encoding` (`None` for `sampled`), with h(u).
+pub fn separating_directions(
+    scenario: &Scenario,
+    obstacle: &ConvexPolygon,
+    encoding: LosEncoding,
+) -> Option<Vec<(Vec2, f64)>> {
+    let normals: Vec<Vec2> = obstacle
+        .half_spaces()
+        .iter()
+        .map(|h| Vec2::new(clean(h.normal.x), clean(h.normal.y)))
+        .collect();
+    let dirs: Vec<Vec2> = match encoding {
+        LosEncoding::Sampled { .. } => return None,
+        LosEncoding::Faces => normals,
+        LosEncoding::SeparatingLines => {
+            let mut d: Vec<Vec2> = grid_directions(scenario)
+                .into_iter()
+                .map(|(c, s)| Vec2::new(c, s))
+                .collect();
+            for n in normals {
+                if !d.iter().any(|u| (u - n).norm() < 1e-9) {
+                    d.push(n);
+                }
+            }
+            d
+        }
+    };
+    Some(dirs.into_iter().map(|u| (u, obstacle.support(u))).collect())
+}
+
+/// The unordered pairs {a, b} (a < b) that can hold a link in either direction.
+pub fn linkable_pairs(links: impl Iterator<Item = (usize, usize)>) -> BTreeSet<(usize, usize)> {
+    links.map(|(i, j)| (i.min(j), i.max(j))).collect()
+}
+
+impl ConstraintFamily for LineOfSight {
+    fn name(&self) -> &str {
+        "line_of_sight"
+    }
+
+    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        let s = ctx.scenario;
+        let enc = ctx.options.los;
+        let f = ctx.builder.family(self.name());
+        let b = &mut *ctx.builder;
+        let v = &*ctx.vars;
+        let pairs = linkable_pairs(v.link.keys().copied());
+        for (c, obstacle) in s.obstacles.iter().enumerate() {
+            let dirs = separating_directions(s, obstacle, enc);
+            for &(pa, pb) in &pairs {
+                for k in 0..=v.steps {
+                    let links: Vec<VarId> = [v.link_var(pa, pb, k), v.link_var(pb, pa, k)]
+                        .into_iter()
+                        .flatten()
+                        .collect();
+                    let ends = [(v.rx[pa][k], v.ry[pa][k]), (v.rx[pb][k], v.ry[pb][k])];
+                    let tag = format!("{pa}_{pb}_{c}_{k}");
+                    match (&dirs, enc) {
+                        (Some(dirs), _) => {
+                            let mut chosen: Vec<(VarId, f64)> = Vec::new();
+                            for (ui, &(u, h)) in dirs.iter().enumerate() {
+                                let possible = ends.iter().all(|&(x, y)| {
+                                    max_activity(b, &[(x, u.x), (y, u.y)]) >= h - 1e-12
+                                });
+                                if !possible {
+                                    continue;
+                                }
+                                let lam = b.add_var(
+                                    format!("blos_{tag}_{ui}"),
+                                    0.0,
+                                    1.0,
+                                    VarKind::Binary,
+                                    f,
+                                );
+                                for (e, &(x, y)) in ends.iter().enumerate() {
+                                    let terms: Vec<_> = [(x, u.x), (y, u.y)]
+                                        .into_iter()
+                                        .filter(|t| t.1 != 0.0)
+                                        .collect();
+                                    add_indicator_ge(
+                                        b,
+                                        format!("los_{tag}_{ui}_{e}"),
+                                        f,
+                                        &terms,
+                                        h,
+                                        &[Indicator::on(lam)],
+                                    )?;
+                                }
+                                chosen.push((lam, 1.0));
+                            }
+                            for (li, &l) in links.iter().enumerate() {
+                                let mut row = chosen.clone();
+                                row.push((l, -1.0));
+                                b.add_row(
+                                    format!("los_pick_{tag}_{li}"),
+                                    f,
+                                    &row,
+                                    0.0,
+                                    f64::INFINITY,
+                                );
+                            }
+                        }
+                        (None, LosEncoding::Sampled { points }) => {
+                            let faces = obstacle.half_spaces();
+                            for t in 1..=points {
+                                let lam = t as f64 / (points + 1) as f64;
+                                let mut chosen: Vec<(VarId, f64)> = Vec::new();
+                                for (fi, h) in faces.iter().enumerate() {
+                                    let (nx, ny) = (clean(h.normal.x), clean(h.normal.y));
+                                    let terms: Vec<_> = [
+                                        (ends[0].0, (1.0 - lam) * nx),
+                                        (ends[0].1, (1.0 - lam) * ny),
+                                        (ends[1].0, lam * nx),
+                                        (ends[1].1, lam * ny),
+                                    ]
+                                    .into_iter()
+                                    .filter(|t| t.1 != 0.0)
+                                    .collect();
+                                    if max_activity(b, &terms) < h.offset - 1e-12 {
+                                        continue;
+                                    }
+                                    let mu = b.add_var(
+                                        format!("blos_{tag}_p{t}_{fi}"),
+                                        0.0,
+                                        1.0,
+                                        VarKind::Binary,
+                                        f,
+                                    );
+                                    add_indicator_ge(
+                                        b,
+                                        format!("los_{tag}_p{t}_{fi}"),
+                                        f,
+                                        &terms,
+                                        h.offset,
+                                        &[Indicator::on(mu)],
+                                    )?;
+                                    chosen.push((mu, 1.0));
+                                }
+                                for (li, &l) in links.iter().enumerate() {
+                                    let mut row = chosen.clone();
+                                    row.push((l, -1.0));
+                                    b.add_row(
+                                        format!("los_pick_{tag}_p{t}_{li}"),
+                                        f,
+                                        &row,
+                                        0.0,
+                                        f64::INFINITY,
+                                    );
+                                }
+                            }
+                        }
+                        (None, _) => {}
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,355 @@
+//! Unit tests of the formulation: hand-computed rows per family, big-M validity and tightness, Theorem 1.
+
+use super::*;
+use crate::ir::{MilpModel, VarKind};
+use proptest::prelude::*;
+use std::collections::HashMap;
+use std::f64::consts::PI;
+
+/// Two agents (base + leader), two steps, four headings, no obstacles.
+const TWO_AGENTS: &str = r#"
+name = "two-agents"
+[region]
+min = [0.0, 0.0]
+max = [3.0, 2.0]
+[params]
+max_horizon = 2
+orientations = 4
+[base]
+position = [0.5, 1.0]
+heading_deg = 0.0
+[leader]
+position = [1.2, 1.0]
+heading_deg = 0.0
+[[targets]]
+box = [1.8, 0.8, 2.2, 1.2]
+"#;
+
+fn two_agents() -> Scenario {
+    Scenario::from_toml_str(TWO_AGENTS, "two_agents.toml").expect("valid test scenario")
+}
+
+fn paper() -> Scenario {
+    Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/paper_4x3.toml"
+    ))
+    .expect("paper scenario")
+}
+
+/// Row `name` as (variable name → coefficient, lower, upper).
+fn row(model: &MilpModel, name: &str) -> (HashMap<String, f64>, f64, f64) {
+    let r = model
+        .rows()
+        .iter()
+        .position(|r| r.name == name)
+        .unwrap_or_else(|| panic!("row {name} missing"));
+    let coefs = model
+        .csr()
+        .row(r)
+        .map(|(c, v)| (model.vars()[c].name.clone(), v))
+        .collect();
+    (coefs, model.rows()[r].lower, model.rows()[r].upper)
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-9
+}
+
+#[test]
+fn dynamics_rows_by_hand() {
+    let f = formulate(&two_agents(), &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    // σ(k) = ξ(k)T + a(k)T²/2 with T = 4.
+    let (c, lo, hi) = row(m, "sigma_def_1_0");
+    assert!(close(c["sigma_1_0"], 1.0) && close(c["xi_1_0"], -4.0) && close(c["a_1_0"], -8.0));
+    assert!(close(lo, 0.0) && close(hi, 0.0));
+    // ξ(k+1) = ξ(k) + a(k)T.
+    let (c, _, _) = row(m, "speed_update_1_1");
+    assert!(close(c["xi_1_2"], 1.0) && close(c["xi_1_1"], -1.0) && close(c["a_1_1"], -4.0));
+    // Heading g = 0 (cos = 1): dx − σ ≤ 0 when b = 1; M = max dx − min σ = 0.88 − 0.
+    let (c, _, hi) = row(m, "dyn_x_up_1_1_0");
+    assert!(close(c["dx_1_1"], 1.0) && close(c["sigma_1_1"], -1.0));
+    assert!(close(c["bori_1_1_0"], 0.88) && close(hi, 0.88));
+    // Heading g = 2 (cos = −1): dx + σ ≤ 0; M = 0.88 + 0.88.
+    let (c, _, hi) = row(m, "dyn_x_up_1_1_2");
+    assert!(close(c["sigma_1_1"], 1.0) && close(c["bori_1_1_2"], 1.76) && close(hi, 1.76));
+    // Heading g = 1 (cos = 0 exactly): dx ≤ 0 when b = 1.
+    let (c, _, _) = row(m, "dyn_x_up_1_1_1");
+    assert!(!c.contains_key("sigma_1_1"));
+    // One-hot headings, fixed at k = 0.
+    let (c, lo, hi) = row(m, "ori_onehot_1_2");
+    assert_eq!(c.len(), 4);
+    assert!(close(lo, 1.0) && close(hi, 1.0));
+    let b00 = m.var_by_name("bori_1_0_0").unwrap();
+    assert_eq!(m.vars()[b00.0].lower, 1.0);
+    // The base is static: no dynamics rows, fixed position.
+    assert!(m.rows().iter().all(|r| !r.name.starts_with("dyn_x_up_0_")));
+    let bx = m.var_by_name("rx_0_2").unwrap();
+    assert_eq!((m.vars()[bx.0].lower, m.vars()[bx.0].upper), (0.5, 0.5));
+    // Every robot starts at rest.
+    let xi0 = m.var_by_name("xi_1_0").unwrap();
+    assert_eq!((m.vars()[xi0.0].lower, m.vars()[xi0.0].upper), (0.0, 0.0));
+}
+
+#[test]
+fn heading_rows_by_hand() {
+    let f = formulate(&two_agents(), &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    // ψ = Σ_g ψ̂_g b_g with ψ̂ = 0, π/2, π, 3π/2.
+    let (c, _, _) = row(m, "psi_def_1_1");
+    assert!(close(c["psi_1_1"], 1.0) && close(c["bori_1_1_1"], -PI / 2.0));
+    assert!(close(c["bori_1_1_3"], -1.5 * PI) && !c.contains_key("bori_1_1_0"));
+    // disc_1: Δψ − M b1 ≤ π with M = 3π/2 − π.
+    let (c, _, hi) = row(m, "disc1_1_1");
+    assert!(close(c["bdisc1_1_1"], -PI / 2.0) && close(hi, PI));
+    // disc_3 (corrected sign): Δψ̄ − Δψ + 2π b1 − 2π b2 = 0.
+    let (c, _, _) = row(m, "disc3_1_0");
+    assert!(close(c["bdisc1_1_0"], 2.0 * PI) && close(c["bdisc2_1_0"], -2.0 * PI));
+    let d = m.var_by_name("dpsibar_1_0").unwrap();
+    assert!(close(m.vars()[d.0].upper, PI / 3.0) && close(m.vars()[d.0].lower, -PI / 3.0));
+}
+
+#[test]
+fn wrap_330_to_0_is_plus_30() {
+    assert!(close(decode::wrap_angle(0.0 - 330f64.to_radians()), 30f64.to_radians()));
+    assert!(close(decode::wrap_angle(330f64.to_radians()), -30f64.to_radians()));
+    // In the model: ψ(k) = 330° (g = 11 of 12), ψ(k+1) = 0 forces b2 = 1 and Δψ̄ = +30°.
+    let psi_k = 330f64.to_radians();
+    let (b1, b2) = (0.0, 1.0);
+    let dpsibar = (0.0 - psi_k) - 2.0 * PI * b1 + 2.0 * PI * b2;
+    assert!(close(dpsibar, 30f64.to_radians()));
+}
+
+#[test]
+fn chain_cone_targets_cost_rows_by_hand() {
+    let s = two_agents();
+    let f = formulate(&s, &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    // Only base → leader can link; degree rows force it.
+    assert_eq!(f.vars.link.len(), 1);
+    let (c, lo, hi) = row(m, "indeg_1_1");
+    assert!(close(c["bcon_0_1_1"], 1.0) && close(lo, 1.0) && close(hi, 1.0));
+    // Light cone side 0 of heading 0 (the radial side at −30°): normal (−sin(−30°)... ) as the polytope says.
+    let cone = s.light_cone();
+    let shrunk = cone.shrunk_polytope(0.0, s.shrink_distance()).unwrap();
+    let h0 = shrunk.half_spaces()[0];
+    let (c, _, hi) = row(m, "cone_0_1_1_0_0");
+    assert!(close(c["ry_1_1"], h0.normal.y));
+    // M from the region: max of n·(r_leader − r_base) over the leader's box.
+    let free = s.free_region();
+    let maxact = h0.normal.x.max(0.0) * free.max.x + h0.normal.x.min(0.0) * free.min.x
+        + h0.normal.y.max(0.0) * free.max.y
+        + h0.normal.y.min(0.0) * free.min.y
+        - h0.normal.x * 0.5
+        - h0.normal.y * 1.0;
+    let mm = maxact - h0.offset;
+    assert!(close(c["bori_0_1_0"], mm) && close(c["bcon_0_1_1"], mm));
+    assert!(close(hi, h0.offset + 2.0 * mm));
+    // Targets: the target at x >= 1.8 is 0.6 m away; from rest the leader covers at most
+    // T·(0 + 0.22)/2 = 0.44 m in one step (speed capped at 0.22) and 1.32 m in two.
+    assert!(f.vars.target[0][0].is_none() && f.vars.target[0][1].is_none());
+    assert!(f.vars.target[0][2].is_some());
+    let (c, lo, _) = row(m, "horizon_0");
+    assert!(close(c["N"], 1.0) && close(c["btar_0_2"], -2.0) && !c.contains_key("btar_0_1"));
+    let nv = m.var_by_name("N").unwrap();
+    assert_eq!(m.vars()[nv.0].lower, 2.0, "N is at least the earliest possible visit");
+    assert!(close(lo, 0.0));
+    // Cost: N + 0.1|a| + 0.1|Δψ̄| over k = 0..N̄−1.
+    let obj = &m.objective().coefficients;
+    let n = m.var_by_name("N").unwrap();
+    assert_eq!(obj[n.0], 1.0);
+    assert_eq!(obj[m.var_by_name("aabs_1_1").unwrap().0], 0.1);
+    assert_eq!(obj[m.var_by_name("dpsiabs_0_0").unwrap().0], 0.1);
+    assert!(m.var_by_name("aabs_0_0").is_none(), "the base never accelerates");
+    assert!(m.var_by_name("aabs_1_2").is_none(), "no input at k = N̄");
+}
+
+#[test]
+fn collision_rows_by_hand() {
+    let text = TWO_AGENTS.replace(
+        "[[targets]]",
+        "[[obstacles]]\nbox = [1.0, 0.0, 1.3, 0.5]\n[[targets]]",
+    );
+    let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+    let f = formulate(&s, &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    // Pairwise separation: rx_1 − rx_0 ≥ s = 0.338 when the binary is 1.
+    let (c, _, hi) = row(m, "sep_0_1_1_xn");
+    let mm = c["bsep_0_1_1_xn"];
+    assert!(close(c["rx_1_1"], -1.0));
+    // Written as −(rx1 − rx0) + M b ≤ −s + M with M = s − min(rx1 − rx0) = s − (0.169 − 0.5).
+    assert!(close(mm, 0.338 - (0.169 - 0.5)));
+    assert!(close(hi, -0.338 + mm));
+    // Grown obstacle faces: [1.0 − 0.169, 1.3 + 0.169] × [0 − 0.169, 0.5 + 0.169]; the bottom face is
+    // outside the free region (y ≥ 0.169 is always above −0.169... but below the face is impossible).
+    let faces: Vec<_> = m
+        .vars()
+        .iter()
+        .filter(|v| v.name.starts_with("bobs_1_0_1_"))
+        .collect();
+    assert_eq!(faces.len(), 3, "the face below the floor cannot be chosen and is not created");
+    let (_, lo, _) = row(m, "obs_any_1_0_1");
+    assert_eq!(lo, 1.0);
+}
+
+/// Every indicator row of the paper mission: M valid (redundant when that binary is off) and tight.
+#[test]
+fn big_m_valid_and_tight_on_paper_mission() {
+    let f = formulate(&paper(), &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    let mut checked = 0;
+    for (r, rowdef) in m.rows().iter().enumerate() {
+        let Some(bm) = &rowdef.big_m else { continue };
+        let ind: HashMap<usize, f64> = bm.terms.iter().map(|&(v, mv)| (v.0, mv)).collect();
+        let entries: Vec<(usize, f64)> = m.csr().row(r).collect();
+        // Max activity of the non-indicator part over the variable bounds (a box; exact).
+        let rest: f64 = entries
+            .iter()
+            .filter(|(c, _)| !ind.contains_key(c))
+            .map(|&(c, v)| {
+                let var = &m.vars()[c];
+                if v >= 0.0 {
+                    v * var.upper
+                } else {
+                    v * var.lower
+                }
+            })
+            .sum();
+        assert!(rest.is_finite(), "row {} has an unbounded variable", rowdef.name);
+        for &(off, _) in &bm.terms {
+            // Indicator contributions: the one switched off at its inactive value, the others active.
+            let mut act = rest;
+            for &(c, coef) in entries.iter().filter(|(c, _)| ind.contains_key(c)) {
+                let var = &m.vars()[c];
+                assert_eq!(var.kind, VarKind::Binary);
+                let active_at_one = coef > 0.0;
+                let value = if c == off.0 {
+                    if active_at_one { 0.0 } else { 1.0 }
+                } else if active_at_one {
+                    1.0
+                } else {
+                    0.0
+                };
+                act += coef * value;
+            }
+            let slack = rowdef.upper - act;
+            assert!(slack >= -1e-9, "row {}: M too small by {}", rowdef.name, -slack);
+            assert!(slack <= 1e-6, "row {}: M larger than needed by {slack}", rowdef.name);
+            checked += 1;
+        }
+    }
+    assert!(checked > 5000, "only {checked} indicator checks");
+}
+
+#[test]
+fn options_parse_and_validate() {
+    let o: FormulationOptions = toml::from_str("los = \"faces\"\nno_facing = \"paper\"").unwrap();
+    assert_eq!(o.los, LosEncoding::Faces);
+    assert_eq!(o.no_facing, NoFacingEncoding::Paper);
+    assert!(toml::from_str::<FormulationOptions>("lso = \"faces\"").is_err());
+    let bad = FormulationOptions {
+        los: LosEncoding::Sampled { points: 0 },
+        ..FormulationOptions::default()
+    };
+    assert!(bad.validate().is_err());
+}
+
+#[test]
+fn fixed_chain_has_only_file_order_links() {
+    let o = FormulationOptions {
+        chain: ChainMode::Fixed,
+        ..FormulationOptions::default()
+    };
+    let f = formulate(&paper(), &o).unwrap();
+    let keys: Vec<_> = f.vars.link.keys().copied().collect();
+    assert_eq!(keys, vec![(0, 1), (1, 2), (2, 3)]);
+    let v = f.vars.link_var(1, 2, 3).unwrap();
+    assert_eq!(f.model.vars()[v.0].lower, 1.0);
+}
+
+#[test]
+fn unreachable_target_gives_an_infeasible_row_not_an_error() {
+    let s = Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/unreachable_target.toml"
+    ))
+    .unwrap();
+    let f = formulate(&s, &FormulationOptions::default()).unwrap();
+    assert!(f.vars.target.iter().any(|cols| cols.iter().all(Option::is_none)));
+}
+
+#[test]
+fn statistics_name_every_family() {
+    let f = formulate(&paper(), &FormulationOptions::default()).unwrap();
+    let st = f.statistics();
+    let names: Vec<&str> = st.per_family.iter().map(|s| s.family.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "dynamics",
+            "heading_increments",
+            "chain_connectivity",
+            "light_cone",
+            "line_of_sight",
+            "no_facing",
+            "collision",
+            "targets",
+            "cost"
+        ]
+    );
+    assert_eq!(st.total.integer, 1);
+}
+
+fn has_path(n_agents: usize, links: &[(usize, usize)]) -> bool {
+    let leader = n_agents - 1;
+    let mut seen = vec![false; n_agents];
+    let mut stack = vec![0];
+    while let Some(a) = stack.pop() {
+        if a == leader {
+            return true;
+        }
+        if std::mem::replace(&mut seen[a], true) {
+            continue;
+        }
+        stack.extend(links.iter().filter(|l| l.0 == a).map(|l| l.1));
+    }
+    false
+}
+
+proptest! {
+    /// Theorem 1: any 0/1 link assignment satisfying the model's degree rows has a path base → leader.
+    #[test]
+    fn theorem_1_degree_rows_imply_a_path(relays in 0usize..4, bits in proptest::collection::vec(any::<bool>(), 20), perm in Just(()).prop_perturb(|_, mut rng| {
+        let mut p: Vec<usize> = (0..5).collect();
+        for i in (1..p.len()).rev() { p.swap(i, (rng.next_u32() as usize) % (i + 1)); }
+        p
+    })) {
+        let n_agents = relays + 2;
+        let mut b = crate::ir::ModelBuilder::new("chain");
+        let fam = b.family("x");
+        let s = two_agents();
+        let mut vars = Variables { n_agents, steps: 0, ..Variables::default() };
+        let mut ctx = FormulationContext {
+            scenario: &s, options: &FormulationOptions::default(), builder: &mut b, vars: &mut vars, grown_obstacles: &[],
+        };
+        let _ = fam;
+        chain::ChainConnectivity.add_to(&mut ctx).unwrap();
+        let model = b.build().unwrap();
+        // Candidate assignments: a random bijection transmitters → receivers, and random bits.
+        let keys: Vec<(usize, usize)> = vars.link.keys().copied().collect();
+        let receivers: Vec<usize> = perm.iter().copied().filter(|&r| r >= 1 && r < n_agents).collect();
+        let from_perm: Vec<f64> = keys.iter().map(|&(i, j)| if receivers.get(i) == Some(&j) { 1.0 } else { 0.0 }).collect();
+        let from_bits: Vec<f64> = keys.iter().enumerate().map(|(t, _)| if bits[t % bits.len()] { 1.0 } else { 0.0 }).collect();
+        for assign in [from_perm, from_bits] {
+            let mut x = vec![0.0; model.num_vars()];
+            for (t, k) in keys.iter().enumerate() { x[vars.link[k][0].0] = assign[t]; }
+            let act = model.row_activities(&x);
+            let ok = model.rows().iter().zip(&act).all(|(r, a)| *a >= r.lower - 1e-9 && *a <= r.upper + 1e-9);
+            if ok {
+                let active: Vec<(usize, usize)> = keys.iter().zip(&assign).filter(|(_, v)| **v > 0.5).map(|(k, _)| *k).collect();
+                prop_assert!(has_path(n_agents, &active), "degree rows hold but no path: {active:?}");
+            }
+        }
+    }
+}
