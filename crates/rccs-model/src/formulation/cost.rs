@@ -26,9 +26,18 @@ impl ConstraintFamily for Cost {
             obj.push((n, 1.0));
         }
         let amax = p.accel_max.abs().max(p.accel_min.abs());
+        // The adjacency heading encoding creates |Δψ̄| itself.
+        let heading_abs_given = v.dpsi_abs.len() == v.n_agents;
         let hmax = p.heading_step_max.abs().max(p.heading_step_min.abs());
         for i in 0..v.n_agents {
             let (mut aa, mut ha) = (Vec::new(), Vec::new());
+            if heading_abs_given {
+                for tau in v.dpsi_abs[i].iter().flatten() {
+                    if p.gamma_heading > 0.0 {
+                        obj.push((*tau, p.gamma_heading));
+                    }
+                }
+            }
             for k in 0..v.steps {
                 if i != base && p.gamma_accel > 0.0 {
                     let al = b.add_var(format!("aabs_{i}_{k}"), 0.0, amax, VarKind::Continuous, f);
@@ -53,6 +62,9 @@ impl ConstraintFamily for Cost {
                     aa.push(None);
                 }
                 let turns = i != base || ctx.scenario.base_rotates;
+                if heading_abs_given {
+                    continue;
+                }
                 if turns && p.gamma_heading > 0.0 {
                     let tl = b.add_var(
                         format!("dpsiabs_{i}_{k}"),
@@ -83,7 +95,9 @@ impl ConstraintFamily for Cost {
                 }
             }
             v.accel_abs.push(aa);
-            v.dpsi_abs.push(ha);
+            if !heading_abs_given {
+                v.dpsi_abs.push(ha);
+            }
         }
         b.set_objective(Sense::Minimize, &obj, 0.0);
         Ok(())

@@ -188,8 +188,10 @@ impl Formulation {
                 for (g, &h) in v.heading[i][k].iter().enumerate() {
                     set(&mut x, h, if g == s.heading_index { 1.0 } else { 0.0 });
                 }
-                let psi = 2.0 * PI * s.heading_index as f64 / v.heading[i][k].len().max(1) as f64;
-                set(&mut x, v.psi[i][k], psi);
+                if let Some(&id) = v.psi.get(i).and_then(|p| p.get(k)) {
+                    let g = v.heading[i][k].len().max(1) as f64;
+                    set(&mut x, id, 2.0 * PI * s.heading_index as f64 / g);
+                }
             }
             for k in 0..n {
                 let s = &a.states[k];
@@ -198,12 +200,16 @@ impl Formulation {
                 set(&mut x, v.disp[i][k], s.displacement);
                 set(&mut x, v.dx[i][k], next.position[0] - s.position[0]);
                 set(&mut x, v.dy[i][k], next.position[1] - s.position[1]);
-                let raw = x[v.psi[i][k + 1].0] - x[v.psi[i][k].0];
+                let g = v.heading[i][k].len().max(1) as f64;
+                let raw = 2.0 * PI * (next.heading_index as f64 - s.heading_index as f64) / g;
                 let wrapped = wrap_angle(raw);
-                set(&mut x, v.dpsi[i][k], wrapped);
-                let (b1, b2) = v.wrap[i][k];
-                set(&mut x, b1, if raw > PI + 1e-9 { 1.0 } else { 0.0 });
-                set(&mut x, b2, if raw < -PI - 1e-9 { 1.0 } else { 0.0 });
+                if let Some(&id) = v.dpsi.get(i).and_then(|d| d.get(k)) {
+                    set(&mut x, id, wrapped);
+                }
+                if let Some(&(b1, b2)) = v.wrap.get(i).and_then(|w| w.get(k)) {
+                    set(&mut x, b1, if raw > PI + 1e-9 { 1.0 } else { 0.0 });
+                    set(&mut x, b2, if raw < -PI - 1e-9 { 1.0 } else { 0.0 });
+                }
                 if let Some(id) = v.accel_abs[i][k] {
                     set(&mut x, id, s.accel.abs());
                 }

@@ -9,9 +9,15 @@
 //! - `const:ori_increment1/2`: Δψ̄ in [Δψ_min, Δψ_max], as the variable's bounds.
 //!
 //! |Δψ̄| for the cost is added by the `cost` family.
+//!
+//! With [`HeadingEncoding::Adjacency`] (a tighter, equivalent encoding) no ψ, Δψ̄ or wrap variables
+//! exist: a heading g' at k+1 is allowed only if the heading at k is within the increment bounds of it,
+//! `b_ori(k+1,g') ≤ Σ_{g ∈ adj(g')} b_ori(k,g)`, and the cost's |Δψ̄| is
+//! `τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)` for every allowed pair (this family then creates τ).
 
 use super::bigm::{add_indicator_le, Indicator};
-use super::{ConstraintFamily, FormulationContext, FormulationError};
+use super::decode::wrap_angle;
+use super::{ConstraintFamily, FormulationContext, FormulationError, HeadingEncoding};
 use crate::ir::VarKind;
 use std::f64::consts::PI;
 
@@ -25,6 +31,9 @@ impl ConstraintFamily for HeadingIncrements {
     }
 
     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        if ctx.options.heading == HeadingEncoding::Adjacency {
+            return add_adjacency(self.name(), ctx);
+        }
         let s = ctx.scenario;
         let p = &s.params;
         let f = ctx.builder.family(self.name());
@@ -121,4 +130,63 @@ impl ConstraintFamily for HeadingIncrements {
         }
         Ok(())
     }
+}
+
+fn add_adjacency(name: &str, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+    let s = ctx.scenario;
+    let p = &s.params;
+    let f = ctx.builder.family(name);
+    let b = &mut *ctx.builder;
+    let v = &mut *ctx.vars;
+    let n_psi = p.orientations;
+    let hmax = p.heading_step_max.abs().max(p.heading_step_min.abs());
+    // step(g, g2): the wrapped increment from heading g to g2, if allowed.
+    let step = |g: usize, g2: usize| -> Option<f64> {
+        let d = wrap_angle(s.heading_angle(g2) - s.heading_angle(g));
+        (d >= p.heading_step_min - 1e-9 && d <= p.heading_step_max + 1e-9).then_some(d)
+    };
+    let live = |b: &crate::ir::ModelBuilder, id| b.var(id).is_some_and(|x| x.upper > 0.5);
+    for i in 0..v.n_agents {
+        let mut taus = Vec::with_capacity(v.steps);
+        for k in 0..v.steps {
+            for g2 in 0..n_psi {
+                let to = v.heading[i][k + 1][g2];
+                if !live(b, to) {
+                    continue;
+                }
+                let mut row = vec![(to, 1.0)];
+                row.extend(
+                    (0..n_psi)
+                        .filter(|&g| step(g, g2).is_some())
+                        .map(|g| (v.heading[i][k][g], -1.0)),
+                );
+                b.add_row(format!("adj_{i}_{k}_{g2}"), f, &row, f64::NEG_INFINITY, 0.0);
+            }
+            let tau = b.add_var(format!("dpsiabs_{i}_{k}"), 0.0, hmax, VarKind::Continuous, f);
+            for g in 0..n_psi {
+                let from = v.heading[i][k][g];
+                if !live(b, from) {
+                    continue;
+                }
+                for g2 in 0..n_psi {
+                    let to = v.heading[i][k + 1][g2];
+                    let Some(d) = step(g, g2) else { continue };
+                    if d.abs() < 1e-12 || !live(b, to) {
+                        continue;
+                    }
+                    let c = d.abs();
+                    b.add_row(
+                        format!("adj_cost_{i}_{k}_{g}_{g2}"),
+                        f,
+                        &[(tau, 1.0), (from, -c), (to, -c)],
+                        -c,
+                        f64::INFINITY,
+                    );
+                }
+            }
+            taus.push(Some(tau));
+        }
+        v.dpsi_abs.push(taus);
+    }
+    Ok(())
 }

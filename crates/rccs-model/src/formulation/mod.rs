@@ -122,6 +122,19 @@ pub enum ChainMode {
     Fixed,
 }
 
+/// How heading increments are encoded (see [`heading`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum HeadingEncoding {
+    /// The paper's `const:disc_1`–`const:ori_increment2`: ψ = Ψᵀb, wrap binaries, bounds on Δψ̄ (default).
+    #[default]
+    Wrap,
+    /// Tighter: transitions as adjacency on the one-hot headings,
+    /// `b_ori(k+1, g') ≤ Σ_{g within the increment bounds of g'} b_ori(k, g)`, and |Δψ̄| from the
+    /// active pair (`τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)`); no wrap binaries.
+    Adjacency,
+}
+
 /// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
 ///
 /// ```
@@ -139,6 +152,8 @@ pub struct FormulationOptions {
     pub no_facing: NoFacingEncoding,
     /// Free or fixed chain.
     pub chain: ChainMode,
+    /// Heading-increment encoding.
+    pub heading: HeadingEncoding,
 }
 
 impl FormulationOptions {
@@ -204,11 +219,11 @@ pub struct Variables {
     pub dy: Vec<Vec<VarId>>,
     /// Heading one-hot binaries b_ori, `[i][k][g]`.
     pub heading: Vec<Vec<Vec<VarId>>>,
-    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]`.
+    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
     pub psi: Vec<Vec<VarId>>,
-    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs).
+    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`]).
     pub dpsi: Vec<Vec<VarId>>,
-    /// Wrap binaries (b_disc1, b_disc2), `[i][k]`.
+    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
     pub wrap: Vec<Vec<(VarId, VarId)>>,
     /// Link binaries b_con(i→j), per step, keyed by `(transmitter, receiver)`.
     pub link: BTreeMap<(usize, usize), Vec<VarId>>,
