@@ -1,0 +1,1136 @@
+//! Validation of a parsed [`ScenarioFile`] into a [`Scenario`]: every check of the format, in a
+//! fixed order, stopping at the first failure (deterministic), with field paths and lines.
+//!
+//! Order: `name`, `params` (each entry, then the shrunk light cone), `region`, `base`,
+//! `relays[..]`, `leader`, `obstacles[..]`, `targets[..]` (presence and form), the free region,
+//! robots inside the free region, clear of (grown) obstacles and of each other, targets
+//! reachable in principle, and finally the initial chain base → relays → leader.
+
+use std::ops::Range;
+
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+use super::error::SourceMap;
+use super::file::{
+    unspanned, AgentFile, BaseFile, ParamsFile, PolygonFile, RegionFile, ScenarioFile,
+};
+use super::{Agent, Params, Region, Role, Scenario, ScenarioError};
+use crate::geometry::{padded_square, segment_clip, ConvexPolygon, GeometryError, LightCone, Vec2};
+
+/// Tolerance (in degrees) of the orientation-grid test of `heading_deg`.
+pub(crate) const HEADING_GRID_TOL_DEG: f64 = 1e-9;
+/// Geometric tolerance (m) of the start-configuration checks (region, obstacles, overlaps).
+const GEOM_TOL: f64 = 1e-9;
+/// Largest accepted `max_horizon` (a guard against absurd model sizes).
+pub(crate) const MAX_HORIZON_LIMIT: i64 = 10_000;
+/// Largest accepted `orientations`.
+pub(crate) const MAX_ORIENTATIONS: i64 = 3_600;
+/// Largest accepted `cone_sides`.
+pub(crate) const MAX_CONE_SIDES: i64 = 1_000;
+
+type Res<T> = Result<T, ScenarioError>;
+
+/// A number for messages: at most 6 decimals, trailing zeros removed.
+pub(crate) fn num(x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let s = format!("{x:.6}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s
+    }
+}
+
+fn point(p: Vec2) -> String {
+    format!("({}, {})", num(p.x), num(p.y))
+}
+
+// ---------------------------------------------------------------------------------------------
+// TOML errors
+// ---------------------------------------------------------------------------------------------
+
+/// Converts a TOML deserialisation error into [`ScenarioError::Parse`] with line, column and,
+/// when the offset falls on a key or value of the document, that key's dotted path.
+pub(crate) fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> ScenarioError {
+    let map = SourceMap::new(Some(text));
+    let span = e.span();
+    let (line, column) = match span.as_ref().and_then(|s| map.line_col(s.start)) {
+        Some((l, c)) => (Some(l), Some(c)),
+        None => (None, None),
+    };
+    let mut message = e.message().trim().to_string();
+    if message == "duplicate key" {
+        if let Some(key) = span.as_ref().and_then(|s| map.slice(s)) {
+            let key = key.trim();
+            if !key.is_empty() {
+                message = format!("duplicate key `{key}`");
+            }
+        }
+    }
+    let field = span.and_then(|s| key_path_at(text, s.start));
+    ScenarioError::Parse {
+        origin: origin.to_string(),
+        line,
+        column,
+        field,
+        message,
+    }
+}
+
+/// The dotted path (with array indices) of the innermost key or value covering `offset`.
+fn key_path_at(text: &str, offset: usize) -> Option<String> {
+    let doc = DeTable::parse(text).ok()?;
+    let mut best: Option<(usize, String)> = None;
+    walk_table(doc.get_ref(), "", offset, &mut best);
+    best.map(|(_, p)| p)
+}
+
+fn consider(span: Range<usize>, path: &str, offset: usize, best: &mut Option<(usize, String)>) {
+    if span.start <= offset && offset < span.end.max(span.start + 1) {
+        let len = span.end.saturating_sub(span.start);
+        if best.as_ref().is_none_or(|(l, _)| len <= *l) {
+            *best = Some((len, path.to_string()));
+        }
+    }
+}
+
+fn walk_table(t: &DeTable<'_>, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
+    for (k, v) in t.iter() {
+        let path = if prefix.is_empty() {
+            k.get_ref().to_string()
+        } else {
+            format!("{prefix}.{}", k.get_ref())
+        };
+        consider(k.span(), &path, offset, best);
+        walk_value(v, &path, offset, best);
+    }
+}
+
+fn walk_value(
+    v: &Spanned<DeValue<'_>>,
+    path: &str,
+    offset: usize,
+    best: &mut Option<(usize, String)>,
+) {
+    consider(v.span(), path, offset, best);
+    match v.get_ref() {
+        DeValue::Table(t) => walk_table(t, path, offset, best),
+        DeValue::Array(a) => {
+            for (i, item) in a.iter().enumerate() {
+                walk_value(item, &format!("{path}[{i}]"), offset, best);
+            }
+        }
+        _ => {}
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Validation context
+// ---------------------------------------------------------------------------------------------
+
+struct Ctx<'a> {
+    map: SourceMap<'a>,
+    origin: &'a str,
+}
+
+impl Ctx<'_> {
+    fn line(&self, span: Option<&Range<usize>>) -> Option<usize> {
+        span.and_then(|s| self.map.line(s))
+    }
+
+    fn err(&self, field: &str, span: Option<&Range<usize>>, message: String) -> ScenarioError {
+        ScenarioError::Invalid {
+            origin: self.origin.to_string(),
+            field: field.to_string(),
+            line: self.line(span),
+            message,
+        }
+    }
+
+    fn fail<T>(&self, field: &str, span: Option<&Range<usize>>, message: String) -> Res<T> {
+        Err(self.err(field, span, message))
+    }
+
+    fn finite(&self, field: &str, span: &Range<usize>, x: f64) -> Res<f64> {
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            self.fail(
+                field,
+                Some(span),
+                format!("must be a finite number, got {x}"),
+            )
+        }
+    }
+
+    fn scalar(&self, field: &str, v: &Spanned<f64>) -> Res<f64> {
+        self.finite(field, &v.span(), *v.get_ref())
+    }
+
+    fn array<const N: usize>(&self, field: &str, v: &Spanned<[f64; N]>) -> Res<[f64; N]> {
+        let span = v.span();
+        let arr = *v.get_ref();
+        for (i, x) in arr.iter().enumerate() {
+            self.finite(&format!("{field}[{i}]"), &span, *x)?;
+        }
+        Ok(arr)
+    }
+
+    fn required<'v, T>(
+        &self,
+        field: &str,
+        v: Option<&'v Spanned<T>>,
+        parent: Option<&Range<usize>>,
+        what: &str,
+    ) -> Res<&'v Spanned<T>> {
+        match v {
+            Some(v) => Ok(v),
+            None => self.fail(field, parent, format!("missing: {what}")),
+        }
+    }
+}
+
+/// Source information of one agent, kept for the start-configuration and chain checks.
+struct AgentSrc {
+    label: String,
+    role: Role,
+    position: Vec2,
+    heading_index: usize,
+    position_span: Range<usize>,
+}
+
+/// A parsed polygon with the span of its defining value.
+struct PolySrc {
+    poly: ConvexPolygon,
+    span: Range<usize>,
+}
+
+/// Validates `file` (parsed from `source`, if given) into a [`Scenario`].
+pub(crate) fn validate(file: &ScenarioFile, source: Option<&str>, origin: &str) -> Res<Scenario> {
+    let cx = Ctx {
+        map: SourceMap::new(source),
+        origin,
+    };
+
+    // -- name ---------------------------------------------------------------------------------
+    let name = match &file.name {
+        Some(n) => {
+            let s = n.get_ref().trim();
+            if s.is_empty() {
+                return cx.fail("name", Some(&n.span()), "must not be empty".into());
+            }
+            s.to_string()
+        }
+        None => default_name(origin),
+    };
+
+    // -- params -------------------------------------------------------------------------------
+    let params = validate_params(&cx, file.params.as_ref())?;
+    let cone = validate_cone(&cx, file.params.as_ref(), &params)?;
+
+    // -- region -------------------------------------------------------------------------------
+    let region = validate_region(&cx, file.region.as_ref())?;
+
+    // -- agents -------------------------------------------------------------------------------
+    let mut agents = Vec::with_capacity(file.relays.len() + 2);
+    let base = cx.required(
+        "base",
+        file.base.as_ref(),
+        None,
+        "the `[base]` table (position, heading_deg, rotates)",
+    )?;
+    let BaseFile {
+        position,
+        heading_deg,
+        rotates,
+    } = base.get_ref();
+    agents.push(validate_agent(
+        &cx,
+        "base",
+        Role::Base,
+        &base.span(),
+        position.as_ref(),
+        heading_deg.as_ref(),
+        &params,
+    )?);
+    let base_rotates = rotates.as_ref().is_none_or(|r| *r.get_ref());
+    for (r, relay) in file.relays.iter().enumerate() {
+        let label = format!("relays[{r}]");
+        let AgentFile {
+            position,
+            heading_deg,
+        } = relay.get_ref();
+        agents.push(validate_agent(
+            &cx,
+            &label,
+            Role::Relay,
+            &relay.span(),
+            position.as_ref(),
+            heading_deg.as_ref(),
+            &params,
+        )?);
+    }
+    let leader = cx.required(
+        "leader",
+        file.leader.as_ref(),
+        None,
+        "the `[leader]` table (position, heading_deg)",
+    )?;
+    let AgentFile {
+        position,
+        heading_deg,
+    } = leader.get_ref();
+    agents.push(validate_agent(
+        &cx,
+        "leader",
+        Role::Leader,
+        &leader.span(),
+        position.as_ref(),
+        heading_deg.as_ref(),
+        &params,
+    )?);
+
+    // -- polygons -----------------------------------------------------------------------------
+    let mut obstacles = Vec::with_capacity(file.obstacles.len());
+    for (c, o) in file.obstacles.iter().enumerate() {
+        obstacles.push(validate_polygon(&cx, &format!("obstacles[{c}]"), o)?);
+    }
+    if file.targets.is_empty() {
+        return cx.fail(
+            "targets",
+            None,
+            "at least one target is required (`[[targets]]` with `box` or `vertices`)".into(),
+        );
+    }
+    let mut targets = Vec::with_capacity(file.targets.len());
+    for (e, t) in file.targets.iter().enumerate() {
+        targets.push(validate_polygon(&cx, &format!("targets[{e}]"), t)?);
+    }
+
+    // -- free region and bodies ---------------------------------------------------------------
+    let s = params.robot_size + 2.0 * params.safety_margin;
+    let free = region.shrunk(s / 2.0);
+    let region_span = file.region.as_ref().map(|r| r.span());
+    if !free.is_proper() {
+        return cx.fail(
+            "region",
+            region_span.as_ref(),
+            format!(
+                "too small for the robot body: width {} m and height {} m must both exceed the padded body side s = robot_size + 2·safety_margin = {} m",
+                num(region.width()),
+                num(region.height()),
+                num(s)
+            ),
+        );
+    }
+    let body = padded_square(s)
+        .map_err(|e| cx.err("params.robot_size", None, format!("padded body: {e}")))?;
+    let grown: Vec<ConvexPolygon> = obstacles
+        .iter()
+        .map(|o| o.poly.minkowski_sum(&body))
+        .collect();
+
+    for a in &agents {
+        let field = format!("{}.position", a.label);
+        if !free.contains(a.position, GEOM_TOL) {
+            return cx.fail(
+                &field,
+                Some(&a.position_span),
+                format!(
+                    "centre {} is outside the free region [{}, {}] x [{}, {}] (the region shrunk by s/2 = {} m so the padded body fits)",
+                    point(a.position),
+                    num(free.min.x),
+                    num(free.max.x),
+                    num(free.min.y),
+                    num(free.max.y),
+                    num(s / 2.0)
+                ),
+            );
+        }
+        for (c, g) in grown.iter().enumerate() {
+            let depth = -g.signed_distance(a.position);
+            if depth > GEOM_TOL {
+                return cx.fail(
+                    &field,
+                    Some(&a.position_span),
+                    format!(
+                        "the padded body (side s = {} m) at {} overlaps obstacles[{c}]: the centre is {} m inside the obstacle grown by the body",
+                        num(s),
+                        point(a.position),
+                        num(depth)
+                    ),
+                );
+            }
+        }
+    }
+    for j in 1..agents.len() {
+        for i in 0..j {
+            let d = agents[j].position - agents[i].position;
+            if d.x.abs() < s - GEOM_TOL && d.y.abs() < s - GEOM_TOL {
+                return cx.fail(
+                    &format!("{}.position", agents[j].label),
+                    Some(&agents[j].position_span),
+                    format!(
+                        "the padded body overlaps the one of {}: |dx| = {} m and |dy| = {} m are both < s = {} m",
+                        agents[i].label,
+                        num(d.x.abs()),
+                        num(d.y.abs()),
+                        num(s)
+                    ),
+                );
+            }
+        }
+    }
+
+    // -- targets reachable in principle -------------------------------------------------------
+    let free_poly = free.to_polygon().ok_or_else(|| {
+        cx.err(
+            "region",
+            region_span.as_ref(),
+            "the free region has no interior".into(),
+        )
+    })?;
+    for (e, t) in targets.iter().enumerate() {
+        let field = format!("targets[{e}]");
+        let Some(inside) = t.poly.intersection(&free_poly) else {
+            return cx.fail(
+                &field,
+                Some(&t.span),
+                format!(
+                    "target unreachable: no point of it lies in the free region [{}, {}] x [{}, {}] (the region shrunk by s/2 = {} m), so the leader's centre can never enter it",
+                    num(free.min.x),
+                    num(free.max.x),
+                    num(free.min.y),
+                    num(free.max.y),
+                    num(s / 2.0)
+                ),
+            );
+        };
+        for (c, g) in grown.iter().enumerate() {
+            if inside.is_subset_of(g, GEOM_TOL) {
+                return cx.fail(
+                    &field,
+                    Some(&t.span),
+                    format!(
+                        "target unreachable: its part in the free region lies inside obstacles[{c}] grown by the padded body (side s = {} m)",
+                        num(s)
+                    ),
+                );
+            }
+        }
+    }
+
+    // -- initial chain ------------------------------------------------------------------------
+    validate_chain(&cx, &agents, &obstacles, &cone, &params)?;
+
+    Ok(Scenario {
+        name,
+        region,
+        params,
+        agents: agents
+            .iter()
+            .map(|a| Agent {
+                role: a.role,
+                position: a.position,
+                heading_index: a.heading_index,
+            })
+            .collect(),
+        base_rotates,
+        obstacles: obstacles.into_iter().map(|o| o.poly).collect(),
+        targets: targets.into_iter().map(|t| t.poly).collect(),
+    })
+}
+
+fn default_name(origin: &str) -> String {
+    std::path::Path::new(origin)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| !s.is_empty())
+        .unwrap_or("scenario")
+        .to_string()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameters
+// ---------------------------------------------------------------------------------------------
+
+fn validate_params(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>) -> Res<Params> {
+    let d = Params::default();
+    let empty = ParamsFile::default();
+    let f = file.map_or(&empty, |p| p.get_ref());
+
+    let scalar =
+        |name: &str, v: &Option<Spanned<f64>>, default: f64| -> Res<(f64, Option<Range<usize>>)> {
+            match v {
+                Some(v) => Ok((cx.scalar(&format!("params.{name}"), v)?, Some(v.span()))),
+                None => Ok((default, None)),
+            }
+        };
+    let pair = |name: &str,
+                v: &Option<Spanned<[f64; 2]>>,
+                default: [f64; 2]|
+     -> Res<([f64; 2], Option<Range<usize>>)> {
+        match v {
+            Some(v) => Ok((cx.array(&format!("params.{name}"), v)?, Some(v.span()))),
+            None => Ok((default, None)),
+        }
+    };
+    let integer = |name: &str,
+                   v: &Option<Spanned<i64>>,
+                   default: usize,
+                   min: i64,
+                   max: i64,
+                   why: &str|
+     -> Res<usize> {
+        match v {
+            Some(v) => {
+                let x = *v.get_ref();
+                if x < min {
+                    cx.fail(
+                        &format!("params.{name}"),
+                        Some(&v.span()),
+                        format!("must be >= {min} ({why}), got {x}"),
+                    )
+                } else if x > max {
+                    cx.fail(
+                        &format!("params.{name}"),
+                        Some(&v.span()),
+                        format!("must be <= {max}, got {x}"),
+                    )
+                } else {
+                    usize::try_from(x).map_err(|_| {
+                        cx.err(
+                            &format!("params.{name}"),
+                            Some(&v.span()),
+                            format!("out of range: {x}"),
+                        )
+                    })
+                }
+            }
+            None => Ok(default),
+        }
+    };
+
+    let (sampling_period, sp) = scalar("sampling_period", &f.sampling_period, d.sampling_period)?;
+    if sampling_period <= 0.0 {
+        return cx.fail(
+            "params.sampling_period",
+            sp.as_ref(),
+            format!("must be > 0 s, got {}", num(sampling_period)),
+        );
+    }
+    let max_horizon = integer(
+        "max_horizon",
+        &f.max_horizon,
+        d.max_horizon,
+        1,
+        MAX_HORIZON_LIMIT,
+        "a mission needs at least one step",
+    )?;
+    let orientations = integer(
+        "orientations",
+        &f.orientations,
+        d.orientations,
+        1,
+        MAX_ORIENTATIONS,
+        "the heading grid needs at least one heading",
+    )?;
+    let cone_sides = integer(
+        "cone_sides",
+        &f.cone_sides,
+        d.cone_sides,
+        3,
+        MAX_CONE_SIDES,
+        "two radial sides and at least one chord",
+    )?;
+
+    let (aperture_deg, ap) = scalar(
+        "cone_aperture_deg",
+        &f.cone_aperture_deg,
+        d.cone_aperture.to_degrees(),
+    )?;
+    if !(aperture_deg > 0.0 && aperture_deg < 180.0) {
+        return cx.fail(
+            "params.cone_aperture_deg",
+            ap.as_ref(),
+            format!("must be in (0, 180) degrees, got {}", num(aperture_deg)),
+        );
+    }
+    let (cone_range, rg) = scalar("cone_range", &f.cone_range, d.cone_range)?;
+    if cone_range <= 0.0 {
+        return cx.fail(
+            "params.cone_range",
+            rg.as_ref(),
+            format!("must be > 0 m, got {}", num(cone_range)),
+        );
+    }
+
+    let ([speed_min, speed_max], sv) = pair("speed", &f.speed, [d.speed_min, d.speed_max])?;
+    if speed_min < 0.0 {
+        return cx.fail(
+            "params.speed[0]",
+            sv.as_ref(),
+            format!(
+                "speed_min must be >= 0 m/s (robots do not reverse), got {}",
+                num(speed_min)
+            ),
+        );
+    }
+    if speed_max <= 0.0 {
+        return cx.fail(
+            "params.speed[1]",
+            sv.as_ref(),
+            format!("speed_max must be > 0 m/s, got {}", num(speed_max)),
+        );
+    }
+    if speed_min > speed_max {
+        return cx.fail(
+            "params.speed",
+            sv.as_ref(),
+            format!(
+                "speed_min {} must be <= speed_max {}",
+                num(speed_min),
+                num(speed_max)
+            ),
+        );
+    }
+
+    let ([accel_min, accel_max], av) = pair("accel", &f.accel, [d.accel_min, d.accel_max])?;
+    if accel_min > 0.0 {
+        return cx.fail("params.accel[0]", av.as_ref(), format!("accel_min must be <= 0 m/s² (robots start at rest and must be able to hold speed), got {}", num(accel_min)));
+    }
+    if accel_max < 0.0 {
+        return cx.fail(
+            "params.accel[1]",
+            av.as_ref(),
+            format!("accel_max must be >= 0 m/s², got {}", num(accel_max)),
+        );
+    }
+
+    let ([step_min_deg, step_max_deg], hv) = pair(
+        "heading_step_deg",
+        &f.heading_step_deg,
+        [
+            d.heading_step_min.to_degrees(),
+            d.heading_step_max.to_degrees(),
+        ],
+    )?;
+    for (i, (x, what)) in [
+        (step_min_deg, "heading_step_min"),
+        (step_max_deg, "heading_step_max"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        if !(-180.0..=180.0).contains(&x) {
+            return cx.fail(
+                &format!("params.heading_step_deg[{i}]"),
+                hv.as_ref(),
+                format!("{what} must lie in [-180, 180] degrees, got {}", num(x)),
+            );
+        }
+    }
+    if step_min_deg > 0.0 {
+        return cx.fail("params.heading_step_deg[0]", hv.as_ref(), format!("heading_step_min must be <= 0 degrees (keeping the heading must be allowed), got {}", num(step_min_deg)));
+    }
+    if step_max_deg < 0.0 {
+        return cx.fail("params.heading_step_deg[1]", hv.as_ref(), format!("heading_step_max must be >= 0 degrees (keeping the heading must be allowed), got {}", num(step_max_deg)));
+    }
+
+    let (rotation_delay, rd) = scalar("rotation_delay", &f.rotation_delay, d.rotation_delay)?;
+    if rotation_delay < 0.0 {
+        return cx.fail(
+            "params.rotation_delay",
+            rd.as_ref(),
+            format!("must be >= 0 s, got {}", num(rotation_delay)),
+        );
+    }
+    let (safety_margin, sm) = scalar("safety_margin", &f.safety_margin, d.safety_margin)?;
+    if safety_margin < 0.0 {
+        return cx.fail(
+            "params.safety_margin",
+            sm.as_ref(),
+            format!("must be >= 0 m, got {}", num(safety_margin)),
+        );
+    }
+    let (robot_size, rs) = scalar("robot_size", &f.robot_size, d.robot_size)?;
+    if robot_size <= 0.0 {
+        return cx.fail(
+            "params.robot_size",
+            rs.as_ref(),
+            format!("must be > 0 m, got {}", num(robot_size)),
+        );
+    }
+    let (gamma_accel, ga) = scalar("gamma_accel", &f.gamma_accel, d.gamma_accel)?;
+    if gamma_accel < 0.0 {
+        return cx.fail(
+            "params.gamma_accel",
+            ga.as_ref(),
+            format!("must be >= 0, got {}", num(gamma_accel)),
+        );
+    }
+    let (gamma_heading, gh) = scalar("gamma_heading", &f.gamma_heading, d.gamma_heading)?;
+    if gamma_heading < 0.0 {
+        return cx.fail(
+            "params.gamma_heading",
+            gh.as_ref(),
+            format!("must be >= 0, got {}", num(gamma_heading)),
+        );
+    }
+
+    Ok(Params {
+        sampling_period,
+        max_horizon,
+        orientations,
+        cone_sides,
+        cone_aperture: aperture_deg.to_radians(),
+        cone_range,
+        speed_min,
+        speed_max,
+        accel_min,
+        accel_max,
+        heading_step_min: step_min_deg.to_radians(),
+        heading_step_max: step_max_deg.to_radians(),
+        rotation_delay,
+        safety_margin,
+        robot_size,
+        gamma_accel,
+        gamma_heading,
+    })
+}
+
+/// The light cone, and the check that it is still non-empty once shrunk by d.
+fn validate_cone(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>, p: &Params) -> Res<LightCone> {
+    let f = file.map(|f| f.get_ref());
+    let span_of = |pick: fn(&ParamsFile) -> Option<Range<usize>>| f.and_then(pick);
+    let cone = LightCone::new(p.cone_aperture, p.cone_range, p.cone_sides).map_err(|e| {
+        cx.err(
+            "params.cone_aperture_deg",
+            span_of(|f| f.cone_aperture_deg.as_ref().map(|v| v.span())).as_ref(),
+            format!("{e}"),
+        )
+    })?;
+    let d = p.speed_max * p.rotation_delay;
+    let delay_span = span_of(|f| f.rotation_delay.as_ref().map(|v| v.span()))
+        .or_else(|| span_of(|f| f.speed.as_ref().map(|v| v.span())));
+    if d >= p.cone_range {
+        return cx.fail(
+            "params.rotation_delay",
+            delay_span.as_ref(),
+            format!(
+                "shrink distance d = speed_max·rotation_delay = {} m must be < cone_range = {} m (the shrunk light cone would be empty)",
+                num(d),
+                num(p.cone_range)
+            ),
+        );
+    }
+    for g in 0..p.orientations {
+        let heading = 2.0 * std::f64::consts::PI * g as f64 / p.orientations as f64;
+        if cone.shrunk_polytope(heading, d).is_err() {
+            return cx.fail(
+                "params.cone_aperture_deg",
+                span_of(|f| f.cone_aperture_deg.as_ref().map(|v| v.span()))
+                    .or(delay_span.clone())
+                    .as_ref(),
+                format!(
+                    "the light-cone polytope (aperture {}°, range {} m, {} sides) shrunk by d = {} m is empty: widen the aperture, extend the range or reduce speed_max·rotation_delay",
+                    num(p.cone_aperture.to_degrees()),
+                    num(p.cone_range),
+                    p.cone_sides,
+                    num(d)
+                ),
+            );
+        }
+    }
+    Ok(cone)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Region, agents, polygons
+// ---------------------------------------------------------------------------------------------
+
+fn validate_region(cx: &Ctx<'_>, file: Option<&Spanned<RegionFile>>) -> Res<Region> {
+    let r = cx.required(
+        "region",
+        file,
+        None,
+        "the `[region]` table (min = [x, y], max = [x, y])",
+    )?;
+    let rs = r.span();
+    let RegionFile { min, max } = r.get_ref();
+    let min = cx.required(
+        "region.min",
+        min.as_ref(),
+        Some(&rs),
+        "the lower-left corner `min = [x, y]`",
+    )?;
+    let max = cx.required(
+        "region.max",
+        max.as_ref(),
+        Some(&rs),
+        "the upper-right corner `max = [x, y]`",
+    )?;
+    let [x0, y0] = cx.array("region.min", min)?;
+    let [x1, y1] = cx.array("region.max", max)?;
+    check_box(
+        cx,
+        "region",
+        &max.span(),
+        [x0, y0, x1, y1],
+        ["min.x", "min.y", "max.x", "max.y"],
+    )?;
+    Ok(Region {
+        min: Vec2::new(x0, y0),
+        max: Vec2::new(x1, y1),
+    })
+}
+
+/// Rejects inverted (`min > max`) and empty (`min == max`) boxes `[x0, y0, x1, y1]`; `names`
+/// are how the file calls the four numbers.
+fn check_box(
+    cx: &Ctx<'_>,
+    field: &str,
+    span: &Range<usize>,
+    b: [f64; 4],
+    names: [&str; 4],
+) -> Res<()> {
+    let [x0, y0, x1, y1] = b;
+    for (lo, hi, a, z) in [(names[0], names[2], x0, x1), (names[1], names[3], y0, y1)] {
+        if a > z {
+            return cx.fail(
+                field,
+                Some(span),
+                format!(
+                    "box is inverted: {lo} = {} > {hi} = {} (need {lo} < {hi})",
+                    num(a),
+                    num(z)
+                ),
+            );
+        }
+        if a == z {
+            return cx.fail(
+                field,
+                Some(span),
+                format!("box is empty: {lo} = {hi} = {} (need {lo} < {hi})", num(a)),
+            );
+        }
+    }
+    Ok(())
+}
+
+fn validate_agent(
+    cx: &Ctx<'_>,
+    label: &str,
+    role: Role,
+    table_span: &Range<usize>,
+    position: Option<&Spanned<[f64; 2]>>,
+    heading_deg: Option<&Spanned<f64>>,
+    p: &Params,
+) -> Res<AgentSrc> {
+    let pos_field = format!("{label}.position");
+    let pos = cx.required(
+        &pos_field,
+        position,
+        Some(table_span),
+        "the centre `position = [x, y]`",
+    )?;
+    let [x, y] = cx.array(&pos_field, pos)?;
+    let heading_index = match heading_deg {
+        None => 0,
+        Some(h) => {
+            let field = format!("{label}.heading_deg");
+            let deg = cx.scalar(&field, h)?;
+            heading_index(deg, p.orientations).ok_or_else(|| {
+                cx.err(
+                    &field,
+                    Some(&h.span()),
+                    format!(
+                        "heading {}° is off the orientation grid: it must be a multiple of 360/orientations = {}° (within {:e}°)",
+                        num(deg),
+                        num(360.0 / p.orientations as f64),
+                        HEADING_GRID_TOL_DEG
+                    ),
+                )
+            })?
+        }
+    };
+    Ok(AgentSrc {
+        label: label.to_string(),
+        role,
+        position: Vec2::new(x, y),
+        heading_index,
+        position_span: pos.span(),
+    })
+}
+
+/// The grid index of `deg` (normalised into `0..360`), or `None` when it is off the grid.
+pub(crate) fn heading_index(deg: f64, orientations: usize) -> Option<usize> {
+    if !deg.is_finite() || orientations == 0 {
+        return None;
+    }
+    let step = 360.0 / orientations as f64;
+    let norm = deg.rem_euclid(360.0);
+    let q = (norm / step).round();
+    if (norm - q * step).abs() > HEADING_GRID_TOL_DEG {
+        return None;
+    }
+    // `q` is in 0..=orientations (360 - tiny rounds up to `orientations`): wrap it.
+    let q = q as usize; // finite, in range: `norm < 360`
+    Some(q % orientations)
+}
+
+fn validate_polygon(cx: &Ctx<'_>, field: &str, p: &Spanned<PolygonFile>) -> Res<PolySrc> {
+    let ps = p.span();
+    let PolygonFile { bbox, vertices } = p.get_ref();
+    match (bbox, vertices) {
+        (Some(_), Some(_)) => cx.fail(
+            field,
+            Some(&ps),
+            "give either `box` or `vertices`, not both".into(),
+        ),
+        (None, None) => cx.fail(
+            field,
+            Some(&ps),
+            "missing polygon: give `box = [xmin, ymin, xmax, ymax]` or `vertices = [[x, y], ...]` (counter-clockwise)".into(),
+        ),
+        (Some(b), None) => {
+            let f = format!("{field}.box");
+            let arr = cx.array(&f, b)?;
+            let span = b.span();
+            check_box(cx, &f, &span, arr, ["xmin", "ymin", "xmax", "ymax"])?;
+            let [x0, y0, x1, y1] = arr;
+            let poly = ConvexPolygon::from_box(x0, y0, x1, y1).map_err(|e| cx.err(&f, Some(&span), format!("{e}")))?;
+            Ok(PolySrc { poly, span })
+        }
+        (None, Some(v)) => {
+            let f = format!("{field}.vertices");
+            let span = v.span();
+            let mut pts = Vec::with_capacity(v.get_ref().len());
+            for (i, [x, y]) in v.get_ref().iter().enumerate() {
+                cx.finite(&format!("{f}[{i}][0]"), &span, *x)?;
+                cx.finite(&format!("{f}[{i}][1]"), &span, *y)?;
+                pts.push(Vec2::new(*x, *y));
+            }
+            let poly = ConvexPolygon::from_vertices(pts).map_err(|e| {
+                let msg = match e {
+                    GeometryError::Clockwise => {
+                        "vertices are listed clockwise; they must be counter-clockwise".to_string()
+                    }
+                    GeometryError::TooFewVertices { count } => {
+                        format!("a polygon needs at least 3 vertices, got {count}")
+                    }
+                    other => format!(
+                        "not a strictly convex counter-clockwise polygon: {other}"
+                    ),
+                };
+                cx.err(&f, Some(&span), msg)
+            })?;
+            Ok(PolySrc { poly, span })
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Initial chain
+// ---------------------------------------------------------------------------------------------
+
+fn validate_chain(
+    cx: &Ctx<'_>,
+    agents: &[AgentSrc],
+    obstacles: &[PolySrc],
+    cone: &LightCone,
+    p: &Params,
+) -> Res<()> {
+    let d = p.speed_max * p.rotation_delay;
+    let heading = |g: usize| 2.0 * std::f64::consts::PI * g as f64 / p.orientations as f64;
+    for pair in agents.windows(2) {
+        let (tx, rx) = (&pair[0], &pair[1]);
+        let link = format!("{} -> {}", tx.label, rx.label);
+        let fail = |reason: String| -> Res<()> {
+            Err(ScenarioError::InitialChain {
+                origin: cx.origin.to_string(),
+                link: link.clone(),
+                line: cx.line(Some(&rx.position_span)),
+                reason,
+            })
+        };
+        let psi_tx = heading(tx.heading_index);
+        let rel = rx.position - tx.position;
+
+        // 1. The receiver in the transmitter's true sector shrunk by d.
+        let margin = cone.sector_margin(psi_tx, rel, d);
+        if margin < 0.0 {
+            let bearing = (rel.y.atan2(rel.x) - psi_tx).to_degrees();
+            let bearing = (bearing + 180.0).rem_euclid(360.0) - 180.0;
+            fail(format!(
+                "the receiver is not inside the transmitter's light cone shrunk by d = {} m (margin {} m): it is {} m away at {}° from the transmitter's heading {}°, the cone has range {} m and aperture {}°",
+                num(d),
+                num(margin),
+                num(rel.norm()),
+                num(bearing),
+                num(psi_tx.to_degrees()),
+                num(p.cone_range),
+                num(p.cone_aperture.to_degrees())
+            ))?;
+        }
+        // 1b. ... and in the polytope the MILP uses (inscribed, shrunk by d).
+        match cone.shrunk_polytope(psi_tx, d) {
+            Ok(shrunk) => {
+                let sd = shrunk.signed_distance(rel);
+                if sd > GEOM_TOL {
+                    fail(format!(
+                        "the receiver is inside the true sector shrunk by d = {} m but outside the {}-sided cone polytope shrunk by d that the MILP uses (margin {} m)",
+                        num(d),
+                        p.cone_sides,
+                        num(-sd)
+                    ))?;
+                }
+            }
+            Err(e) => fail(format!(
+                "the transmitter's shrunk cone polytope is empty: {e}"
+            ))?,
+        }
+        // 2. Line of sight against every original obstacle.
+        for (c, o) in obstacles.iter().enumerate() {
+            if let Some((t0, t1)) = segment_clip(tx.position, rx.position, &o.poly) {
+                fail(format!(
+                    "the line of sight from {} to {} is blocked by obstacles[{c}] (between {}% and {}% of the segment)",
+                    point(tx.position),
+                    point(rx.position),
+                    num((100.0 * t0).round()),
+                    num((100.0 * t1).round())
+                ))?;
+            }
+        }
+        // 3. No facing: a relay receiver must not have the transmitter inside its own cone.
+        if rx.role == Role::Relay {
+            let psi_rx = heading(rx.heading_index);
+            let own = cone.polytope(psi_rx).translate(rx.position);
+            if own.contains(tx.position, 0.0) {
+                fail(format!(
+                    "relays cannot receive from the front: the transmitter at {} is inside the receiver's own light-cone polytope (receiver heading {}°, {} m inside)",
+                    point(tx.position),
+                    num(psi_rx.to_degrees()),
+                    num(-own.signed_distance(tx.position))
+                ))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Back to a file
+// ---------------------------------------------------------------------------------------------
+
+/// The file form of a validated scenario (degrees, every parameter explicit, polygons as
+/// `vertices`).
+pub(crate) fn to_file(s: &Scenario) -> ScenarioFile {
+    let p = &s.params;
+    let xy = |v: Vec2| Some(unspanned([v.x, v.y]));
+    let heading = |g: usize| Some(unspanned(360.0 * g as f64 / p.orientations.max(1) as f64));
+    let poly = |c: &ConvexPolygon| {
+        unspanned(PolygonFile {
+            bbox: None,
+            vertices: Some(unspanned(c.vertices().iter().map(|v| [v.x, v.y]).collect())),
+        })
+    };
+    let agent = |a: &Agent| {
+        unspanned(AgentFile {
+            position: xy(a.position),
+            heading_deg: heading(a.heading_index),
+        })
+    };
+    let count = |n: usize| Some(unspanned(i64::try_from(n).unwrap_or(i64::MAX)));
+    let base = s.agents.first();
+    ScenarioFile {
+        name: Some(unspanned(s.name.clone())),
+        region: Some(unspanned(RegionFile {
+            min: xy(s.region.min),
+            max: xy(s.region.max),
+        })),
+        params: Some(unspanned(ParamsFile {
+            sampling_period: Some(unspanned(p.sampling_period)),
+            max_horizon: count(p.max_horizon),
+            orientations: count(p.orientations),
+            cone_sides: count(p.cone_sides),
+            cone_aperture_deg: Some(unspanned(p.cone_aperture.to_degrees())),
+            cone_range: Some(unspanned(p.cone_range)),
+            speed: Some(unspanned([p.speed_min, p.speed_max])),
+            accel: Some(unspanned([p.accel_min, p.accel_max])),
+            heading_step_deg: Some(unspanned([
+                p.heading_step_min.to_degrees(),
+                p.heading_step_max.to_degrees(),
+            ])),
+            rotation_delay: Some(unspanned(p.rotation_delay)),
+            safety_margin: Some(unspanned(p.safety_margin)),
+            robot_size: Some(unspanned(p.robot_size)),
+            gamma_accel: Some(unspanned(p.gamma_accel)),
+            gamma_heading: Some(unspanned(p.gamma_heading)),
+        })),
+        base: base.map(|b| {
+            unspanned(BaseFile {
+                position: xy(b.position),
+                heading_deg: heading(b.heading_index),
+                rotates: Some(unspanned(s.base_rotates)),
+            })
+        }),
+        relays: s
+            .agents
+            .iter()
+            .filter(|a| a.role == Role::Relay)
+            .map(agent)
+            .collect(),
+        leader: s.agents.iter().rfind(|a| a.role == Role::Leader).map(agent),
+        obstacles: s.obstacles.iter().map(poly).collect(),
+        targets: s.targets.iter().map(poly).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn heading_grid() {
+        assert_eq!(heading_index(0.0, 12), Some(0));
+        assert_eq!(heading_index(30.0, 12), Some(1));
+        assert_eq!(heading_index(-30.0, 12), Some(11));
+        assert_eq!(heading_index(360.0, 12), Some(0));
+        assert_eq!(heading_index(750.0, 12), Some(1));
+        assert_eq!(heading_index(-1e-12, 12), Some(0));
+        assert_eq!(heading_index(30.0 + 5e-10, 12), Some(1));
+        assert_eq!(heading_index(30.0 + 1e-6, 12), None);
+        assert_eq!(heading_index(45.0, 12), None);
+        assert_eq!(heading_index(45.0, 8), Some(1));
+        assert_eq!(heading_index(f64::NAN, 8), None);
+        assert_eq!(heading_index(123.0, 1), None);
+        assert_eq!(heading_index(720.0, 1), Some(0));
+    }
+
+    #[test]
+    fn numbers_in_messages() {
+        assert_eq!(num(0.22000000000000003), "0.22");
+        assert_eq!(num(2.0), "2");
+        assert_eq!(num(-0.0000001), "0");
+        assert_eq!(num(f64::NAN), "NaN");
+        assert_eq!(num(-1.5), "-1.5");
+    }
+
+    #[test]
+    fn key_paths() {
+        let text = "[params]\nspeed = [0.0, \"x\"]\n[[relays]]\nposition = [1, 2]\n[[relays]]\nheadng = 3\n";
+        let at = |needle: &str| key_path_at(text, text.find(needle).unwrap());
+        assert_eq!(at("\"x\"").as_deref(), Some("params.speed[1]"));
+        assert_eq!(at("headng").as_deref(), Some("relays[1].headng"));
+        assert_eq!(at("position").as_deref(), Some("relays[0].position"));
+    }
+}
