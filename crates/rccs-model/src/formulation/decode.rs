@@ -38,14 +38,7 @@ pub enum EncodeError {
     },
 }
 
-/// Wraps an angle difference into (−π, π].
-pub fn wrap_angle(a: f64) -> f64 {
-    let mut w = a.rem_euclid(2.0 * PI);
-    if w > PI {
-        w -= 2.0 * PI;
-    }
-    w
-}
+use crate::plan::wrap_angle;
 
 impl Formulation {
     /// Decodes a solution vector into a [`Plan`].

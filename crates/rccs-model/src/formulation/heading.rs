@@ -16,7 +16,7 @@
 //! `τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)` for every allowed pair (this family then creates τ).
 
 use super::bigm::{add_indicator_le, Indicator};
-use super::decode::wrap_angle;
+use crate::plan::wrap_angle;
 use super::{ConstraintFamily, FormulationContext, FormulationError, HeadingEncoding};
 use crate::ir::VarKind;
 use std::f64::consts::PI;

@@ -112,8 +112,8 @@ fn heading_rows_by_hand() {
 
 #[test]
 fn wrap_330_to_0_is_plus_30() {
-    assert!(close(decode::wrap_angle(0.0 - 330f64.to_radians()), 30f64.to_radians()));
-    assert!(close(decode::wrap_angle(330f64.to_radians()), -30f64.to_radians()));
+    assert!(close(crate::plan::wrap_angle(0.0 - 330f64.to_radians()), 30f64.to_radians()));
+    assert!(close(crate::plan::wrap_angle(330f64.to_radians()), -30f64.to_radians()));
     // In the model: ψ(k) = 330° (g = 11 of 12), ψ(k+1) = 0 forces b2 = 1 and Δψ̄ = +30°.
     let psi_k = 330f64.to_radians();
     let (b1, b2) = (0.0, 1.0);
