@@ -7,6 +7,7 @@
 //! | `highs`   | HiGHS (default), compiled from source     | cmake, a C++ compiler, libclang |
 //! | `cbc`     | COIN-OR CBC 2.10 from the system          | `coinor-libcbc-dev`           |
 //! | `good_lp` | any good_lp solver; microlp (pure Rust)   | nothing                       |
+//! | `bnb`     | in-house branch-and-bound, clarabel LPs   | nothing (pure Rust)           |
 //!
 //! Every backend implements [`Backend`]; users call [`Backend::solve`], which validates the options, runs
 //! the backend, and (in debug builds and tests) checks every returned solution with the IR's exact
@@ -30,9 +31,14 @@
 
 #![warn(missing_docs)]
 
-#[cfg(not(any(feature = "highs", feature = "cbc", feature = "good_lp")))]
+#[cfg(not(any(
+    feature = "highs",
+    feature = "cbc",
+    feature = "good_lp",
+    feature = "bnb"
+)))]
 compile_error!(
-    "rccs-backends needs at least one backend feature: enable `highs`, `cbc` or `good_lp`"
+    "rccs-backends needs at least one backend feature: enable `highs`, `cbc`, `good_lp` or `bnb`"
 );
 
 pub mod observer;
@@ -161,6 +167,9 @@ pub enum BackendKind {
     /// good_lp with microlp (feature `good_lp`).
     #[cfg(feature = "good_lp")]
     GoodLpMicrolp,
+    /// In-house branch-and-bound with clarabel relaxations (feature `bnb`).
+    #[cfg(feature = "bnb")]
+    Bnb,
 }
 
 impl BackendKind {
@@ -172,6 +181,8 @@ impl BackendKind {
         BackendKind::Cbc,
         #[cfg(feature = "good_lp")]
         BackendKind::GoodLpMicrolp,
+        #[cfg(feature = "bnb")]
+        BackendKind::Bnb,
     ];
 
     /// The name accepted by `FromStr` and printed by `Display`.
@@ -183,6 +194,8 @@ impl BackendKind {
             BackendKind::Cbc => "cbc",
             #[cfg(feature = "good_lp")]
             BackendKind::GoodLpMicrolp => "microlp",
+            #[cfg(feature = "bnb")]
+            BackendKind::Bnb => "bnb",
         }
     }
 
@@ -195,12 +208,14 @@ impl BackendKind {
             BackendKind::Cbc => Box::new(cbc_backend::CbcBackend),
             #[cfg(feature = "good_lp")]
             BackendKind::GoodLpMicrolp => Box::new(good_lp_bridge::GoodLpBackend::microlp()),
+            #[cfg(feature = "bnb")]
+            BackendKind::Bnb => Box::new(bnb::BnbBackend::default()),
         }
     }
 }
 
 impl Default for BackendKind {
-    /// The first compiled-in backend of `highs`, `cbc`, `good_lp` (chosen explicitly, in that order).
+    /// The first compiled-in backend of `highs`, `cbc`, `good_lp`, `bnb` (chosen explicitly, in that order).
     fn default() -> Self {
         BackendKind::ALL[0]
     }
@@ -237,6 +252,8 @@ impl FromStr for BackendKind {
     }
 }
 
+#[cfg(feature = "bnb")]
+pub mod bnb;
 #[cfg(feature = "cbc")]
 pub mod cbc_backend;
 #[cfg(feature = "good_lp")]

@@ -1,0 +1,246 @@
+//! Primal heuristics: completion of integer assignments, rounding with propagation, fractional
+//! diving, and the MIP start.
+//!
+//! Every solution they return has passed the IR's exact checker at the default tolerances, so an
+//! incumbent is never a point that only looks feasible to the interior-point solver: integer values
+//! are set exactly, the continuous part comes from an LP with the integers fixed, clamped into the
+//! variable bounds, and the whole vector is checked.
+
+use super::domain::{propagate, propagate_from, Domain};
+use super::lp::{LpStatus, LpWorker};
+use super::problem::{Problem, INT_TOL};
+use crate::MipStart;
+use rccs_model::ir::check::{check_solution, Tolerances};
+use rccs_model::ir::MilpModel;
+
+/// What the heuristics need to see of the solve.
+pub(crate) struct Context<'a> {
+    /// The model (for the exact checker).
+    pub model: &'a MilpModel,
+    /// Its internal form.
+    pub problem: &'a Problem,
+    /// The root domain after propagation.
+    pub root: &'a Domain,
+    /// Row visits allowed per propagation call.
+    pub prop_budget: usize,
+}
+
+/// A checked solution: internal objective and the full vector.
+pub(crate) type Solution = (f64, Vec<f64>);
+
+impl Context<'_> {
+    fn has_continuous(&self) -> bool {
+        self.problem.int_vars.len() < self.problem.n
+    }
+
+    /// Checks `x` with the IR's checker; returns it with its internal objective if feasible.
+    pub fn accept(&self, x: Vec<f64>) -> Option<Solution> {
+        let tol = Tolerances::default();
+        if !check_solution(self.model, &x, &tol).is_feasible(&tol) {
+            return None;
+        }
+        Some((self.problem.objective(&x), x))
+    }
+
+    /// Completes a domain in which every integer variable is fixed: the continuous part by one LP.
+    pub fn complete(&self, lp: &mut LpWorker<'_>, d: &Domain) -> Option<Solution> {
+        let p = self.problem;
+        if !self.has_continuous() {
+            return self.accept(d.lb.clone());
+        }
+        let r = lp.solve(d);
+        if r.status != LpStatus::Optimal {
+            return None;
+        }
+        let mut x = r.x?;
+        for j in 0..p.n {
+            if p.integer[j] {
+                x[j] = d.lb[j];
+            } else {
+                x[j] = x[j].clamp(p.lb[j], p.ub[j]);
+            }
+        }
+        self.accept(x)
+    }
+
+    /// Rounds the integer variables of `x`, most nearly integral first, propagating after each
+    /// fixing (trying the other rounding when one fails), then completes the continuous part.
+    pub fn round(&self, lp: &mut LpWorker<'_>, d: &Domain, x: &[f64]) -> Option<Solution> {
+        let p = self.problem;
+        let mut dom = d.clone();
+        let mut order: Vec<usize> = p
+            .int_vars
+            .iter()
+            .copied()
+            .filter(|&j| dom.lb[j] < dom.ub[j])
+            .collect();
+        order.sort_by(|&a, &b| {
+            Problem::frac(x[a])
+                .total_cmp(&Problem::frac(x[b]))
+                .then(a.cmp(&b))
+        });
+        for j in order {
+            if dom.lb[j] == dom.ub[j] {
+                continue;
+            }
+            let v = x[j].clamp(dom.lb[j], dom.ub[j]);
+            let first = v.round();
+            let second = if first > v { first - 1.0 } else { first + 1.0 };
+            let mut done = false;
+            for target in [first, second] {
+                if target < dom.lb[j] || target > dom.ub[j] {
+                    continue;
+                }
+                let mut trial = dom.clone();
+                trial.lb[j] = target;
+                trial.ub[j] = target;
+                if propagate_from(p, &mut trial, &[j], self.prop_budget) {
+                    dom = trial;
+                    done = true;
+                    break;
+                }
+            }
+            if !done {
+                return None;
+            }
+        }
+        if !dom.integers_fixed(p) {
+            return None;
+        }
+        self.complete(lp, &dom)
+    }
+
+    /// Fractional diving from the LP solution `x` of domain `d`: bound the least fractional
+    /// variable towards its nearest integer, propagate, re-solve; at most `max_lps` LP solves.
+    pub fn dive(
+        &self,
+        lp: &mut LpWorker<'_>,
+        d: &Domain,
+        x: &[f64],
+        max_lps: usize,
+    ) -> Option<Solution> {
+        let p = self.problem;
+        let mut dom = d.clone();
+        let mut x = x.to_vec();
+        for _ in 0..max_lps {
+            let cands: Vec<usize> = p
+                .int_vars
+                .iter()
+                .copied()
+                .filter(|&j| dom.lb[j] < dom.ub[j] && Problem::frac(x[j]) > INT_TOL)
+                .collect();
+            if cands.is_empty() {
+                let mut fixed = dom.clone();
+                for &j in &p.int_vars {
+                    let v = x[j].round().clamp(fixed.lb[j], fixed.ub[j]);
+                    fixed.lb[j] = v;
+                    fixed.ub[j] = v;
+                }
+                return self.complete(lp, &fixed);
+            }
+            let mut best = cands[0];
+            for &j in &cands {
+                if Problem::frac(x[j]) < Problem::frac(x[best]) {
+                    best = j;
+                }
+            }
+            let j = best;
+            let v = x[j];
+            let down = v - v.floor() < 0.5;
+            let mut moved = false;
+            for dir_down in [down, !down] {
+                let mut trial = dom.clone();
+                if dir_down {
+                    trial.ub[j] = v.floor();
+                } else {
+                    trial.lb[j] = v.floor() + 1.0;
+                }
+                if trial.lb[j] > trial.ub[j]
+                    || !propagate_from(p, &mut trial, &[j], self.prop_budget)
+                {
+                    continue;
+                }
+                let r = lp.solve(&trial);
+                match r.status {
+                    LpStatus::Optimal => {
+                        if let Some(nx) = r.x {
+                            x = nx;
+                            dom = trial;
+                            moved = true;
+                            break;
+                        }
+                    }
+                    LpStatus::Aborted => return None,
+                    _ => {}
+                }
+            }
+            if !moved {
+                return None;
+            }
+            // Cheap completion attempt on the way down.
+            if let Some(s) = self.round_no_lp(&dom, &x) {
+                return Some(s);
+            }
+        }
+        None
+    }
+
+    /// Rounding without any LP (pure-integer models only).
+    fn round_no_lp(&self, d: &Domain, x: &[f64]) -> Option<Solution> {
+        if self.has_continuous() {
+            return None;
+        }
+        let p = self.problem;
+        let mut y = d.lb.clone();
+        for &j in &p.int_vars {
+            y[j] = x[j].round().clamp(d.lb[j], d.ub[j]);
+        }
+        self.accept(y)
+    }
+
+    /// Turns a MIP start into a checked solution: a full start as given (integers rounded), else
+    /// the given integer values fixed and the rest completed by propagation, LP and rounding.
+    pub fn mip_start(&self, lp: &mut LpWorker<'_>, start: &MipStart) -> Option<Solution> {
+        let p = self.problem;
+        if let Some(x) = start.as_full() {
+            let mut y = x.to_vec();
+            for &j in &p.int_vars {
+                y[j] = y[j].round();
+            }
+            if let Some(s) = self.accept(y) {
+                return Some(s);
+            }
+        }
+        let mut dom = self.root.clone();
+        let mut fixed = Vec::new();
+        for (v, value) in start.pairs() {
+            let j = v.0;
+            if j < p.n && p.integer[j] {
+                let t = value.round().clamp(dom.lb[j], dom.ub[j]);
+                dom.lb[j] = t;
+                dom.ub[j] = t;
+                fixed.push(j);
+            }
+        }
+        if !propagate_from(p, &mut dom, &fixed, self.prop_budget) {
+            return None;
+        }
+        if dom.integers_fixed(p) {
+            return self.complete(lp, &dom);
+        }
+        let r = lp.solve(&dom);
+        let x = r.x?;
+        self.round(lp, &dom, &x)
+            .or_else(|| self.dive(lp, &dom, &x, 2 * p.int_vars.len() + 10))
+    }
+}
+
+/// Propagates a fresh copy of the root domain (used by the search's setup).
+pub(crate) fn propagated_root(p: &Problem, budget: usize) -> Option<Domain> {
+    let mut d = Domain::root(p);
+    if propagate(p, &mut d, budget) {
+        Some(d)
+    } else {
+        None
+    }
+}

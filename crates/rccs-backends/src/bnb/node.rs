@@ -1,0 +1,380 @@
+//! Evaluation of one node: propagation, LP, pruning, heuristics, reduced-cost fixing, branching.
+//!
+//! [`evaluate`] is a pure function of the node, a [`Snapshot`] of the global state (cutoff,
+//! pseudocosts) and the shared read-only context, so nodes can be evaluated on any thread and the
+//! results merged in a fixed order (deterministic mode). Pruning decisions use only safe bounds:
+//! the propagated domain, the LP's re-checked certificates and Lagrangian bounds (see
+//! [`super::lp`]). A failed LP keeps the parent's bound and branches; a node that cannot be branched
+//! any further and whose LP failed is *dropped* — its bound stays part of the global bound, and the
+//! search can then no longer claim infeasibility.
+
+use super::branching::{self, Observation, Pseudocosts, SelectParams};
+use super::domain::{propagate_from, reduced_cost_fixing, BoundChange, Domain};
+use super::heuristics::{Context, Solution};
+use super::lp::{LpStatus, LpWorker};
+use super::problem::Problem;
+use super::queue::{BranchInfo, Node};
+
+/// The global state a node evaluation sees (fixed for one batch).
+#[derive(Debug, Clone)]
+pub(crate) struct Snapshot {
+    /// Internal incumbent objective, if any.
+    pub incumbent: Option<f64>,
+    /// Pseudocosts at the start of the batch.
+    pub pseudocosts: Pseudocosts,
+}
+
+/// Settings of node evaluation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct EvalParams {
+    /// Variable selection.
+    pub select: SelectParams,
+    /// Relative gap at which nodes are pruned against the incumbent.
+    pub gap: f64,
+    /// Run fractional diving at nodes whose id is a multiple of this (0: never).
+    pub dive_every: u64,
+    /// LP solves per dive.
+    pub dive_lps: usize,
+    /// Run rounding at every node while there is no incumbent, else every this many nodes.
+    pub round_every: u64,
+}
+
+/// A child to be created by the merge (which assigns ids).
+#[derive(Debug, Clone)]
+pub(crate) struct ChildSpec {
+    pub bound: f64,
+    pub changes: Vec<BoundChange>,
+    pub branch: BranchInfo,
+}
+
+/// What became of a node.
+#[derive(Debug, Clone)]
+pub(crate) enum Outcome {
+    /// Proven infeasible.
+    Infeasible,
+    /// Closed with this safe bound (at or above the cutoff, or fully explored).
+    Pruned(f64),
+    /// Branched: children and the index of the preferred one.
+    Branched {
+        children: Vec<ChildSpec>,
+        preferred: usize,
+    },
+    /// Given up for numerical reasons with this (inherited) bound.
+    Dropped(f64),
+    /// The LP relaxation is unbounded.
+    Unbounded,
+    /// Interrupted by the time limit or a stop request; the node goes back to the queue.
+    Aborted,
+}
+
+/// A node's outcome plus what it found on the way.
+#[derive(Debug, Clone)]
+pub(crate) struct NodeResult {
+    pub outcome: Outcome,
+    pub solutions: Vec<Solution>,
+    pub observations: Vec<Observation>,
+}
+
+/// The pruning threshold for an internal incumbent value: nodes whose bound is at or above it cannot
+/// contain a solution better than the incumbent by more than the gap tolerance (or, with an
+/// integral objective, any better solution at all).
+pub(crate) fn cutoff(p: &Problem, gap: f64, incumbent: Option<f64>) -> f64 {
+    match incumbent {
+        None => f64::INFINITY,
+        Some(inc) => {
+            let by_gap = inc - (gap * inc.abs()).max(1e-9 * inc.abs().max(1.0));
+            if p.integral_objective {
+                by_gap.max(inc - 1.0 + 1e-6)
+            } else {
+                by_gap
+            }
+        }
+    }
+}
+
+/// Evaluates `node`.
+pub(crate) fn evaluate(
+    ctx: &Context<'_>,
+    params: &EvalParams,
+    snap: &Snapshot,
+    lp: &mut LpWorker<'_>,
+    node: &Node,
+) -> NodeResult {
+    let p = ctx.problem;
+    let mut res = NodeResult {
+        outcome: Outcome::Infeasible,
+        solutions: Vec::new(),
+        observations: Vec::new(),
+    };
+    let mut d: Domain = ctx.root.clone();
+    d.apply(&node.changes);
+    let touched: Vec<usize> = node.changes.iter().map(|c| c.var).collect();
+    if !propagate_from(p, &mut d, &touched, ctx.prop_budget) {
+        return res;
+    }
+    let mut incumbent = snap.incumbent;
+    let r = lp.solve(&d);
+    match r.status {
+        LpStatus::Aborted => {
+            res.outcome = Outcome::Aborted;
+            return res;
+        }
+        LpStatus::Infeasible => return res,
+        LpStatus::Unbounded => {
+            res.outcome = Outcome::Unbounded;
+            return res;
+        }
+        LpStatus::Failed => {
+            res.outcome = failed(ctx, lp, &d, node, &mut res.solutions);
+            return res;
+        }
+        LpStatus::Optimal => {}
+    }
+    let Some(x) = r.x.as_deref() else {
+        res.outcome = failed(ctx, lp, &d, node, &mut res.solutions);
+        return res;
+    };
+    if let Some(b) = node.branch {
+        res.observations.push(Observation {
+            var: b.var,
+            up: b.up,
+            per_unit: (r.obj - b.parent_obj).max(0.0) / b.dist.max(1e-9),
+        });
+    }
+    let bound = p.round_bound(node.bound.max(r.bound));
+    let mut cut = cutoff(p, params.gap, incumbent);
+    if bound >= cut {
+        res.outcome = Outcome::Pruned(bound);
+        return res;
+    }
+    let found = |res: &mut NodeResult, s: Solution, inc: &mut Option<f64>| {
+        if inc.is_none_or(|i| s.0 < i) {
+            *inc = Some(s.0);
+        }
+        res.solutions.push(s);
+    };
+    let cands = branching::candidates(p, &d, x);
+    if cands.is_empty() {
+        let mut fixed = d.clone();
+        for &j in &p.int_vars {
+            let v = x[j].round().clamp(fixed.lb[j], fixed.ub[j]);
+            fixed.lb[j] = v;
+            fixed.ub[j] = v;
+        }
+        if let Some(s) = ctx.complete(lp, &fixed) {
+            found(&mut res, s, &mut incumbent);
+            cut = cutoff(p, params.gap, incumbent);
+        }
+        if bound >= cut || d.integers_fixed(p) {
+            // Either proven, or nothing is left to branch on: the bound stays in the global bound.
+            res.outcome = if res.solutions.is_empty() && bound < cut {
+                Outcome::Dropped(bound)
+            } else {
+                Outcome::Pruned(bound)
+            };
+            return res;
+        }
+        // An integral LP point whose completion is not good enough: split an unfixed integer
+        // variable at its LP value (each side strictly shrinks its domain).
+        let Some(j) = p.int_vars.iter().copied().find(|&j| d.lb[j] < d.ub[j]) else {
+            res.outcome = Outcome::Pruned(bound);
+            return res;
+        };
+        let v = x[j].round().clamp(d.lb[j], d.ub[j]);
+        let split = if v < d.ub[j] { v } else { v - 1.0 };
+        res.outcome = split_children(node, bound, j, split, x[j], r.obj, Vec::new(), None, 1);
+        return res;
+    }
+    // Heuristics.
+    let every = |k: u64| k > 0 && node.id % k == 0;
+    if incumbent.is_none() || every(params.round_every) {
+        if let Some(s) = ctx.round(lp, &d, x) {
+            found(&mut res, s, &mut incumbent);
+        }
+    }
+    if every(params.dive_every) {
+        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps) {
+            found(&mut res, s, &mut incumbent);
+        }
+    }
+    cut = cutoff(p, params.gap, incumbent);
+    if bound >= cut {
+        res.outcome = Outcome::Pruned(bound);
+        return res;
+    }
+    // Reduced-cost fixing against the cutoff.
+    let mut fixings = Vec::new();
+    if let (Some(red), true) = (
+        r.reduced.as_deref(),
+        cut.is_finite() && r.lagrangian.is_finite(),
+    ) {
+        fixings = reduced_cost_fixing(p, &d, red, r.lagrangian, cut);
+        d.apply(&fixings);
+    }
+    let choice = branching::select(
+        &d,
+        x,
+        r.obj,
+        node.depth,
+        &cands,
+        &snap.pseudocosts,
+        &params.select,
+        lp,
+        &mut res.observations,
+    );
+    let j = choice.var;
+    let v = choice.value;
+    let preferred = usize::from(v - v.floor() >= 0.5);
+    let mut out = split_children(
+        node,
+        bound,
+        j,
+        v.floor(),
+        v,
+        r.obj,
+        fixings,
+        choice.child_bounds,
+        preferred,
+    );
+    if let Outcome::Branched {
+        children,
+        preferred,
+    } = &mut out
+    {
+        let (down_inf, up_inf) = choice.infeasible;
+        let keep: Vec<ChildSpec> = children
+            .drain(..)
+            .filter(|c| !((c.branch.up && up_inf) || (!c.branch.up && down_inf)))
+            .map(|mut c| {
+                c.bound = p.round_bound(c.bound);
+                c
+            })
+            .collect();
+        *preferred = (*preferred).min(keep.len().saturating_sub(1));
+        if keep.is_empty() {
+            res.outcome = Outcome::Infeasible;
+            return res;
+        }
+        *children = keep;
+    }
+    res.outcome = out;
+    res
+}
+
+/// Two children `x_j <= split` and `x_j >= split + 1`.
+#[allow(clippy::too_many_arguments)]
+fn split_children(
+    node: &Node,
+    bound: f64,
+    j: usize,
+    split: f64,
+    value: f64,
+    obj: f64,
+    extra: Vec<BoundChange>,
+    child_bounds: Option<(f64, f64)>,
+    preferred: usize,
+) -> Outcome {
+    let mut base = node.changes.clone();
+    base.extend(extra);
+    let (bd, bu) = child_bounds.unwrap_or((bound, bound));
+    let mut down = base.clone();
+    down.push(BoundChange {
+        var: j,
+        lower: f64::NEG_INFINITY,
+        upper: split,
+    });
+    let mut up = base;
+    up.push(BoundChange {
+        var: j,
+        lower: split + 1.0,
+        upper: f64::INFINITY,
+    });
+    Outcome::Branched {
+        children: vec![
+            ChildSpec {
+                bound: bound.max(bd),
+                changes: down,
+                branch: BranchInfo {
+                    var: j,
+                    up: false,
+                    dist: (value - split).max(0.0),
+                    parent_obj: obj,
+                },
+            },
+            ChildSpec {
+                bound: bound.max(bu),
+                changes: up,
+                branch: BranchInfo {
+                    var: j,
+                    up: true,
+                    dist: (split + 1.0 - value).max(0.0),
+                    parent_obj: obj,
+                },
+            },
+        ],
+        preferred,
+    }
+}
+
+/// A node whose LP failed: keep the parent's bound and branch on an unfixed integer variable (the
+/// one with the widest domain, lowest index on ties), or, when every integer is fixed, decide the
+/// single remaining integer point exactly (pure-integer models) or drop the node.
+fn failed(
+    ctx: &Context<'_>,
+    lp: &mut LpWorker<'_>,
+    d: &Domain,
+    node: &Node,
+    solutions: &mut Vec<Solution>,
+) -> Outcome {
+    let p = ctx.problem;
+    let mut best: Option<(usize, f64)> = None;
+    for &j in &p.int_vars {
+        let w = d.ub[j] - d.lb[j];
+        if w > 0.0 && best.is_none_or(|(_, bw)| w > bw) {
+            best = Some((j, w));
+        }
+    }
+    match best {
+        Some((j, _)) => {
+            let (l, u) = (d.lb[j], d.ub[j]);
+            let split = if l.is_finite() && u.is_finite() {
+                ((l + u) / 2.0).floor()
+            } else if l.is_finite() {
+                l
+            } else if u.is_finite() {
+                u - 1.0
+            } else {
+                0.0
+            };
+            split_children(
+                node,
+                node.bound,
+                j,
+                split,
+                split + 0.5,
+                node.bound,
+                Vec::new(),
+                None,
+                0,
+            )
+        }
+        None => {
+            if p.int_vars.len() == p.n {
+                // The node is one integer point: decide it exactly with the checker.
+                match ctx.accept(d.lb.clone()) {
+                    Some(s) => {
+                        let b = s.0;
+                        solutions.push(s);
+                        Outcome::Pruned(b)
+                    }
+                    None => Outcome::Infeasible,
+                }
+            } else if let Some(s) = ctx.complete(lp, d) {
+                solutions.push(s);
+                Outcome::Dropped(node.bound)
+            } else {
+                Outcome::Dropped(node.bound)
+            }
+        }
+    }
+}

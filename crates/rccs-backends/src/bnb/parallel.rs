@@ -1,0 +1,305 @@
+//! The tree search on a pool of worker threads, deterministic (fixed batches) or asynchronous.
+//!
+//! Each worker thread owns an [`LpWorker`] (clarabel solvers are reused from node to node on one
+//! thread) and evaluates nodes it receives over a channel; the calling thread keeps the queue, the
+//! incumbent and the pseudocosts, talks to the [`ProgressRecorder`] (which is not `Send`) and polls
+//! the deadline and stop requests while waiting.
+//!
+//! *Deterministic mode* takes `batch` nodes at a time (a fixed number, independent of the thread
+//! count), evaluates them all against the same [`Snapshot`], and merges the results in batch order.
+//! Node evaluation is a pure function of the node and the snapshot, so the tree, the node count and
+//! the result are the same on every run and for every number of threads — except where the time
+//! limit or a stop request cuts the search. *Asynchronous mode* keeps every worker busy and merges
+//! results as they arrive (faster, not reproducible).
+
+use super::branching::Pseudocosts;
+use super::heuristics::{Context, Solution};
+use super::lp::{LpLayout, LpWorker};
+use super::node::{cutoff, evaluate, EvalParams, NodeResult, Outcome, Snapshot};
+use super::queue::{Limits, Node, NodeQueue};
+use crate::ProgressRecorder;
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+/// How the search ended.
+#[derive(Debug, Clone)]
+pub(crate) struct SearchResult {
+    /// Best solution (internal objective, x).
+    pub incumbent: Option<Solution>,
+    /// Safe global lower bound (internal; `+inf` when nothing is left and nothing was found).
+    pub bound: f64,
+    /// Nodes evaluated.
+    pub nodes: u64,
+    /// True when the tree was fully explored.
+    pub exhausted: bool,
+    /// Nodes given up for numerical reasons.
+    pub dropped: u64,
+    /// True when some node's relaxation was unbounded.
+    pub unbounded: bool,
+}
+
+/// Static configuration of the search.
+pub(crate) struct SearchConfig<'a> {
+    pub ctx: Context<'a>,
+    pub params: EvalParams,
+    pub layout: &'a LpLayout,
+    pub pattern: &'a [bool],
+    pub max_iter: u32,
+    pub workers: usize,
+    pub deterministic: bool,
+    pub batch: usize,
+    pub limits: Limits,
+}
+
+struct Job {
+    slot: u64,
+    node: Node,
+    snap: Arc<Snapshot>,
+}
+
+struct State {
+    queue: NodeQueue,
+    incumbent: Option<Solution>,
+    pc: Pseudocosts,
+    next_id: u64,
+    nodes: u64,
+    dropped: u64,
+    dropped_min: f64,
+    unbounded: bool,
+}
+
+impl State {
+    fn inc_value(&self) -> Option<f64> {
+        self.incumbent.as_ref().map(|s| s.0)
+    }
+}
+
+/// Runs the search from `root` with an optional starting incumbent.
+pub(crate) fn search(
+    cfg: &SearchConfig<'_>,
+    recorder: &mut ProgressRecorder<'_>,
+    root: Node,
+    incumbent: Option<Solution>,
+    stop: &Arc<AtomicBool>,
+) -> SearchResult {
+    let p = cfg.ctx.problem;
+    let mut st = State {
+        queue: NodeQueue::new(),
+        incumbent,
+        pc: Pseudocosts::new(p.n),
+        next_id: root.id + 1,
+        nodes: 0,
+        dropped: 0,
+        dropped_min: f64::INFINITY,
+        unbounded: false,
+    };
+    st.queue.push(root);
+    let workers = cfg.workers.max(1);
+    let (job_tx, job_rx) = mpsc::channel::<Job>();
+    let job_rx = Mutex::new(job_rx);
+    let (res_tx, res_rx) = mpsc::channel::<(u64, Node, NodeResult)>();
+    let mut exhausted = false;
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            let res_tx = res_tx.clone();
+            let job_rx = &job_rx;
+            let stop = Arc::clone(stop);
+            scope.spawn(move || {
+                let mut lp = LpWorker::new(
+                    p,
+                    cfg.layout,
+                    cfg.pattern,
+                    stop,
+                    cfg.limits.deadline,
+                    cfg.max_iter,
+                );
+                loop {
+                    let job = match job_rx.lock() {
+                        Ok(rx) => rx.recv(),
+                        Err(_) => break,
+                    };
+                    let Ok(job) = job else { break };
+                    let r = evaluate(&cfg.ctx, &cfg.params, &job.snap, &mut lp, &job.node);
+                    if res_tx.send((job.slot, job.node, r)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(res_tx);
+        let mut in_flight: BTreeMap<u64, f64> = BTreeMap::new();
+        let mut pending: BTreeMap<u64, (Node, NodeResult)> = BTreeMap::new();
+        let mut next_slot = 0u64;
+        let mut stopping = false;
+        loop {
+            let open_min = in_flight
+                .values()
+                .fold(st.queue.best_bound(), |a, &b| a.min(b));
+            let global = open_min.min(st.queue.pruned_min).min(st.dropped_min);
+            if let Some(inc) = st.inc_value() {
+                recorder.bound(p.to_model(global.min(inc)));
+            } else if global.is_finite() {
+                recorder.bound(p.to_model(global));
+            }
+            recorder.nodes(st.nodes);
+            recorder.tick();
+            if !stopping {
+                let done = in_flight.is_empty() && st.queue.is_empty();
+                if done {
+                    exhausted = true;
+                }
+                if done
+                    || cfg.limits.gap_closed(st.inc_value(), global)
+                    || cfg.limits.reached(st.nodes)
+                    || recorder.should_stop()
+                {
+                    stopping = true;
+                    stop.store(true, Ordering::Relaxed);
+                }
+            }
+            if stopping && in_flight.is_empty() {
+                break;
+            }
+            // Dispatch.
+            if !stopping {
+                let want = if cfg.deterministic {
+                    if in_flight.is_empty() {
+                        cfg.batch.max(1)
+                    } else {
+                        0
+                    }
+                } else {
+                    workers.saturating_sub(in_flight.len())
+                };
+                if want > 0 {
+                    let snap = Arc::new(Snapshot {
+                        incumbent: st.inc_value(),
+                        pseudocosts: st.pc.clone(),
+                    });
+                    for node in st.queue.take(want) {
+                        in_flight.insert(next_slot, node.bound);
+                        let job = Job {
+                            slot: next_slot,
+                            node,
+                            snap: Arc::clone(&snap),
+                        };
+                        next_slot += 1;
+                        if job_tx.send(job).is_err() {
+                            stopping = true;
+                        }
+                    }
+                }
+            }
+            // Collect.
+            match res_rx.recv_timeout(Duration::from_millis(20)) {
+                Ok((slot, node, r)) => {
+                    if cfg.deterministic {
+                        pending.insert(slot, (node, r));
+                        if pending.len() == in_flight.len() {
+                            for (s, (node, r)) in std::mem::take(&mut pending) {
+                                in_flight.remove(&s);
+                                merge(cfg, &mut st, recorder, node, r);
+                            }
+                        }
+                    } else {
+                        in_flight.remove(&slot);
+                        merge(cfg, &mut st, recorder, node, r);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    if !stopping && (cfg.limits.reached(st.nodes) || recorder.should_stop()) {
+                        stopping = true;
+                        stop.store(true, Ordering::Relaxed);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+        }
+        drop(job_tx);
+    });
+    let open_min = st.queue.best_bound();
+    let mut bound = open_min.min(st.queue.pruned_min).min(st.dropped_min);
+    if let Some(inc) = st.inc_value() {
+        bound = bound.min(inc);
+    }
+    SearchResult {
+        incumbent: st.incumbent,
+        bound,
+        nodes: st.nodes,
+        exhausted: exhausted && st.queue.is_empty(),
+        dropped: st.dropped,
+        unbounded: st.unbounded,
+    }
+}
+
+fn merge(
+    cfg: &SearchConfig<'_>,
+    st: &mut State,
+    recorder: &mut ProgressRecorder<'_>,
+    node: Node,
+    r: NodeResult,
+) {
+    let p = cfg.ctx.problem;
+    if matches!(r.outcome, Outcome::Aborted) {
+        st.queue.push(node);
+        return;
+    }
+    st.nodes += 1;
+    for s in r.solutions {
+        if st.inc_value().is_none_or(|i| s.0 < i) {
+            recorder.incumbent(p.to_model(s.0));
+            st.incumbent = Some(s);
+            st.queue.prune(cutoff(p, cfg.params.gap, st.inc_value()));
+        }
+    }
+    for o in &r.observations {
+        st.pc.record(o);
+    }
+    let cut = cutoff(p, cfg.params.gap, st.inc_value());
+    match r.outcome {
+        Outcome::Infeasible | Outcome::Aborted => {}
+        Outcome::Pruned(b) => st.queue.pruned_min = st.queue.pruned_min.min(b),
+        Outcome::Dropped(b) => {
+            st.dropped += 1;
+            st.dropped_min = st.dropped_min.min(b);
+        }
+        Outcome::Unbounded => {
+            st.unbounded = true;
+            st.dropped += 1;
+            st.dropped_min = f64::NEG_INFINITY;
+        }
+        Outcome::Branched {
+            children,
+            preferred,
+        } => {
+            let best = st.queue.best_bound();
+            for (k, c) in children.into_iter().enumerate() {
+                let child = Node {
+                    id: st.next_id,
+                    depth: node.depth + 1,
+                    bound: c.bound,
+                    changes: c.changes,
+                    branch: Some(c.branch),
+                };
+                st.next_id += 1;
+                if child.bound >= cut {
+                    st.queue.pruned_min = st.queue.pruned_min.min(child.bound);
+                    continue;
+                }
+                let plunge = k == preferred
+                    && match st.inc_value() {
+                        None => true,
+                        Some(inc) => !best.is_finite() || child.bound <= best + 0.3 * (inc - best),
+                    };
+                if plunge {
+                    st.queue.push_plunge(child);
+                } else {
+                    st.queue.push(child);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,159 @@
+//! The model in the solver's internal form: minimisation, integer bounds rounded, rows in CSR and CSC.
+//!
+//! Every other `bnb` module works on [`Problem`]: the objective is always minimised (a maximisation
+//! model is negated once here and its values are mapped back with [`Problem::to_model`]), integer
+//! variables have integral bounds, and the constraint rows keep the IR's `lower <= a·x <= upper` form.
+
+use rccs_model::ir::{MilpModel, Sense};
+
+/// Tolerance within which an integer variable counts as integral.
+pub(crate) const INT_TOL: f64 = 1e-6;
+
+/// The MILP `min c·x + offset` s.t. `row_lo <= A x <= row_up`, `lb <= x <= ub`, some `x` integer.
+#[derive(Debug, Clone)]
+pub(crate) struct Problem {
+    /// Number of variables.
+    pub n: usize,
+    /// Number of rows.
+    pub m: usize,
+    /// Minimisation costs (the model's, negated for a maximisation).
+    pub c: Vec<f64>,
+    /// Constant of the minimisation objective.
+    pub offset: f64,
+    /// `+1` for a minimisation model, `-1` for a maximisation (model objective = sign · internal).
+    pub sign: f64,
+    /// Lower bounds (`-inf` allowed).
+    pub lb: Vec<f64>,
+    /// Upper bounds (`+inf` allowed).
+    pub ub: Vec<f64>,
+    /// Integer (or binary) variables.
+    pub integer: Vec<bool>,
+    /// Indices of the integer variables, ascending.
+    pub int_vars: Vec<usize>,
+    /// Row lower bounds.
+    pub row_lo: Vec<f64>,
+    /// Row upper bounds.
+    pub row_up: Vec<f64>,
+    /// CSR starts (m + 1).
+    pub row_start: Vec<usize>,
+    /// CSR column indices.
+    pub row_idx: Vec<usize>,
+    /// CSR values.
+    pub row_val: Vec<f64>,
+    /// CSC starts (n + 1).
+    pub col_start: Vec<usize>,
+    /// CSC row indices (sorted per column).
+    pub col_idx: Vec<usize>,
+    /// CSC values.
+    pub col_val: Vec<f64>,
+    /// True when `c·x` is an integer for every integral point: integer costs on integer variables
+    /// and zero costs on continuous ones. Then node bounds can be rounded up.
+    pub integral_objective: bool,
+}
+
+impl Problem {
+    /// The internal form of `model`.
+    pub fn new(model: &MilpModel) -> Self {
+        let sign = match model.objective().sense {
+            Sense::Minimize => 1.0,
+            Sense::Maximize => -1.0,
+        };
+        let c: Vec<f64> = model
+            .objective()
+            .coefficients
+            .iter()
+            .map(|v| sign * v)
+            .collect();
+        let offset = sign * model.objective().constant;
+        let mut lb = Vec::with_capacity(model.num_vars());
+        let mut ub = Vec::with_capacity(model.num_vars());
+        let mut integer = Vec::with_capacity(model.num_vars());
+        for v in model.vars() {
+            let int = v.kind.is_integral();
+            integer.push(int);
+            if int {
+                lb.push(v.lower.ceil());
+                ub.push(v.upper.floor());
+            } else {
+                lb.push(v.lower);
+                ub.push(v.upper);
+            }
+        }
+        let int_vars = (0..model.num_vars()).filter(|&j| integer[j]).collect();
+        let integral_objective =
+            c.iter().zip(&integer).all(
+                |(&cj, &int)| {
+                    if int {
+                        cj == cj.round()
+                    } else {
+                        cj == 0.0
+                    }
+                },
+            );
+        let csr = model.csr();
+        let csc = model.csc();
+        Problem {
+            n: model.num_vars(),
+            m: model.num_rows(),
+            c,
+            offset,
+            sign,
+            lb,
+            ub,
+            integer,
+            int_vars,
+            row_lo: model.rows().iter().map(|r| r.lower).collect(),
+            row_up: model.rows().iter().map(|r| r.upper).collect(),
+            row_start: csr.starts.clone(),
+            row_idx: csr.indices.clone(),
+            row_val: csr.values.clone(),
+            col_start: csc.starts.clone(),
+            col_idx: csc.indices.clone(),
+            col_val: csc.values.clone(),
+            integral_objective,
+        }
+    }
+
+    /// Entries `(column, value)` of row `i`.
+    pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let r = self.row_start[i]..self.row_start[i + 1];
+        self.row_idx[r.clone()]
+            .iter()
+            .copied()
+            .zip(self.row_val[r].iter().copied())
+    }
+
+    /// Entries `(row, value)` of column `j`.
+    pub fn col(&self, j: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let r = self.col_start[j]..self.col_start[j + 1];
+        self.col_idx[r.clone()]
+            .iter()
+            .copied()
+            .zip(self.col_val[r].iter().copied())
+    }
+
+    /// Internal (minimisation) objective of `x`, offset included.
+    pub fn objective(&self, x: &[f64]) -> f64 {
+        self.offset + self.c.iter().zip(x).map(|(c, v)| c * v).sum::<f64>()
+    }
+
+    /// A model-sense objective value from an internal one (or back: the map is its own inverse).
+    pub fn to_model(&self, internal: f64) -> f64 {
+        self.sign * internal
+    }
+
+    /// A bound on `c·x + offset` rounded up to the next attainable value when the objective is integral.
+    pub fn round_bound(&self, bound: f64) -> f64 {
+        if self.integral_objective && bound.is_finite() {
+            let core = bound - self.offset;
+            (core - 1e-6 - 1e-9 * core.abs()).ceil() + self.offset
+        } else {
+            bound
+        }
+    }
+
+    /// Distance of `v` to the nearest integer.
+    pub fn frac(v: f64) -> f64 {
+        (v - v.round()).abs()
+    }
+}

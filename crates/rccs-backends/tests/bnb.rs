@@ -1,0 +1,329 @@
+//! Tests of the in-house branch-and-bound: the generic backend tests, MIPLIB, determinism, limits and
+//! a proptest against a brute-force enumeration oracle.
+#![cfg(feature = "bnb")]
+
+mod common;
+
+use proptest::prelude::*;
+use rccs_backends::bnb::{BnbBackend, BnbSettings, Branching};
+use rccs_backends::{Backend, SolveOptions, SolveStatus};
+use rccs_model::ir::{MilpModel, ModelBuilder, Sense, VarId, VarKind};
+use std::time::{Duration, Instant};
+
+backend_tests! {
+    make: BnbBackend::default(),
+    name: "bnb",
+    progress: true,
+    skip: [],
+}
+
+fn two_threads() -> BnbBackend {
+    BnbBackend::new(BnbSettings {
+        threads: Some(2),
+        ..BnbSettings::default()
+    })
+}
+
+/// Solves one MIPLIB instance with the given backend and limit and checks it against the table.
+fn miplib_with(backend: &BnbBackend, file: &str, limit: Duration) -> rccs_backends::SolveReport {
+    let model = common::load(file);
+    let options = SolveOptions {
+        time_limit: Some(limit),
+        ..SolveOptions::default()
+    };
+    let report = backend.solve(&model, &options, &mut ()).expect("solve");
+    eprintln!(
+        "bnb {file}: {} obj {:?} bound {:?} gap {:?} nodes {:?} in {:.3} s",
+        report.status, report.objective, report.bound, report.gap, report.nodes, report.time_s
+    );
+    common::check_report(&model, &report);
+    report
+}
+
+fn assert_optimal(report: &rccs_backends::SolveReport, expected: f64) {
+    assert_eq!(report.status, SolveStatus::Optimal, "{report:?}");
+    let got = report.objective.expect("objective");
+    assert!(
+        (got - expected).abs() <= 1e-6 * expected.abs().max(1.0),
+        "objective {got}, expected {expected}"
+    );
+}
+
+#[test]
+fn miplib_two_threads_and_most_fractional() {
+    let two = two_threads();
+    for (file, obj) in [("small_mip.mps", 3.2368421), ("flugpl.mps", 1201500.0)] {
+        assert_optimal(&miplib_with(&two, file, Duration::from_secs(60)), obj);
+    }
+    let mf = BnbBackend::new(BnbSettings {
+        branching: Branching::MostFractional,
+        ..BnbSettings::default()
+    });
+    assert_optimal(
+        &miplib_with(&mf, "small_mip.mps", Duration::from_secs(60)),
+        3.2368421,
+    );
+    let r = miplib_with(&two, "infeasible-mip0.mps", Duration::from_secs(60));
+    assert_eq!(r.status, SolveStatus::Infeasible);
+}
+
+#[test]
+fn deterministic_mode_repeats_node_counts() {
+    let model = common::load("flugpl.mps");
+    let options = SolveOptions::default();
+    let mut runs = Vec::new();
+    for threads in [1, 2, 2] {
+        let backend = BnbBackend::new(BnbSettings {
+            threads: Some(threads),
+            ..BnbSettings::default()
+        });
+        let r = backend.solve(&model, &options, &mut ()).expect("solve");
+        assert_eq!(r.status, SolveStatus::Optimal);
+        runs.push((r.nodes, r.objective, r.x));
+    }
+    assert_eq!(runs[0], runs[1], "1 vs 2 threads");
+    assert_eq!(runs[1], runs[2], "two runs with 2 threads");
+}
+
+#[test]
+fn asynchronous_mode_solves() {
+    let backend = BnbBackend::new(BnbSettings {
+        threads: Some(2),
+        deterministic: false,
+        ..BnbSettings::default()
+    });
+    assert_optimal(
+        &miplib_with(&backend, "flugpl.mps", Duration::from_secs(60)),
+        1201500.0,
+    );
+}
+
+#[test]
+fn one_second_limit_with_two_threads() {
+    let model = common::market_split(5, 7);
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(1)),
+        ..SolveOptions::default()
+    };
+    let t0 = Instant::now();
+    let r = two_threads()
+        .solve(&model, &options, &mut ())
+        .expect("solve");
+    assert!(t0.elapsed() < Duration::from_secs(3), "{:?}", t0.elapsed());
+    assert!(matches!(
+        r.status,
+        SolveStatus::Feasible | SolveStatus::NoSolution
+    ));
+    common::check_report(&model, &r);
+}
+
+#[test]
+fn node_limit_gives_feasible() {
+    let model = common::market_split(4, 3);
+    let backend = BnbBackend::new(BnbSettings {
+        node_limit: Some(5),
+        ..BnbSettings::default()
+    });
+    let r = backend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert!(matches!(
+        r.status,
+        SolveStatus::Feasible | SolveStatus::NoSolution | SolveStatus::Optimal
+    ));
+    assert!(r.nodes.expect("nodes") <= 5 + 4);
+    common::check_report(&model, &r);
+}
+
+// ---------------------------------------------------------------- brute-force oracle
+
+/// A random small MILP: integer variables with small boxes, at most one continuous variable.
+#[derive(Debug, Clone)]
+struct Small {
+    ints: Vec<(i64, i64)>,
+    cont: Option<(f64, f64)>,
+    rows: Vec<(Vec<i64>, f64, f64, f64)>, // (int coefficients, continuous coefficient, lo, up)
+    obj: Vec<i64>,
+    obj_cont: f64,
+    maximize: bool,
+}
+
+impl Small {
+    fn model(&self) -> MilpModel {
+        let mut b = ModelBuilder::new("small");
+        let f = b.family("f");
+        let mut vars: Vec<VarId> = self
+            .ints
+            .iter()
+            .enumerate()
+            .map(|(j, &(l, u))| {
+                let kind = if l == 0 && u == 1 {
+                    VarKind::Binary
+                } else {
+                    VarKind::Integer
+                };
+                b.add_var(format!("x{j}"), l as f64, u as f64, kind, f)
+            })
+            .collect();
+        if let Some((l, u)) = self.cont {
+            vars.push(b.add_var("y", l, u, VarKind::Continuous, f));
+        }
+        for (i, (a, ay, lo, up)) in self.rows.iter().enumerate() {
+            let mut coefs: Vec<(VarId, f64)> = a
+                .iter()
+                .enumerate()
+                .map(|(j, &v)| (vars[j], v as f64))
+                .collect();
+            if self.cont.is_some() {
+                coefs.push((vars[self.ints.len()], *ay));
+            }
+            b.add_row(format!("r{i}"), f, &coefs, *lo, *up);
+        }
+        let mut obj: Vec<(VarId, f64)> = self
+            .obj
+            .iter()
+            .enumerate()
+            .map(|(j, &c)| (vars[j], c as f64))
+            .collect();
+        if self.cont.is_some() {
+            obj.push((vars[self.ints.len()], self.obj_cont));
+        }
+        let sense = if self.maximize {
+            Sense::Maximize
+        } else {
+            Sense::Minimize
+        };
+        b.set_objective(sense, &obj, 0.5);
+        b.build().expect("valid small model")
+    }
+
+    /// Optimal objective by enumeration (`None`: infeasible).
+    fn oracle(&self) -> Option<f64> {
+        let n = self.ints.len();
+        let mut x: Vec<i64> = self.ints.iter().map(|b| b.0).collect();
+        let sgn = if self.maximize { -1.0 } else { 1.0 };
+        let mut best: Option<f64> = None;
+        loop {
+            // Feasible interval of y for this integer point.
+            let (mut yl, mut yu) = self.cont.unwrap_or((0.0, 0.0));
+            let mut ok = true;
+            for (a, ay, lo, up) in &self.rows {
+                let act: f64 = a.iter().zip(&x).map(|(c, v)| (c * v) as f64).sum();
+                let ay = if self.cont.is_some() { *ay } else { 0.0 };
+                if ay == 0.0 {
+                    if act < lo - 1e-9 || act > up + 1e-9 {
+                        ok = false;
+                    }
+                } else {
+                    // lo <= act + ay*y <= up
+                    let (p, q) = ((lo - act) / ay, (up - act) / ay);
+                    let (l, u) = if ay > 0.0 { (p, q) } else { (q, p) };
+                    yl = yl.max(l);
+                    yu = yu.min(u);
+                }
+            }
+            if ok && yl <= yu + 1e-9 {
+                let base: f64 = 0.5
+                    + self
+                        .obj
+                        .iter()
+                        .zip(&x)
+                        .map(|(c, v)| (c * v) as f64)
+                        .sum::<f64>();
+                let val = if self.cont.is_some() {
+                    let c = sgn * self.obj_cont;
+                    let y = if c > 0.0 { yl } else { yu.max(yl) };
+                    sgn * base + c * y
+                } else {
+                    sgn * base
+                };
+                if best.is_none_or(|b| val < b) {
+                    best = Some(val);
+                }
+            }
+            // Next point.
+            let mut k = 0;
+            loop {
+                if k == n {
+                    return best.map(|b| sgn * b);
+                }
+                if x[k] < self.ints[k].1 {
+                    x[k] += 1;
+                    break;
+                }
+                x[k] = self.ints[k].0;
+                k += 1;
+            }
+        }
+    }
+}
+
+fn small_strategy() -> impl Strategy<Value = Small> {
+    (1usize..=8, 1usize..=4, any::<bool>(), any::<bool>()).prop_flat_map(|(n, m, cont, max)| {
+        let bounds = prop::collection::vec((-2i64..=1, 0i64..=2), n);
+        let rows = prop::collection::vec(
+            (
+                prop::collection::vec(-4i64..=4, n),
+                -3i64..=3,
+                -6i64..=6,
+                0i64..=6,
+                0u8..3,
+            ),
+            m,
+        );
+        let obj = prop::collection::vec(-5i64..=5, n);
+        (bounds, rows, obj, -4i64..=4, Just(cont), Just(max)).prop_map(
+            |(bounds, rows, obj, oc, cont, maximize)| {
+                let ints: Vec<(i64, i64)> = bounds
+                    .into_iter()
+                    .map(|(l, w)| if w == 1 && l == 0 { (0, 1) } else { (l, l + w) })
+                    .collect();
+                let rows = rows
+                    .into_iter()
+                    .map(|(a, ay, lo, w, kind)| {
+                        let lo = lo as f64;
+                        let (l, u) = match kind {
+                            0 => (f64::NEG_INFINITY, lo + w as f64),
+                            1 => (lo, lo),
+                            _ => (lo, lo + w as f64),
+                        };
+                        (a, ay as f64 / 2.0, l, u)
+                    })
+                    .collect();
+                Small {
+                    ints,
+                    cont: cont.then_some((-1.5, 2.5)),
+                    rows,
+                    obj,
+                    obj_cont: oc as f64 / 3.0,
+                    maximize,
+                }
+            },
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 30, .. ProptestConfig::default() })]
+
+    #[test]
+    fn matches_enumeration_oracle(small in small_strategy(), pick in 0u8..3) {
+        let model = small.model();
+        let backend = BnbBackend::new(BnbSettings {
+            branching: if pick == 0 { Branching::MostFractional } else { Branching::Pseudocost },
+            threads: Some(if pick == 2 { 2 } else { 1 }),
+            ..BnbSettings::default()
+        });
+        let options = SolveOptions { time_limit: Some(Duration::from_secs(30)), ..SolveOptions::default() };
+        let report = backend.solve(&model, &options, &mut ()).expect("solve");
+        common::check_report(&model, &report);
+        match small.oracle() {
+            None => prop_assert_eq!(report.status, SolveStatus::Infeasible, "{:?}", report),
+            Some(best) => {
+                prop_assert_eq!(report.status, SolveStatus::Optimal, "{:?}", report);
+                let got = report.objective.expect("objective");
+                prop_assert!((got - best).abs() <= 1e-6 * best.abs().max(1.0), "got {} oracle {}", got, best);
+            }
+        }
+    }
+}
