@@ -186,7 +186,7 @@ fn propagate_rows(
                 new_ub = (new_ub + INT_TOL).floor();
             } else {
                 // Only significant tightenings, padded outward against rounding.
-                let min_step = 1e-3 * (old_ub - old_lb).min(1.0).max(1e-6) + 1e-6;
+                let min_step = 1e-3 * (old_ub - old_lb).clamp(1e-6, 1.0) + 1e-6;
                 new_lb = if new_lb > old_lb + min_step {
                     new_lb - 1e-9 * new_lb.abs().max(1.0)
                 } else {

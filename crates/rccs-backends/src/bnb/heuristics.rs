@@ -53,12 +53,12 @@ impl Context<'_> {
             return None;
         }
         let mut x = r.x?;
-        for j in 0..p.n {
-            if p.integer[j] {
-                x[j] = d.lb[j];
+        for (j, xj) in x.iter_mut().enumerate() {
+            *xj = if p.integer[j] {
+                d.lb[j]
             } else {
-                x[j] = x[j].clamp(p.lb[j], p.ub[j]);
-            }
+                xj.clamp(p.lb[j], p.ub[j])
+            };
         }
         self.accept(x)
     }

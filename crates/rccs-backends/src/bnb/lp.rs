@@ -254,13 +254,14 @@ impl<'p> LpWorker<'p> {
     }
 
     fn settings(&self) -> DefaultSettings<f64> {
-        let mut s = DefaultSettings::<f64>::default();
-        s.input_sparse_dropzeros = false;
-        s.verbose = false;
-        s.presolve_enable = false;
-        s.max_iter = self.max_iter;
-        s.max_threads = 1;
-        s
+        DefaultSettings::<f64> {
+            input_sparse_dropzeros: false,
+            verbose: false,
+            presolve_enable: false,
+            max_iter: self.max_iter,
+            max_threads: 1,
+            ..DefaultSettings::default()
+        }
     }
 
     fn build(&self, pattern: &Pattern, b: &[f64]) -> Option<Entry> {
@@ -278,7 +279,7 @@ impl<'p> LpWorker<'p> {
         let mut nzval = Vec::new();
         let mut col: Vec<(usize, f64)> = Vec::new();
         colptr.push(0);
-        for j in 0..p.n {
+        for (j, bpos) in bound_pos.iter().enumerate() {
             col.clear();
             for (i, v) in p.col(j) {
                 let [e, u, l] = lay.pos[i];
@@ -292,11 +293,11 @@ impl<'p> LpWorker<'p> {
                     col.push((l, -v));
                 }
             }
-            if bound_pos[j][1] != usize::MAX {
-                col.push((bound_pos[j][1], 1.0));
+            if bpos[1] != usize::MAX {
+                col.push((bpos[1], 1.0));
             }
-            if bound_pos[j][0] != usize::MAX {
-                col.push((bound_pos[j][0], -1.0));
+            if bpos[0] != usize::MAX {
+                col.push((bpos[0], -1.0));
             }
             col.sort_unstable_by_key(|e| e.0);
             for &(r, v) in &col {
@@ -380,8 +381,13 @@ impl<'p> LpWorker<'p> {
         let x = sol.x.clone();
         let z = sol.z.clone();
         let mut res = match status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+                if x.iter().chain(&z).all(|v| v.is_finite()) =>
+            {
                 self.optimal(d, &x, &z, obj, obj_dual)
+            }
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                LpResult::nothing(LpStatus::Failed)
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
                 if self.farkas(d, &z) {
@@ -464,8 +470,7 @@ impl<'p> LpWorker<'p> {
         }
         let mut total = 0.0;
         let mut scale = 0.0;
-        for j in 0..p.n {
-            let rj = r[j];
+        for (j, &rj) in r.iter().enumerate() {
             if rj == 0.0 {
                 continue;
             }
@@ -537,8 +542,8 @@ impl<'p> LpWorker<'p> {
         if cd >= -1e-6 * cnorm.max(1e-12) {
             return false;
         }
-        for j in 0..p.n {
-            if (d.lb[j].is_finite() && dir[j] < -tol) || (d.ub[j].is_finite() && dir[j] > tol) {
+        for (j, &dj) in dir.iter().enumerate() {
+            if (d.lb[j].is_finite() && dj < -tol) || (d.ub[j].is_finite() && dj > tol) {
                 return false;
             }
         }

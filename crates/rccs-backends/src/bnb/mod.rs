@@ -248,10 +248,11 @@ fn solve(
                 if p.int_vars.is_empty() {
                     let s = ctx.complete(&mut lp, &root);
                     let s = s.or_else(|| {
-                        let mut y = x.to_vec();
-                        for j in 0..p.n {
-                            y[j] = y[j].clamp(p.lb[j], p.ub[j]);
-                        }
+                        let y: Vec<f64> = x
+                            .iter()
+                            .enumerate()
+                            .map(|(j, v)| v.clamp(p.lb[j], p.ub[j]))
+                            .collect();
                         ctx.accept(y)
                     });
                     take(&mut incumbent, s, recorder);

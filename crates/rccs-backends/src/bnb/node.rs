@@ -186,7 +186,7 @@ pub(crate) fn evaluate(
         return res;
     }
     // Heuristics.
-    let every = |k: u64| k > 0 && node.id % k == 0;
+    let every = |k: u64| k > 0 && node.id.is_multiple_of(k);
     if incumbent.is_none() || every(params.round_every) {
         if let Some(s) = ctx.round(lp, &d, x) {
             found(&mut res, s, &mut incumbent);
