@@ -182,20 +182,27 @@ pub(crate) struct LpWorker<'p> {
     pub iterations: u64,
     /// Seconds spent in clarabel so far.
     pub seconds: f64,
-    /// Solves per final clarabel status (Solved, Almost*, failures).
+    /// Solves that did not end `Solved`.
     pub failures: u64,
+    /// Solves per clarabel status (debug statistics).
+    statuses: [u64; 12],
+    /// Infeasibility certificates that did not re-check.
+    unverified: u64,
 }
 
 impl Drop for LpWorker<'_> {
     fn drop(&mut self) {
         if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
             eprintln!(
-                "bnb lp worker: {} solves, {} iterations, {:.3} s, {} failures, {} patterns",
+                "bnb lp worker: {} solves, {} iterations, {:.3} s, {} not solved, {} patterns, \
+                 statuses {:?}, {} unverified certificates",
                 self.solves,
                 self.iterations,
                 self.seconds,
                 self.failures,
-                self.cache.len()
+                self.cache.len(),
+                self.statuses,
+                self.unverified
             );
         }
     }
@@ -234,6 +241,8 @@ impl<'p> LpWorker<'p> {
             iterations: 0,
             seconds: 0.0,
             failures: 0,
+            statuses: [0; 12],
+            unverified: 0,
         }
     }
 
@@ -377,6 +386,7 @@ impl<'p> LpWorker<'p> {
         if !matches!(status, SolverStatus::Solved) {
             self.failures += 1;
         }
+        self.statuses[(status as usize).min(11)] += 1;
         let (obj, obj_dual) = (sol.obj_val, sol.obj_val_dual);
         let x = sol.x.clone();
         let z = sol.z.clone();
@@ -393,6 +403,7 @@ impl<'p> LpWorker<'p> {
                 if self.farkas(d, &z) {
                     LpResult::nothing(LpStatus::Infeasible)
                 } else {
+                    self.unverified += 1;
                     LpResult::nothing(LpStatus::Failed)
                 }
             }
