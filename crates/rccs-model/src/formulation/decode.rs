@@ -147,6 +147,40 @@ impl Formulation {
     /// plan the encodings can represent yields a feasible vector. Returns the first violated row
     /// otherwise. Useful for MIP starts built by heuristics and for tests.
     pub fn encode(&self, plan: &Plan) -> Result<Vec<f64>, EncodeError> {
+        let x = self.assign(plan)?;
+        let model = &self.model;
+        for (j, var) in model.vars().iter().enumerate() {
+            let viol = (var.lower - x[j]).max(x[j] - var.upper);
+            if viol > 1e-7 * (1.0 + x[j].abs()) {
+                return Err(EncodeError::RowViolated {
+                    row: format!("bounds of '{}'", var.name),
+                    amount: viol,
+                });
+            }
+        }
+        let activities = model.row_activities(&x);
+        let mut worst: Option<(usize, f64)> = None;
+        for (r, row) in model.rows().iter().enumerate() {
+            let a = activities[r];
+            let viol = (row.lower - a).max(a - row.upper);
+            let tol = 1e-7 * (1.0 + row.lower.abs().min(row.upper.abs()).min(1e6));
+            if viol > tol && worst.is_none_or(|w| viol > w.1) {
+                worst = Some((r, viol));
+            }
+        }
+        if let Some((r, amount)) = worst {
+            return Err(EncodeError::RowViolated {
+                row: model.rows()[r].name.clone(),
+                amount,
+            });
+        }
+        Ok(x)
+    }
+
+    /// Writes a plan into a full solution vector like [`Formulation::encode`], without checking
+    /// feasibility: the vector of an invalid plan violates the rows that encode what is wrong with it
+    /// (see [`crate::ir::check::check_solution`]). Only a shape mismatch is an error.
+    pub fn assign(&self, plan: &Plan) -> Result<Vec<f64>, EncodeError> {
         let v = &self.vars;
         let model = &self.model;
         let n = v.steps;
@@ -243,7 +277,8 @@ impl Formulation {
             set(&mut x, h, plan.horizon as f64);
         }
 
-        // Auxiliary binaries: 1 exactly where every indicator row they switch holds.
+        // Auxiliary binaries: 1 exactly where every indicator row they switch holds (also when the
+        // bounds already make all their rows redundant).
         let rows_of = indicator_rows_by_var(model);
         let activities = model.row_activities(&x);
         for (j, var) in model.vars().iter().enumerate() {
@@ -255,34 +290,9 @@ impl Formulation {
                 let row = &model.rows()[r];
                 activities[r] + m <= row.upper + 1e-9
             });
-            if ok && !rows_of[j].is_empty() {
+            if ok {
                 x[j] = 1.0;
             }
-        }
-        for (j, var) in model.vars().iter().enumerate() {
-            let viol = (var.lower - x[j]).max(x[j] - var.upper);
-            if viol > 1e-7 * (1.0 + x[j].abs()) {
-                return Err(EncodeError::RowViolated {
-                    row: format!("bounds of '{}'", var.name),
-                    amount: viol,
-                });
-            }
-        }
-        let activities = model.row_activities(&x);
-        let mut worst: Option<(usize, f64)> = None;
-        for (r, row) in model.rows().iter().enumerate() {
-            let a = activities[r];
-            let viol = (row.lower - a).max(a - row.upper);
-            let tol = 1e-7 * (1.0 + row.lower.abs().min(row.upper.abs()).min(1e6));
-            if viol > tol && worst.is_none_or(|w| viol > w.1) {
-                worst = Some((r, viol));
-            }
-        }
-        if let Some((r, amount)) = worst {
-            return Err(EncodeError::RowViolated {
-                row: model.rows()[r].name.clone(),
-                amount,
-            });
         }
         Ok(x)
     }
