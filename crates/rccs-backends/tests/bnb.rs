@@ -18,6 +18,7 @@ backend_tests! {
         miplib_egout => "run by bnb_miplib_egout (120 s limit, speed-guarded)",
         miplib_gt2 => "run by bnb_miplib_gt2 (120 s limit, speed-guarded)",
         miplib_rgn => "run by bnb_miplib_rgn (120 s limit, speed-guarded)",
+        mip_start_is_accepted => "solves egout twice: run by bnb_mip_start_is_accepted (speed-guarded)",
     ],
 }
 
@@ -51,13 +52,28 @@ fn optimised_build() -> bool {
     })
 }
 
-fn heavy_miplib(file: &str) {
+/// False (and prints why) when the heavy tests must be skipped in this build.
+fn run_heavy(what: &str) -> bool {
     let forced = std::env::var_os("RCCS_RUN_SKIPPED").is_some_and(|v| v == "1");
     if !forced && !optimised_build() {
         eprintln!(
-            "SKIPPED {file}: unoptimised build (rccs-backends at opt-level 0 makes clarabel 15-30x \
+            "SKIPPED {what}: unoptimised build (rccs-backends at opt-level 0 makes clarabel 15-30x \
              slower); add `[profile.dev.package.rccs-backends] opt-level = 2` to the workspace"
         );
+        return false;
+    }
+    true
+}
+
+#[test]
+fn bnb_mip_start_is_accepted() {
+    if run_heavy("mip_start_is_accepted") {
+        common::mip_start(&BnbBackend::default(), true);
+    }
+}
+
+fn heavy_miplib(file: &str) {
+    if !run_heavy(file) {
         return;
     }
     let Some(&(_, common::Expected::Optimal(obj))) =
@@ -202,6 +218,56 @@ fn node_limit_gives_feasible() {
     ));
     assert!(r.nodes.expect("nodes") <= 5 + 4);
     common::check_report(&model, &r);
+}
+
+#[test]
+fn general_integers_without_finite_bounds() {
+    // x, z integer with no upper (z: no bound at all); the LP optimum is fractional, so branching
+    // gives them finite bounds that the root LP had no rows for (another bound pattern).
+    let mut b = ModelBuilder::new("free_ints");
+    let f = b.family("f");
+    let x = b.add_var("x", 0.0, f64::INFINITY, VarKind::Integer, f);
+    let z = b.add_var("z", f64::NEG_INFINITY, f64::INFINITY, VarKind::Integer, f);
+    let y = b.add_var("y", 0.0, 10.0, VarKind::Continuous, f);
+    b.add_row("r1", f, &[(x, 2.0), (z, 1.0)], 5.5, f64::INFINITY);
+    b.add_row("r2", f, &[(z, 2.0), (y, -1.0)], f64::NEG_INFINITY, -1.5);
+    b.add_row(
+        "r3",
+        f,
+        &[(x, 1.0), (z, -1.0), (y, 1.0)],
+        f64::NEG_INFINITY,
+        9.0,
+    );
+    b.set_objective(Sense::Minimize, &[(x, 3.0), (z, 1.0), (y, 0.25)], 0.0);
+    let model = b.build().expect("valid");
+    for backend in [BnbBackend::default(), two_threads()] {
+        let r = backend
+            .solve(&model, &SolveOptions::default(), &mut ())
+            .expect("solve");
+        common::check_report(&model, &r);
+        assert_eq!(r.status, SolveStatus::Optimal, "{r:?}");
+        // Enumerate: z <= (y - 1.5) / 2 with y <= 10; x >= (5.5 - z) / 2.
+        let mut best = f64::INFINITY;
+        for xv in 0..20 {
+            for zv in -20..5 {
+                let (xf, zf) = (f64::from(xv), f64::from(zv));
+                if 2.0 * xf + zf < 5.5 {
+                    continue;
+                }
+                // y >= 2z + 1.5, y >= 0, y <= 10, y <= 9 - x + z; minimise 0.25 y.
+                let lo = (2.0 * zf + 1.5).max(0.0);
+                let hi = (9.0 - xf + zf).min(10.0);
+                if lo <= hi {
+                    best = best.min(3.0 * xf + zf + 0.25 * lo);
+                }
+            }
+        }
+        let got = r.objective.expect("objective");
+        assert!(
+            (got - best).abs() <= 1e-6 * best.abs().max(1.0),
+            "{got} vs {best}"
+        );
+    }
 }
 
 // ---------------------------------------------------------------- brute-force oracle

@@ -15,8 +15,10 @@
 //!
 //! # Status rules
 //!
-//! - `optimal`: an incumbent and a safe global bound within `SolveOptions::relative_gap`
-//!   (the tree is then exhausted or the gap closed);
+//! - `optimal`: an incumbent and a safe global bound within `SolveOptions::relative_gap`, or the
+//!   tree exhausted without dropped nodes (every pruned node was then pruned against the incumbent
+//!   within the gap tolerance, so the final bound is within it up to the absolute floor
+//!   `1e-9 · max(1, |objective|)` used for objectives near 0);
 //! - `infeasible`: the tree is exhausted without incumbent and no node was dropped for numerical
 //!   reasons (a dropped node keeps its inherited bound in the global bound, so it also keeps a
 //!   solve from claiming optimality beyond that bound);
@@ -323,6 +325,7 @@ fn solve(
     let closed = limits.gap_closed(inc_value, res.bound);
     let status = match (&res.incumbent, res.exhausted, res.dropped) {
         _ if res.unbounded && res.incumbent.is_none() => SolveStatus::Unbounded,
+        (Some(_), true, 0) => SolveStatus::Optimal,
         (Some(_), _, _) if closed => SolveStatus::Optimal,
         (Some(_), _, _) => SolveStatus::Feasible,
         (None, true, 0) => SolveStatus::Infeasible,

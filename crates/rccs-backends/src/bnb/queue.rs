@@ -172,12 +172,13 @@ impl Limits {
         self.nodes.is_some_and(|l| nodes >= l) || self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
-    /// True when `incumbent` and `bound` (internal, minimisation) are within the relative gap.
+    /// True when `incumbent` and `bound` (internal, minimisation) are within the relative gap, or
+    /// within `1e-9 · max(1, |incumbent|)` (the pruning tolerance; it matters for objectives near 0).
     pub fn gap_closed(&self, incumbent: Option<f64>, bound: f64) -> bool {
         match incumbent {
             Some(inc) if bound.is_finite() => {
                 let diff = inc - bound;
-                diff <= 0.0 || (inc != 0.0 && diff / inc.abs() <= self.gap)
+                diff <= (self.gap * inc.abs()).max(1e-9 * inc.abs().max(1.0))
             }
             Some(_) => bound == f64::INFINITY,
             None => false,
