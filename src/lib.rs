@@ -5,5 +5,9 @@
 
 #![warn(missing_docs)]
 
+pub mod pipeline;
+pub mod render;
+
 pub use rccs_model as model;
-pub use rccs_model::{geometry, ir, scenario};
+pub use rccs_backends as backends;
+pub use rccs_model::{formulation, geometry, ir, plan, scenario, verify};

@@ -6,7 +6,7 @@
 //! receive from exactly one agent (`const:gen_indeg`), the base and every relay transmit to exactly one
 //! (`const:gen_outdeg`). Theorem 1: these rows imply a directed path base → leader.
 //!
-//! With [`ChainMode::Fixed`](super::ChainMode::Fixed) only the links of the file order
+//! With [`ChainMode::Fixed`] only the links of the file order
 //! (base → relay 1 → … → leader) exist, fixed to 1 at every step.
 
 use super::{ChainMode, ConstraintFamily, FormulationContext, FormulationError};

@@ -8,7 +8,7 @@
 //!   `Σ_u λ_u ≥ b_con` for each direction of the pair. Both endpoints lie beyond a line that has the
 //!   whole obstacle on its other side, so the segment provably misses it.
 //! - [`LosEncoding::Faces`] (safe): the same with U = the obstacle's face normals.
-//! - [`LosEncoding::Sampled`] (unsafe, the paper's reference [EJC]): points at λ = t/(n+1) along the
+//! - [`LosEncoding::Sampled`] (unsafe, the paper's reference \[EJC\]): points at λ = t/(n+1) along the
 //!   segment, each outside the obstacle through one of its faces (one binary per point and face).
 //!
 //! Directions that no position in the endpoints' bounds can satisfy are not created.

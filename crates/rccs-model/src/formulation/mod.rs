@@ -92,7 +92,7 @@ pub enum LosEncoding {
     SeparatingLines,
     /// Safe, fewest binaries: like `separating_lines` with the obstacle's face normals only.
     Faces,
-    /// Unsafe (the paper's reference [EJC]): `points` points along the segment kept outside the
+    /// Unsafe (the paper's reference \[EJC\]): `points` points along the segment kept outside the
     /// obstacle. A thin wall or a corner can fall between points; the verifier catches such plans.
     Sampled {
         /// Number of interior points (at λ = t/(points+1)).

@@ -793,7 +793,13 @@ mod tests {
         let y = b.add_var("y", -1.0, 5.0, VarKind::Integer, f);
         let z = b.add_var("z", 0.0, 1.0, VarKind::Binary, f);
         b.add_row("r0", f, &[(z, 1.0), (x, 2.0), (x, 1.0)], 1.0, 8.0);
-        b.add_row("r1", f, &[(y, 1.0), (y, -1.0), (z, 3.0)], f64::NEG_INFINITY, 2.0);
+        b.add_row(
+            "r1",
+            f,
+            &[(y, 1.0), (y, -1.0), (z, 3.0)],
+            f64::NEG_INFINITY,
+            2.0,
+        );
         b.set_objective(Sense::Minimize, &[(x, 1.0), (y, 2.0), (x, 0.5)], 3.0);
         b
     }
@@ -853,7 +859,13 @@ mod tests {
         let mut b = small();
         let g = b.family("g");
         let x = VarId(0);
-        let r = b.add_row("bm", g, &[(x, 1.0), (VarId(2), 4.0)], f64::NEG_INFINITY, 9.0);
+        let r = b.add_row(
+            "bm",
+            g,
+            &[(x, 1.0), (VarId(2), 4.0)],
+            f64::NEG_INFINITY,
+            9.0,
+        );
         b.mark_big_m(r, vec![(VarId(2), 4.0)]);
         let s = b.build().unwrap().statistics();
         assert_eq!(s.total.rows, 3);

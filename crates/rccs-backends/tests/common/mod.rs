@@ -1,0 +1,631 @@
+//! Backend-generic test bodies and the `backend_tests!` macro that instantiates them for one backend.
+//!
+//! Shape borrowed from good_lp's `tests/shadow_price.rs`: each backend's test file (`tests/highs.rs`,
+//! `tests/microlp.rs`) calls `backend_tests!` with a constructor expression, whether the backend reports
+//! progress during the solve, and a skip list (test name → measured reason). A skipped test prints its
+//! reason and passes; set `RCCS_RUN_SKIPPED=1` to run it anyway.
+
+#![allow(dead_code)]
+
+use rccs_backends::{
+    relative_gap, Backend, BackendKind, MipStart, SolveEvent, SolveObserver, SolveOptions,
+    SolveReport, SolveStatus,
+};
+use rccs_model::ir::check::{check_solution, Tolerances};
+use rccs_model::ir::mps::read_mps_file;
+use rccs_model::ir::{MilpModel, ModelBuilder, Sense, VarId, VarKind};
+use std::path::PathBuf;
+use std::str::FromStr;
+use std::time::{Duration, Instant};
+
+/// The MIPLIB directory shared by every engineer.
+pub const MIPLIB_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/miplib");
+
+/// Expected outcome of one instance.
+#[derive(Debug, Clone, Copy)]
+pub enum Expected {
+    /// Optimal with this objective (relative tolerance 1e-6).
+    Optimal(f64),
+    /// Infeasible.
+    Infeasible,
+}
+
+/// The table of `shared/miplib/README.md` — the specification every backend is held to.
+pub const MIPLIB: &[(&str, Expected)] = &[
+    ("flugpl.mps", Expected::Optimal(1201500.0)),
+    ("egout.mps", Expected::Optimal(568.1007)),
+    ("gt2.mps", Expected::Optimal(21166.0)),
+    ("rgn.mps", Expected::Optimal(82.2)),
+    ("p01.mps", Expected::Optimal(263.0)),
+    ("small_mip.mps", Expected::Optimal(3.2368421)),
+    ("infeasible-mip0.mps", Expected::Infeasible),
+];
+
+/// Wall-clock cap on every MIPLIB solve (an instance a backend cannot finish in it goes on its skip list).
+pub const INSTANCE_LIMIT: Duration = Duration::from_secs(60);
+
+/// True (and prints why) when `test` is on the skip list and skipped tests are not forced.
+pub fn skipped(test: &str, skip: &[(&str, &str)]) -> bool {
+    let Some((_, reason)) = skip.iter().find(|(name, _)| *name == test) else {
+        return false;
+    };
+    if std::env::var_os("RCCS_RUN_SKIPPED").is_some_and(|v| v == "1") {
+        eprintln!("running skipped test {test} ({reason}) because RCCS_RUN_SKIPPED=1");
+        return false;
+    }
+    eprintln!("SKIPPED {test}: {reason}");
+    true
+}
+
+/// Every name on a skip list must be a test the macro generates.
+pub fn check_skip_names(skip: &[(&str, &str)], tests: &[&str]) {
+    for (name, reason) in skip {
+        assert!(
+            tests.contains(name),
+            "skip list names unknown test {name} ({reason})"
+        );
+        assert!(!reason.trim().is_empty(), "skip of {name} needs a reason");
+    }
+}
+
+/// Reads one MIPLIB instance through the IR's MPS reader.
+pub fn load(file: &str) -> MilpModel {
+    let path = PathBuf::from(MIPLIB_DIR).join(file);
+    read_mps_file(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+}
+
+fn expected(file: &str) -> Expected {
+    MIPLIB
+        .iter()
+        .find(|(f, _)| *f == file)
+        .map(|&(_, e)| e)
+        .unwrap_or_else(|| panic!("{file} is not in the README table"))
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Checks the invariants every report must satisfy, whatever the status.
+pub fn check_report(model: &MilpModel, report: &SolveReport) {
+    assert_eq!(
+        report.x.is_some(),
+        report.status.has_solution(),
+        "x must come exactly with optimal/feasible: {:?}",
+        report.status
+    );
+    if let Some(x) = &report.x {
+        assert_eq!(x.len(), model.num_vars());
+        let tol = Tolerances::default();
+        let check = check_solution(model, x, &tol);
+        assert!(
+            check.is_feasible(&tol),
+            "solution violates the model: {check}"
+        );
+        let obj = report
+            .objective
+            .expect("a solution comes with its objective");
+        assert!(
+            close(obj, model.objective_value(x), 1e-9),
+            "reported objective {obj} differs from c·x = {}",
+            model.objective_value(x)
+        );
+    }
+    if let (Some(obj), Some(bound)) = (report.objective, report.bound) {
+        let slack = 1e-6 * obj.abs().max(1.0);
+        match model.objective().sense {
+            Sense::Minimize => assert!(bound <= obj + slack, "bound {bound} above objective {obj}"),
+            Sense::Maximize => assert!(bound >= obj - slack, "bound {bound} below objective {obj}"),
+        }
+        let gap = report.gap.expect("objective and bound give a gap");
+        assert_eq!(Some(gap), relative_gap(Some(obj), Some(bound)));
+        if obj != 0.0 {
+            let by_hand = (obj - bound).abs() / obj.abs();
+            assert!(
+                (gap - by_hand).abs() <= 1e-12 * by_hand.max(1.0),
+                "gap {gap} vs {by_hand}"
+            );
+        }
+    } else {
+        assert_eq!(report.gap, None, "no gap without objective and bound");
+    }
+    check_trace(report);
+}
+
+/// The trace starts at 0, is ordered in time and ends at the report's time.
+pub fn check_trace(report: &SolveReport) {
+    let trace = &report.trace;
+    assert!(trace.len() >= 2, "trace has a start and an end point");
+    assert_eq!(trace[0].time_s, 0.0);
+    for w in trace.windows(2) {
+        assert!(
+            w[0].time_s <= w[1].time_s,
+            "trace not time-ordered: {trace:?}"
+        );
+    }
+    let last = trace[trace.len() - 1];
+    assert!((last.time_s - report.time_s).abs() < 1e-9);
+    assert_eq!(last.incumbent, report.objective);
+}
+
+/// Solves one MIPLIB instance and checks status, objective, solution, bound, gap and trace.
+pub fn miplib(backend: &dyn Backend, file: &str) {
+    let model = load(file);
+    let options = SolveOptions {
+        time_limit: Some(INSTANCE_LIMIT),
+        ..SolveOptions::default()
+    };
+    let report = backend
+        .solve(&model, &options, &mut ())
+        .unwrap_or_else(|e| panic!("{} on {file}: {e}", backend.name()));
+    eprintln!(
+        "{} {file}: {} obj {:?} bound {:?} nodes {:?} in {:.3} s",
+        backend.name(),
+        report.status,
+        report.objective,
+        report.bound,
+        report.nodes,
+        report.time_s
+    );
+    match expected(file) {
+        Expected::Optimal(obj) => {
+            assert_eq!(report.status, SolveStatus::Optimal, "{file}: {report:?}");
+            let got = report.objective.expect("optimal has an objective");
+            assert!(
+                (got - obj).abs() <= 1e-6 * obj.abs(),
+                "{file}: objective {got}, expected {obj}"
+            );
+        }
+        Expected::Infeasible => {
+            assert_eq!(report.status, SolveStatus::Infeasible, "{file}");
+            assert!(report.objective.is_none() && report.bound.is_none());
+        }
+    }
+    check_report(&model, &report);
+}
+
+/// SplitMix64, so synthetic models are the same on every machine.
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from `seed`.
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in `0..n`.
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next_u64() % n
+    }
+}
+
+/// A market-split instance (Cornuéjols–Dawande): `m` rows `Σ_j a_ij x_j + s⁺_i − s⁻_i = ⌊Σ_j a_ij / 2⌋`
+/// with `a_ij ∈ 0..100`, `n = 10(m − 1)` binaries, minimising the total slack. `x = 0` is feasible, so
+/// solvers find incumbents at once, but closing the gap takes branch-and-bound far beyond a second.
+pub fn market_split(m: usize, seed: u64) -> MilpModel {
+    let n = 10 * (m - 1);
+    let mut rng = Rng::new(seed);
+    let mut b = ModelBuilder::new(format!("market_split_{m}_{seed}"));
+    let f = b.family("market_split");
+    let x: Vec<VarId> = (0..n)
+        .map(|j| b.add_var(format!("x{j}"), 0.0, 1.0, VarKind::Binary, f))
+        .collect();
+    let mut objective = Vec::new();
+    for i in 0..m {
+        let a: Vec<f64> = (0..n).map(|_| rng.below(100) as f64).collect();
+        let d = (a.iter().sum::<f64>() / 2.0).floor();
+        let sp = b.add_var(format!("sp{i}"), 0.0, f64::INFINITY, VarKind::Continuous, f);
+        let sm = b.add_var(format!("sm{i}"), 0.0, f64::INFINITY, VarKind::Continuous, f);
+        let mut row: Vec<(VarId, f64)> = x.iter().copied().zip(a).collect();
+        row.push((sp, 1.0));
+        row.push((sm, -1.0));
+        b.add_row(format!("split{i}"), f, &row, d, d);
+        objective.push((sp, 1.0));
+        objective.push((sm, 1.0));
+    }
+    b.set_objective(Sense::Minimize, &objective, 0.0);
+    b.build().expect("market split model is valid")
+}
+
+/// A small maximisation knapsack with known optimum 10 (x = 2, y = 1).
+pub fn small_knapsack(name: &str) -> MilpModel {
+    let mut b = ModelBuilder::new(name);
+    let f = b.family("example");
+    let x = b.add_var("x", 0.0, 3.0, VarKind::Integer, f);
+    let y = b.add_var("y", 0.0, 3.0, VarKind::Integer, f);
+    b.add_row("cap", f, &[(x, 2.0), (y, 3.0)], f64::NEG_INFINITY, 7.0);
+    b.set_objective(Sense::Maximize, &[(x, 3.0), (y, 4.0)], 0.0);
+    b.build().expect("knapsack is valid")
+}
+
+/// A time limit of 1 s on a model that needs far longer returns within 3 s, feasible or without solution.
+pub fn time_limit(backend: &dyn Backend) {
+    let model = market_split(5, 7);
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(1)),
+        ..SolveOptions::default()
+    };
+    let t0 = Instant::now();
+    let report = backend.solve(&model, &options, &mut ()).expect("solve");
+    let wall = t0.elapsed();
+    eprintln!(
+        "{} market_split(5): {} obj {:?} bound {:?} returned after {:.3} s (report {:.3} s)",
+        backend.name(),
+        report.status,
+        report.objective,
+        report.bound,
+        wall.as_secs_f64(),
+        report.time_s
+    );
+    assert!(wall < Duration::from_secs(3), "returned after {wall:?}");
+    assert!(
+        matches!(
+            report.status,
+            SolveStatus::Feasible | SolveStatus::NoSolution
+        ),
+        "status {} (the model should not be solvable within 1 s)",
+        report.status
+    );
+    check_report(&model, &report);
+}
+
+/// What [`Recorder`] saw.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Seen {
+    /// `Started`.
+    Started(String),
+    /// `Incumbent` at time with objective.
+    Incumbent(f64, f64),
+    /// `Bound` at time with bound.
+    Bound(f64, f64),
+    /// `Tick` at time.
+    Tick(f64),
+    /// `Finished` with the report's status.
+    Finished(SolveStatus),
+}
+
+/// An observer that records every event; optionally asks to stop after `stop_after` polls.
+#[derive(Debug, Default)]
+pub struct Recorder {
+    /// Events in order.
+    pub events: Vec<Seen>,
+    /// Ask to stop once this many polls have happened.
+    pub stop_after: Option<usize>,
+    /// Polls so far.
+    pub polls: usize,
+}
+
+impl SolveObserver for Recorder {
+    fn observe(&mut self, event: &SolveEvent<'_>) {
+        self.events.push(match *event {
+            SolveEvent::Started { backend } => Seen::Started(backend.to_string()),
+            SolveEvent::Incumbent { time_s, objective } => Seen::Incumbent(time_s, objective),
+            SolveEvent::Bound { time_s, bound } => Seen::Bound(time_s, bound),
+            SolveEvent::Tick { time_s, .. } => Seen::Tick(time_s),
+            SolveEvent::Finished { report } => Seen::Finished(report.status),
+        });
+    }
+    fn stop_requested(&mut self) -> bool {
+        self.polls += 1;
+        self.stop_after.is_some_and(|n| self.polls > n)
+    }
+}
+
+fn event_time(e: &Seen) -> Option<f64> {
+    match *e {
+        Seen::Incumbent(t, _) | Seen::Bound(t, _) | Seen::Tick(t) => Some(t),
+        _ => None,
+    }
+}
+
+/// The observer sees `Started`, at least one `Incumbent` and `Finished`, in time order.
+pub fn observer_events(backend: &dyn Backend) {
+    let model = load("p01.mps");
+    let mut rec = Recorder::default();
+    let options = SolveOptions {
+        time_limit: Some(INSTANCE_LIMIT),
+        tick_interval: Duration::from_millis(1),
+        ..SolveOptions::default()
+    };
+    let report = backend.solve(&model, &options, &mut rec).expect("solve");
+    assert_eq!(report.status, SolveStatus::Optimal);
+    let ev = &rec.events;
+    assert_eq!(ev.first(), Some(&Seen::Started(backend.name().to_string())));
+    assert_eq!(ev.last(), Some(&Seen::Finished(SolveStatus::Optimal)));
+    assert_eq!(
+        ev.iter()
+            .filter(|e| matches!(e, Seen::Started(_) | Seen::Finished(_)))
+            .count(),
+        2
+    );
+    let incumbents: Vec<f64> = ev
+        .iter()
+        .filter_map(|e| match *e {
+            Seen::Incumbent(_, o) => Some(o),
+            _ => None,
+        })
+        .collect();
+    assert!(!incumbents.is_empty(), "no incumbent event: {ev:?}");
+    for w in incumbents.windows(2) {
+        assert!(
+            w[1] < w[0],
+            "incumbents must improve (minimisation): {incumbents:?}"
+        );
+    }
+    assert_eq!(incumbents.last().copied(), report.objective);
+    let times: Vec<f64> = ev.iter().filter_map(event_time).collect();
+    for w in times.windows(2) {
+        assert!(w[0] <= w[1], "events not time-ordered: {ev:?}");
+    }
+    check_report(&model, &report);
+}
+
+/// An observer's stop request ends the solve early with `feasible` or `no_solution`.
+pub fn observer_stop(backend: &dyn Backend) {
+    let model = market_split(5, 11);
+    let mut rec = Recorder {
+        stop_after: Some(3),
+        ..Recorder::default()
+    };
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(20)),
+        ..SolveOptions::default()
+    };
+    let t0 = Instant::now();
+    let report = backend.solve(&model, &options, &mut rec).expect("solve");
+    eprintln!(
+        "{} stopped by the observer after {:?}",
+        backend.name(),
+        t0.elapsed()
+    );
+    assert!(
+        t0.elapsed() < Duration::from_secs(5),
+        "stop request ignored"
+    );
+    assert!(matches!(
+        report.status,
+        SolveStatus::Feasible | SolveStatus::NoSolution
+    ));
+    check_report(&model, &report);
+}
+
+/// Re-solving with the optimum as a MIP start gives the same optimum, with the first incumbent at once
+/// (when the backend reports progress during the solve).
+pub fn mip_start(backend: &dyn Backend, progress: bool) {
+    let model = load("egout.mps");
+    let options = SolveOptions {
+        time_limit: Some(INSTANCE_LIMIT),
+        ..SolveOptions::default()
+    };
+    let first = backend
+        .solve(&model, &options, &mut ())
+        .expect("first solve");
+    assert_eq!(first.status, SolveStatus::Optimal);
+    let x = first.x.clone().expect("optimal has x");
+    let with_start = SolveOptions {
+        mip_start: Some(MipStart::Full(x)),
+        ..options.clone()
+    };
+    let mut rec = Recorder::default();
+    let second = backend
+        .solve(&model, &with_start, &mut rec)
+        .expect("solve with start");
+    eprintln!(
+        "{}: time to first {:?} without start, {:?} with start (totals {:.3} s, {:.3} s)",
+        backend.name(),
+        first.time_to_first_s,
+        second.time_to_first_s,
+        first.time_s,
+        second.time_s
+    );
+    assert_eq!(second.status, SolveStatus::Optimal);
+    assert!(close(
+        second.objective.expect("objective"),
+        first.objective.expect("objective"),
+        1e-9
+    ));
+    check_report(&model, &second);
+    if progress {
+        let t = second.time_to_first_s.expect("time to first");
+        assert!(
+            t < 0.25,
+            "the start was not taken as the first incumbent ({t} s)"
+        );
+        // The first incumbent is the start itself: already optimal.
+        let first_incumbent = rec.events.iter().find_map(|e| match *e {
+            Seen::Incumbent(_, o) => Some(o),
+            _ => None,
+        });
+        assert!(close(
+            first_incumbent.expect("incumbent event"),
+            first.objective.expect("objective"),
+            1e-9
+        ));
+    }
+}
+
+/// A partial start (the integer variables only) is completed by the backend.
+pub fn partial_mip_start(backend: &dyn Backend) {
+    let model = load("flugpl.mps");
+    let first = backend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    let x = first.x.expect("optimal has x");
+    let partial: Vec<(VarId, f64)> = model
+        .vars()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.kind.is_integral())
+        .map(|(j, _)| (VarId(j), x[j]))
+        .collect();
+    let options = SolveOptions {
+        mip_start: Some(MipStart::Partial(partial)),
+        ..SolveOptions::default()
+    };
+    let report = backend
+        .solve(&model, &options, &mut ())
+        .expect("solve with start");
+    assert_eq!(report.status, SolveStatus::Optimal);
+    assert!(close(report.objective.expect("objective"), 1201500.0, 1e-6));
+    check_report(&model, &report);
+}
+
+/// A maximisation MIP: objective 10 and, when reported, a bound at or above it.
+pub fn maximisation(backend: &dyn Backend) {
+    let model = small_knapsack("knap");
+    let report = backend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Optimal);
+    assert!(close(report.objective.expect("objective"), 10.0, 1e-9));
+    check_report(&model, &report);
+}
+
+/// A pure LP: optimal objective and, when reported, a bound equal to it.
+pub fn pure_lp(backend: &dyn Backend) {
+    let mut b = ModelBuilder::new("lp");
+    let f = b.family("lp");
+    let x = b.add_var("x", 0.0, f64::INFINITY, VarKind::Continuous, f);
+    let y = b.add_var("y", 0.0, 10.0, VarKind::Continuous, f);
+    b.add_row("c1", f, &[(x, 1.0), (y, 2.0)], 4.0, f64::INFINITY);
+    b.add_row("c2", f, &[(x, 3.0), (y, 1.0)], 6.0, 30.0);
+    b.set_objective(Sense::Minimize, &[(x, 1.0), (y, 1.0)], 1.0);
+    let model = b.build().expect("lp is valid");
+    let report = backend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Optimal);
+    assert!(close(report.objective.expect("objective"), 3.8, 1e-9));
+    if let Some(bound) = report.bound {
+        assert!(close(bound, 3.8, 1e-7), "LP bound {bound}");
+    }
+    check_report(&model, &report);
+}
+
+/// An unbounded MIP is reported as unbounded (not as an error).
+pub fn unbounded(backend: &dyn Backend) {
+    let mut b = ModelBuilder::new("unbounded");
+    let f = b.family("f");
+    let x = b.add_var("x", 0.0, f64::INFINITY, VarKind::Integer, f);
+    let y = b.add_var("y", 0.0, 1.0, VarKind::Binary, f);
+    b.add_row("c", f, &[(x, 1.0), (y, -1.0)], 0.0, f64::INFINITY);
+    b.set_objective(Sense::Maximize, &[(x, 1.0), (y, 1.0)], 0.0);
+    let model = b.build().expect("valid");
+    let report = backend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Unbounded);
+    check_report(&model, &report);
+}
+
+/// `BackendKind::from_str` names every compiled-in backend in its error and round-trips each name.
+pub fn from_str_error(expected_name: &str) {
+    let err = BackendKind::from_str("nope").expect_err("'nope' is no backend");
+    let msg = err.to_string();
+    assert!(msg.contains("'nope'"), "{msg}");
+    for kind in BackendKind::ALL {
+        assert!(msg.contains(kind.as_str()), "{msg} misses {kind}");
+        assert_eq!(BackendKind::from_str(kind.as_str()), Ok(*kind));
+    }
+    assert!(msg.contains(expected_name), "{msg} misses {expected_name}");
+    let kind = BackendKind::from_str(expected_name).expect("compiled in");
+    assert_eq!(kind.as_str(), expected_name);
+}
+
+/// Models built and solved on separate threads, each with its own backend, give correct results.
+pub fn separate_threads(make: fn() -> Box<dyn Backend>) {
+    let jobs: Vec<std::thread::JoinHandle<()>> = (0..3)
+        .map(|i| {
+            std::thread::spawn(move || {
+                let backend = make();
+                let (model, expected) = match i {
+                    0 => (load("flugpl.mps"), 1201500.0),
+                    1 => (load("small_mip.mps"), 3.2368421),
+                    _ => (small_knapsack("threaded"), 10.0),
+                };
+                for _ in 0..2 {
+                    let report = backend
+                        .solve(&model, &SolveOptions::default(), &mut ())
+                        .expect("solve");
+                    assert_eq!(report.status, SolveStatus::Optimal);
+                    assert!(close(report.objective.expect("objective"), expected, 1e-6));
+                    check_report(&model, &report);
+                }
+            })
+        })
+        .collect();
+    for j in jobs {
+        j.join().expect("solver thread panicked");
+    }
+}
+
+/// Instantiates every generic test for one backend.
+///
+/// ```ignore
+/// backend_tests! {
+///     make: HighsBackend,            // an expression building the backend
+///     name: "highs",                 // its BackendKind name
+///     progress: true,                // reports incumbents during the solve
+///     skip: [ miplib_rgn => "why" ], // test name => measured reason
+/// }
+/// ```
+#[macro_export]
+macro_rules! backend_tests {
+    (
+        make: $make:expr,
+        name: $name:expr,
+        progress: $progress:expr,
+        skip: [$($skip:ident => $reason:expr),* $(,)?] $(,)?
+    ) => {
+        const SKIP: &[(&str, &str)] = &[$((stringify!($skip), $reason)),*];
+
+        fn make() -> Box<dyn rccs_backends::Backend> {
+            Box::new($make)
+        }
+
+        $crate::backend_tests!(@tests
+            miplib_flugpl => |b| common::miplib(b, "flugpl.mps"),
+            miplib_egout => |b| common::miplib(b, "egout.mps"),
+            miplib_gt2 => |b| common::miplib(b, "gt2.mps"),
+            miplib_rgn => |b| common::miplib(b, "rgn.mps"),
+            miplib_p01 => |b| common::miplib(b, "p01.mps"),
+            miplib_small_mip => |b| common::miplib(b, "small_mip.mps"),
+            miplib_infeasible_mip0 => |b| common::miplib(b, "infeasible-mip0.mps"),
+            time_limit_holds => |b| common::time_limit(b),
+            observer_sees_events => |b| common::observer_events(b),
+            observer_can_stop => |b| common::observer_stop(b),
+            mip_start_is_accepted => |b| common::mip_start(b, $progress),
+            partial_mip_start => |b| common::partial_mip_start(b),
+            maximisation => |b| common::maximisation(b),
+            pure_lp => |b| common::pure_lp(b),
+            unbounded => |b| common::unbounded(b),
+            from_str_lists_backends => |_b| common::from_str_error($name),
+            separate_threads => |_b| common::separate_threads(make),
+        );
+    };
+    (@tests $($test:ident => $body:expr),* $(,)?) => {
+        $(
+            #[test]
+            fn $test() {
+                if common::skipped(stringify!($test), SKIP) {
+                    return;
+                }
+                let backend = make();
+                let body: fn(&dyn rccs_backends::Backend) = $body;
+                body(&*backend);
+            }
+        )*
+
+        #[test]
+        fn skip_list_names_real_tests() {
+            common::check_skip_names(SKIP, &[$(stringify!($test)),*]);
+        }
+    };
+}

@@ -1,0 +1,13 @@
+//! The generic backend tests (`tests/common`) instantiated for good_lp's microlp.
+#![cfg(feature = "good_lp")]
+
+mod common;
+
+use rccs_backends::good_lp_bridge::GoodLpBackend;
+
+backend_tests! {
+    make: GoodLpBackend::microlp(),
+    name: "microlp",
+    progress: false,
+    skip: [],
+}

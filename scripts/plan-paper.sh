@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+#! The main job: plans the paper's 4 m x 3 m mission, writes the plan and its figures, prints the report.
+# Installs the system packages first (scripts/setup.sh, idempotent). Extra arguments go to `rccs plan`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cargo run --release --quiet --bin rccs -- plan scenarios/paper_4x3.toml --time-limit 150 --out out/paper-4x3 "$@"

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+#! Runs the whole rccs test suite: every backend feature on its own, then all features together.
+# Installs the system packages first (scripts/setup.sh, idempotent). Usage: bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+# Each backend alone (the feature gates and the compile_error! for an empty set are part of the API).
+for feature in highs cbc good_lp bnb; do
+  echo "== cargo test -p rccs-backends --no-default-features --features $feature"
+  cargo test -p rccs-backends --no-default-features --features "$feature"
+done
+echo "== cargo test --workspace --all-features"
+cargo test --workspace --all-features

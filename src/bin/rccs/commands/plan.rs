@@ -1,0 +1,340 @@
+//! `rccs plan`: validate, formulate, solve (staged pipeline), decode, verify, and write the plan,
+//! the reports and the figures.
+
+use crate::args::{describe_formulation, num, opt_num, opt_pct, FormulationArgs, SolverArgs};
+use crate::commands::{load_scenario, pipeline_error, safe_dir_name};
+use crate::exit::{CliError, Exit, OrExit};
+use crate::progress::{Progress, ProgressMode};
+use crate::report::{plan_markdown, violation_records, PlanInputs, PlanReport};
+use clap::Args;
+use rccs::pipeline::{run_pipeline, PipelineOptions, PipelineOutcome, Strategy};
+use rccs::plan::Plan;
+use rccs::render::{headings_svg, snapshots_svg, trace_svg, trajectories_svg, RenderError};
+use rccs::scenario::Scenario;
+use rccs::verify::VerifyReport;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// Arguments of `rccs plan`.
+#[derive(Debug, Clone, Args)]
+pub struct PlanArgs {
+    /// The scenario file (TOML).
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: PathBuf,
+    /// Solver settings.
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// plain: one solve of the full model; staged: a quick fixed-chain phase first, whose plan
+    /// warm-starts the full model.
+    #[arg(long, value_name = "S", default_value = "staged")]
+    pub strategy: Strategy,
+    /// Formulation choices.
+    #[command(flatten)]
+    pub formulation: FormulationArgs,
+    /// Output directory (default `out/<scenario name>/`).
+    #[arg(long, short = 'o', value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print only the final summary (no live progress).
+    #[arg(long, short = 'q')]
+    pub quiet: bool,
+    /// Seconds between progress lines when stdout is not a terminal.
+    #[arg(long, value_name = "S", default_value_t = 5.0, hide = true)]
+    pub progress_interval: f64,
+}
+
+/// Every file `plan` may write; stale copies from an earlier run are removed first, so the
+/// directory never mixes two runs.
+const OUTPUT_FILES: [&str; 9] = [
+    "plan.json",
+    "plan.csv",
+    "plan.rejected.json",
+    "report.json",
+    "report.md",
+    "trajectories.svg",
+    "snapshots.svg",
+    "headings.svg",
+    "trace.svg",
+];
+
+/// The figures of a verified plan: file, title, renderer.
+type Renderer = fn(&Scenario, &Plan) -> Result<String, RenderError>;
+const FIGURES: [(&str, &str, Renderer); 3] = [
+    ("trajectories.svg", "Trajectories", trajectories_svg),
+    ("snapshots.svg", "Snapshots per step", snapshots_svg),
+    ("headings.svg", "Headings over time", headings_svg),
+];
+
+/// `plan.rejected.json`: the plan a backend returned and why the verifier rejected it.
+#[derive(Serialize)]
+struct RejectedPlan<'a> {
+    verified: bool,
+    note: &'static str,
+    recomputed_objective: f64,
+    violations: Vec<crate::report::ViolationRecord>,
+    plan: &'a Plan,
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text)
+        .or_exit_with(Exit::Internal, || format!("cannot write {}", path.display()))
+}
+
+/// Runs `rccs plan`.
+pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
+    let scenario = load_scenario(&args.scenario)?;
+    let formulation = args.formulation.options();
+    formulation.validate().or_exit(Exit::BadInput)?;
+    let options = PipelineOptions {
+        backend: args.solver.backend,
+        time_limit: args.solver.time_limit,
+        relative_gap: args.solver.gap,
+        threads: args.solver.threads as usize,
+        seed: args.solver.seed,
+        formulation,
+        strategy: args.strategy,
+        ..PipelineOptions::default()
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(safe_dir_name(&scenario.name)));
+    // Fail before solving if the results could not be written.
+    std::fs::create_dir_all(&out).or_exit_with(Exit::BadInput, || {
+        format!("cannot create the output directory {}", out.display())
+    })?;
+    for f in OUTPUT_FILES {
+        let p = out.join(f);
+        if p.is_file() {
+            std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
+                format!("cannot replace {} from an earlier run", p.display())
+            })?;
+        }
+    }
+
+    let mode = ProgressMode::detect(args.quiet);
+    if mode != ProgressMode::Quiet {
+        println!(
+            "planning {} ({}): {} agents, {} obstacles, {} targets, N̄ = {}; backend {}, time limit {} s, strategy {}, {}",
+            scenario.name,
+            args.scenario.display(),
+            scenario.n_agents(),
+            scenario.obstacles.len(),
+            scenario.targets.len(),
+            scenario.params.max_horizon,
+            args.solver.backend,
+            num(args.solver.time_limit.as_secs_f64(), 3),
+            strategy_name(args.strategy),
+            describe_formulation(&formulation),
+        );
+    }
+    let interval = Duration::try_from_secs_f64(args.progress_interval.max(0.05))
+        .unwrap_or(Duration::from_secs(5));
+    let mut progress = Progress::start(mode, interval, true);
+    let result = run_pipeline(&scenario, &options, &mut progress);
+    progress.finish();
+    let outcome = result.map_err(|e| pipeline_error(e, &args.scenario))?;
+
+    let inputs = PlanInputs {
+        scenario: scenario.name.clone(),
+        scenario_file: args.scenario.display().to_string(),
+        time_limit_s: args.solver.time_limit.as_secs_f64(),
+        relative_gap: args.solver.gap,
+        threads: args.solver.threads as usize,
+        seed: args.solver.seed,
+        strategy: args.strategy,
+        formulation,
+        sampling_period: scenario.params.sampling_period,
+    };
+    write_outputs(&scenario, &outcome, &inputs, &out)
+}
+
+fn strategy_name(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Plain => "plain",
+        Strategy::Staged => "staged",
+    }
+}
+
+/// Writes every output file, prints the summary and picks the exit code.
+fn write_outputs(
+    scenario: &Scenario,
+    outcome: &PipelineOutcome,
+    inputs: &PlanInputs,
+    out: &Path,
+) -> Result<Exit, CliError> {
+    let mut files: Vec<String> = Vec::new();
+    let mut figures: Vec<(&str, &str)> = Vec::new();
+    let mut problems: Vec<String> = Vec::new();
+
+    if let Some(plan) = &outcome.plan {
+        plan.write_json(out.join("plan.json"))
+            .or_exit(Exit::Internal)?;
+        plan.write_csv(out.join("plan.csv")).or_exit(Exit::Internal)?;
+        files.extend(["plan.json".to_string(), "plan.csv".to_string()]);
+        for (file, title, render) in FIGURES {
+            match render(scenario, plan) {
+                Ok(svg) => {
+                    write_file(&out.join(file), &svg)?;
+                    files.push(file.to_string());
+                    figures.push((file, title));
+                }
+                Err(e) => problems.push(format!("cannot draw {file}: {e}")),
+            }
+        }
+    }
+    if let Some((plan, report)) = &outcome.rejected {
+        write_rejected(&out.join("plan.rejected.json"), plan, report)?;
+        files.push("plan.rejected.json".to_string());
+    }
+    let samples: Vec<_> = outcome
+        .trace
+        .iter()
+        .map(|p| (p.time_s, p.incumbent, p.bound))
+        .collect();
+    let title = format!("{} — {}", scenario.name, outcome.backend);
+    let trace_written = match trace_svg(&samples, &title) {
+        Ok(svg) => {
+            write_file(&out.join("trace.svg"), &svg)?;
+            files.push("trace.svg".to_string());
+            true
+        }
+        // Nothing to draw (no incumbent, no bound): not a failure.
+        Err(RenderError::EmptyTrace) => false,
+        Err(e) => {
+            problems.push(format!("cannot draw trace.svg: {e}"));
+            false
+        }
+    };
+    files.extend(["report.json".to_string(), "report.md".to_string()]);
+    let report = PlanReport::new(outcome, inputs, files);
+    write_file(&out.join("report.json"), &report.to_json())?;
+    let md = plan_markdown(
+        &report,
+        outcome,
+        outcome.plan.as_ref(),
+        &figures,
+        trace_written,
+    );
+    write_file(&out.join("report.md"), &md)?;
+
+    print_summary(&report, outcome, out, &figures, trace_written);
+
+    for p in &problems {
+        eprintln!("error: {p}");
+    }
+    if outcome.plan.is_some() {
+        if let Some((_, r)) = &outcome.rejected {
+            eprintln!(
+                "warning: a later solve returned a plan that failed verification ({} violation(s), see {}); the verified plan was kept",
+                r.violations.len(),
+                out.join("plan.rejected.json").display()
+            );
+        }
+        return Ok(if problems.is_empty() {
+            Exit::Success
+        } else {
+            Exit::Internal
+        });
+    }
+    if let Some((_, r)) = &outcome.rejected {
+        let mut msg = format!(
+            "the solver's plan failed verification with {} violation(s); it was written to {}, not as plan.json",
+            r.violations.len(),
+            out.join("plan.rejected.json").display()
+        );
+        for v in r.violations.iter().take(10) {
+            msg.push_str(&format!("\n  {v}"));
+        }
+        if r.violations.len() > 10 {
+            msg.push_str(&format!("\n  ... and {} more", r.violations.len() - 10));
+        }
+        return Err(CliError::internal(msg));
+    }
+    Ok(Exit::NoPlan)
+}
+
+fn write_rejected(path: &Path, plan: &Plan, report: &VerifyReport) -> Result<(), CliError> {
+    let doc = RejectedPlan {
+        verified: false,
+        note: "this plan FAILED verification; it is not a valid plan",
+        recomputed_objective: report.recomputed_objective,
+        violations: violation_records(report),
+        plan,
+    };
+    let text = serde_json::to_string_pretty(&doc).or_exit(Exit::Internal)?;
+    write_file(path, &text)
+}
+
+/// The final summary (printed even with `--quiet`): result, where the files and figures are.
+fn print_summary(
+    report: &PlanReport,
+    outcome: &PipelineOutcome,
+    out: &Path,
+    figures: &[(&str, &str)],
+    trace_written: bool,
+) {
+    let dir = out.display();
+    let head = match (report.verified, report.horizon, report.mission_time_s) {
+        (true, Some(n), Some(t)) => format!(
+            "{} plan, objective {} (bound {}, gap {}), N = {n} steps ({} s), verified",
+            report.status,
+            opt_num(report.objective, 6),
+            opt_num(report.bound, 6),
+            opt_pct(report.gap),
+            num(t, 3)
+        ),
+        _ if !report.violations.is_empty() => format!(
+            "{}: the solver's plan FAILED verification ({} violation(s))",
+            report.status,
+            report.violations.len()
+        ),
+        _ => format!("{}: no plan", report.status),
+    };
+    println!("{}: {head}", report.scenario);
+    let phases: Vec<String> = outcome
+        .phases
+        .iter()
+        .map(|p| {
+            format!(
+                "{} {} in {} s",
+                p.name,
+                p.report.status,
+                num(p.report.time_s, 2)
+            )
+        })
+        .collect();
+    println!(
+        "  {} in {} s{}{}; phases: {}",
+        report.backend,
+        num(report.time_s, 2),
+        report
+            .time_to_first_s
+            .map_or(String::new(), |t| format!(
+                " (first verified plan after {} s)",
+                num(t, 2)
+            )),
+        report
+            .nodes
+            .map_or(String::new(), |n| format!(", {n} nodes")),
+        if phases.is_empty() {
+            "none".to_string()
+        } else {
+            phases.join(", ")
+        }
+    );
+    if report.verified {
+        println!("  plan     {dir}/plan.json, plan.csv");
+    }
+    if !report.violations.is_empty() {
+        println!("  rejected {dir}/plan.rejected.json");
+    }
+    println!("  report   {dir}/report.md, report.json");
+    let mut figs: Vec<&str> = figures.iter().map(|(f, _)| *f).collect();
+    if trace_written {
+        figs.push("trace.svg");
+    }
+    if !figs.is_empty() {
+        println!("  figures  {dir}/{}", figs.join(", "));
+    }
+}

@@ -1,0 +1,132 @@
+//! `rccs`: plan trajectories of a robot chain under visible-light communication from the command line.
+//!
+//! Commands:
+//!
+//! - `rccs plan SCENARIO`: validate, formulate, solve (the staged pipeline), decode and verify;
+//!   writes `plan.json`, `plan.csv`, `report.json`, `report.md` and the figures
+//!   (`trajectories.svg`, `snapshots.svg`, `headings.svg`, `trace.svg`) into `out/<scenario>/`
+//!   (or `--out DIR`). A plan that fails verification is written as `plan.rejected.json`, never
+//!   as `plan.json`.
+//! - `rccs verify SCENARIO PLAN.json`: checks a plan and prints every violation.
+//! - `rccs inspect SCENARIO [--json]`: scenario summary, initial-chain check, model statistics
+//!   per constraint family.
+//! - `rccs export SCENARIO --mps FILE`: the MILP as free MPS.
+//! - `rccs solve-mps FILE [--json]`: solves any free-MPS model with a compiled-in backend.
+//!
+//! # Exit codes
+//!
+//! | code | meaning |
+//! |---|---|
+//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect` and `export` done |
+//! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
+//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts |
+//! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
+//!
+//! Errors are printed as one line `error: ...` naming the file, the field or line and what was
+//! expected.
+
+mod args;
+mod commands;
+mod exit;
+mod progress;
+mod report;
+
+use clap::{Parser, Subcommand};
+use exit::Exit;
+use std::process::ExitCode;
+
+/// The exit-code table printed after every `--help`.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  success: plan written and verified (plan); plan valid (verify); solve finished with a solution (solve-mps); inspect/export done
+  1  no plan: infeasible, unbounded, or no solution within the limits
+  2  bad input: usage, unreadable or invalid scenario / plan / MPS file, unusable output path
+  3  internal failure: a plan that fails verification, a backend error, a figure that cannot be drawn";
+
+/// Plans trajectories for a robot chain (static base, relays, leader) that must keep a
+/// visible-light chain of links while the leader visits every target, as one MILP.
+#[derive(Debug, Parser)]
+#[command(
+    name = "rccs",
+    version,
+    about = "Trajectory planning for robot chains under visible-light communication (one MILP)",
+    long_about = "Trajectory planning for robot chains under visible-light communication.\n\n\
+A static base, relay robots and a leader (unicycles) must keep a directed chain of light links \
+base -> ... -> leader at every time step while the leader visits every target polygon. The plan \
+is the solution of one mixed-integer linear program; every plan a solver returns is checked by \
+an independent verifier before it is written.",
+    after_help = EXIT_CODES,
+    propagate_version = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Validate, formulate, solve, decode and verify a scenario; write the plan, reports and figures.
+    #[command(after_help = EXIT_CODES)]
+    Plan(commands::plan::PlanArgs),
+    /// Check a plan against its scenario and print every violation.
+    #[command(after_help = EXIT_CODES)]
+    Verify(commands::verify::VerifyArgs),
+    /// Summarise a scenario, check its initial chain and show the model statistics per family.
+    #[command(after_help = EXIT_CODES)]
+    Inspect(commands::inspect::InspectArgs),
+    /// Write the scenario's MILP as a free-MPS file.
+    #[command(after_help = EXIT_CODES)]
+    Export(commands::export::ExportArgs),
+    /// Solve any free-MPS model with a compiled-in backend.
+    #[command(name = "solve-mps", after_help = EXIT_CODES)]
+    SolveMps(commands::solve_mps::SolveMpsArgs),
+}
+
+/// Turns a panic into an `error:` line and exit code 3 (a panic is always a bug of rccs).
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown failure".to_string());
+        let at = info
+            .location()
+            .map(|l| format!(" ({}:{})", l.file(), l.line()))
+            .unwrap_or_default();
+        eprintln!("error: internal failure, this is a bug in rccs: {what}{at}");
+        std::process::exit(i32::from(Exit::Internal.code()));
+    }));
+}
+
+fn main() -> ExitCode {
+    install_panic_hook();
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Plan(a) => commands::plan::run(a),
+        Command::Verify(a) => commands::verify::run(a),
+        Command::Inspect(a) => commands::inspect::run(a),
+        Command::Export(a) => commands::export::run(a),
+        Command::SolveMps(a) => commands::solve_mps::run(a),
+    };
+    match result {
+        Ok(exit) => exit.into(),
+        Err(e) => {
+            eprintln!("error: {}", e.message());
+            e.exit.into()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    #[test]
+    fn cli_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

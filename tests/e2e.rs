@@ -1,0 +1,124 @@
+//! End-to-end tests: scenario file → formulate → solve (every compiled-in backend) → decode → verify.
+
+use rccs::backends::{BackendKind, SolveStatus};
+use rccs::formulation::{ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding};
+use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
+use rccs::scenario::Scenario;
+use std::collections::BTreeMap;
+use std::time::Duration;
+
+fn scenario(name: &str) -> Scenario {
+    let path = format!("{}/scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
+    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// Small scenarios every backend must solve to optimality, and whether a plan exists.
+const SMALL: &[(&str, bool)] = &[
+    ("no_relay.toml", true),
+    ("one_relay_wall.toml", true),
+    ("open_far_target.toml", true),
+    ("three_relays.toml", true),
+    ("unreachable_target.toml", false),
+];
+
+/// Backends too slow for some small scenarios within the test budget, with the reason.
+fn skip(kind: BackendKind, name: &str) -> bool {
+    let slow = kind.as_str() == "microlp" || kind.as_str() == "bnb";
+    // microlp and our own branch-and-bound get the two smallest models only (measured: the others
+    // take minutes on 2 cores; their comparisons live in rccs-bench).
+    slow && !matches!(name, "no_relay.toml" | "unreachable_target.toml")
+}
+
+fn solve(s: &Scenario, kind: BackendKind, formulation: FormulationOptions, strategy: Strategy) -> rccs::pipeline::PipelineOutcome {
+    let options = PipelineOptions {
+        backend: kind,
+        time_limit: Duration::from_secs(60),
+        formulation,
+        strategy,
+        ..PipelineOptions::default()
+    };
+    run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+#[test]
+fn every_backend_gives_verified_optimal_plans_that_agree() {
+    let mut optimum: BTreeMap<&str, (String, f64)> = BTreeMap::new();
+    for &kind in BackendKind::ALL {
+        for &(name, feasible) in SMALL {
+            if skip(kind, name) {
+                continue;
+            }
+            let s = scenario(name);
+            let out = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
+            if !feasible {
+                assert_eq!(out.status, SolveStatus::Infeasible, "{kind} on {name}");
+                assert!(out.plan.is_none());
+                continue;
+            }
+            assert_eq!(out.status, SolveStatus::Optimal, "{kind} on {name}");
+            assert!(out.rejected.is_none(), "{kind} on {name}: a plan failed verification");
+            let plan = out.plan.expect("optimal comes with a plan");
+            let check = out.verification.expect("verified plan has a report");
+            assert!(check.is_valid(), "{kind} on {name}: {check}");
+            let obj = out.objective.expect("objective");
+            match optimum.get(name) {
+                Some((first, o)) => assert!(
+                    (obj - o).abs() <= 1e-6 * o.abs().max(1.0),
+                    "{name}: {kind} found {obj}, {first} found {o}"
+                ),
+                None => {
+                    optimum.insert(name, (kind.to_string(), obj));
+                }
+            }
+            assert_eq!(plan.horizon, *plan.target_visits.iter().max().unwrap_or(&0));
+        }
+    }
+}
+
+#[test]
+fn formulation_variants_keep_the_optimum() {
+    let kind = BackendKind::default();
+    let variants = [
+        FormulationOptions { heading: HeadingEncoding::Adjacency, ..FormulationOptions::default() },
+        FormulationOptions { no_facing: NoFacingEncoding::Paper, ..FormulationOptions::default() },
+        FormulationOptions { los: LosEncoding::Faces, ..FormulationOptions::default() },
+    ];
+    for name in ["no_relay.toml", "one_relay_wall.toml", "open_far_target.toml", "three_relays.toml"] {
+        let s = scenario(name);
+        let base = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
+        let reference = base.objective.expect("feasible");
+        for v in &variants {
+            let out = solve(&s, kind, *v, Strategy::Plain);
+            assert_eq!(out.status, SolveStatus::Optimal, "{name} {v:?}");
+            let obj = out.objective.expect("objective");
+            // Faces LOS is more conservative: never better, equal where no corner matters.
+            if v.los == LosEncoding::Faces {
+                assert!(obj >= reference - 1e-6 * reference.abs(), "{name} {v:?}: {obj} < {reference}");
+            } else {
+                assert!((obj - reference).abs() <= 1e-6 * reference.abs().max(1.0), "{name} {v:?}: {obj} vs {reference}");
+            }
+        }
+        // The fixed chain is a restriction: never better than the free chain.
+        let fixed = solve(&s, kind, FormulationOptions { chain: ChainMode::Fixed, ..FormulationOptions::default() }, Strategy::Plain);
+        if let Some(o) = fixed.objective {
+            assert!(o >= reference - 1e-6 * reference.abs(), "{name}: fixed chain {o} < free {reference}");
+        }
+    }
+}
+
+#[test]
+fn staged_pipeline_plans_verify_and_match_plain() {
+    let kind = BackendKind::default();
+    for name in ["one_relay_wall.toml", "three_relays.toml"] {
+        let s = scenario(name);
+        let plain = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
+        let staged = solve(&s, kind, FormulationOptions::default(), Strategy::Staged);
+        assert_eq!(staged.status, SolveStatus::Optimal, "{name}");
+        assert!(staged.verification.as_ref().is_some_and(|v| v.is_valid()));
+        assert_eq!(staged.phases.len(), 2, "{name}: fixed-chain then full");
+        assert_eq!(staged.phases[0].name, "fixed-chain");
+        let (a, b) = (plain.objective.unwrap(), staged.objective.unwrap());
+        assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{name}: plain {a}, staged {b}");
+        assert!(!staged.incumbents.is_empty());
+    }
+}
