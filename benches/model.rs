@@ -8,8 +8,11 @@ use rccs::verify::{verify_plan, VerifyOptions};
 use std::hint::black_box;
 
 fn paper() -> Scenario {
-    Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper_4x3.toml"))
-        .expect("paper scenario")
+    Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/paper_4x3.toml"
+    ))
+    .expect("paper scenario")
 }
 
 /// A paper-size plan: every robot holds still at its start (links of the file-order chain).
@@ -21,7 +24,11 @@ fn still_plan(s: &Scenario) -> Plan {
         .map(|a| AgentControls::idle(n, a.heading_index))
         .collect();
     let links = (0..=n)
-        .map(|_| (0..s.n_agents() - 1).map(|i| rccs::plan::Link::new(i, i + 1)).collect())
+        .map(|_| {
+            (0..s.n_agents() - 1)
+                .map(|i| rccs::plan::Link::new(i, i + 1))
+                .collect()
+        })
         .collect();
     let visits = vec![n; s.targets.len()];
     Plan::from_controls(s, &controls, links, visits).expect("plan from controls")
@@ -31,7 +38,9 @@ fn still_plan(s: &Scenario) -> Plan {
 fn model_build(c: &mut Criterion) {
     let s = paper();
     let o = FormulationOptions::default();
-    c.bench_function("model_build", |b| b.iter(|| formulate(black_box(&s), &o).expect("formulate")));
+    c.bench_function("model_build", |b| {
+        b.iter(|| formulate(black_box(&s), &o).expect("formulate"))
+    });
 }
 
 /// Runs the independent verifier on a paper-size plan (4 agents, N̄ = 8).
@@ -39,7 +48,9 @@ fn verifier(c: &mut Criterion) {
     let s = paper();
     let plan = still_plan(&s);
     let o = VerifyOptions::default();
-    c.bench_function("verify_paper_plan", |b| b.iter(|| verify_plan(black_box(&s), &plan, &o)));
+    c.bench_function("verify_paper_plan", |b| {
+        b.iter(|| verify_plan(black_box(&s), &plan, &o))
+    });
 }
 
 /// Encodes a paper-size plan as a full solution vector of the default model (a MIP start).
@@ -47,7 +58,9 @@ fn encode(c: &mut Criterion) {
     let s = paper();
     let f = formulate(&s, &FormulationOptions::default()).expect("formulate");
     let plan = still_plan(&s);
-    c.bench_function("encode_paper_plan", |b| b.iter(|| f.encode(black_box(&plan))));
+    c.bench_function("encode_paper_plan", |b| {
+        b.iter(|| f.encode(black_box(&plan)))
+    });
 }
 
 criterion_group!(benches, model_build, verifier, encode);

@@ -8,6 +8,6 @@
 pub mod pipeline;
 pub mod render;
 
-pub use rccs_model as model;
 pub use rccs_backends as backends;
+pub use rccs_model as model;
 pub use rccs_model::{formulation, geometry, ir, plan, scenario, verify};

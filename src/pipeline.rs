@@ -342,9 +342,7 @@ pub fn run_pipeline(
         for inc in &phase_incumbents {
             trace.push(PipelineTracePoint {
                 time_s: inc.time_s,
-                incumbent: Some(
-                    best_obj.map_or(inc.objective, |b| b.min(inc.objective)),
-                ),
+                incumbent: Some(best_obj.map_or(inc.objective, |b| b.min(inc.objective))),
                 bound: None,
                 phase: name.to_string(),
             });
@@ -397,10 +395,7 @@ pub fn run_pipeline(
         _ if best.is_some() => SolveStatus::Feasible,
         _ => SolveStatus::NoSolution,
     };
-    let nodes = phases
-        .iter()
-        .map(|p| p.report.nodes)
-        .sum::<Option<u64>>();
+    let nodes = phases.iter().map(|p| p.report.nodes).sum::<Option<u64>>();
     Ok(PipelineOutcome {
         status,
         objective,

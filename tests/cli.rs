@@ -185,7 +185,10 @@ fn every_invalid_scenario_exits_2_with_its_message() {
                 f.display()
             );
             assert!(err.starts_with("error: "), "{err}");
-            assert!(!err.contains("Error {") && !err.contains("Invalid {"), "{err}");
+            assert!(
+                !err.contains("Error {") && !err.contains("Invalid {"),
+                "{err}"
+            );
         }
     }
     // Nothing was planned, so nothing was written.
@@ -317,7 +320,10 @@ fn plan_writes_every_file_and_verify_judges_it() {
     assert_eq!(report["scenario"], "one-relay-wall");
     assert_eq!(report["time_limit_s"], 20.0);
     for key in ["variables", "binaries", "rows", "nonzeros"] {
-        assert!(report["model"][key].as_u64().unwrap_or(0) > 0, "model.{key}");
+        assert!(
+            report["model"][key].as_u64().unwrap_or(0) > 0,
+            "model.{key}"
+        );
     }
     let phases = report["phases"].as_array().expect("phases");
     assert!(phases.iter().any(|p| p["name"] == "full"));
@@ -331,14 +337,20 @@ fn plan_writes_every_file_and_verify_judges_it() {
     assert_eq!(n_agents, 3);
     assert_eq!(report["horizon"], plan["horizon"]);
 
-    assert_eq!(count_class(&out.join("trajectories.svg"), "robot-path"), n_agents);
+    assert_eq!(
+        count_class(&out.join("trajectories.svg"), "robot-path"),
+        n_agents
+    );
     assert_eq!(count_class(&out.join("snapshots.svg"), "panel"), steps);
     count_class(&out.join("headings.svg"), "none");
     count_class(&out.join("trace.svg"), "none");
 
     let md = std::fs::read_to_string(out.join("report.md")).expect("report.md");
     assert!(md.contains("trace.svg"), "{md}");
-    assert!(md.contains("| family |") && md.contains("line_of_sight"), "{md}");
+    assert!(
+        md.contains("| family |") && md.contains("line_of_sight"),
+        "{md}"
+    );
     let csv = std::fs::read_to_string(out.join("plan.csv")).expect("plan.csv");
     assert!(csv.starts_with("agent,role,step,"));
 
@@ -350,14 +362,19 @@ fn plan_writes_every_file_and_verify_judges_it() {
 
     // Tampered: a speed changed at step 1 of the leader.
     let mut speedy = plan.clone();
-    let v = speedy["agents"][2]["states"][1]["speed"].as_f64().expect("speed");
+    let v = speedy["agents"][2]["states"][1]["speed"]
+        .as_f64()
+        .expect("speed");
     speedy["agents"][2]["states"][1]["speed"] = Value::from(v + 1.0);
     let p = out.join("speedy.json");
     std::fs::write(&p, serde_json::to_string(&speedy).expect("json")).expect("write");
     let o = rccs(&["verify", "scenarios/one_relay_wall.toml", s(&p)]);
     expect_code(&o, 3, "verify of a plan with a changed speed");
     let text = stdout(&o);
-    assert!(text.contains("plan INVALID") && text.contains("[speed_bound]"), "{text}");
+    assert!(
+        text.contains("plan INVALID") && text.contains("[speed_bound]"),
+        "{text}"
+    );
 
     // Tampered: the leader moved into the wall at step 1.
     let mut crash = plan;
@@ -366,7 +383,11 @@ fn plan_writes_every_file_and_verify_judges_it() {
     std::fs::write(&p, serde_json::to_string(&crash).expect("json")).expect("write");
     let o = rccs(&["verify", "scenarios/one_relay_wall.toml", s(&p)]);
     expect_code(&o, 3, "verify of a plan through the wall");
-    assert!(stdout(&o).contains("[obstacle_collision(obstacle 0)]"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("[obstacle_collision(obstacle 0)]"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]
@@ -463,7 +484,10 @@ fn inspect_shows_the_chain_and_the_families() {
         "--los",
         "faces",
     ]);
-    assert!(faces < default, "faces {faces} vs separating_lines {default}");
+    assert!(
+        faces < default,
+        "faces {faces} vs separating_lines {default}"
+    );
 }
 
 /// A scenario with no valid plan, whose targets the unsafe `sampled:1` line-of-sight encoding
@@ -511,8 +535,14 @@ fn a_plan_failing_verification_is_rejected_with_exit_3() {
     assert!(!out.join("plan.json").exists());
     let rejected = read_json(&out.join("plan.rejected.json"));
     assert_eq!(rejected["verified"], false);
-    assert!(!rejected["violations"].as_array().expect("violations").is_empty());
+    assert!(!rejected["violations"]
+        .as_array()
+        .expect("violations")
+        .is_empty());
     let report = read_json(&out.join("report.json"));
     assert_eq!(report["verified"], false);
-    assert!(!report["violations"].as_array().expect("violations").is_empty());
+    assert!(!report["violations"]
+        .as_array()
+        .expect("violations")
+        .is_empty());
 }

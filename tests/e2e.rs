@@ -1,7 +1,9 @@
 //! End-to-end tests: scenario file → formulate → solve (every compiled-in backend) → decode → verify.
 
 use rccs::backends::{BackendKind, SolveStatus};
-use rccs::formulation::{ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding};
+use rccs::formulation::{
+    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
+};
 use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
 use rccs::scenario::Scenario;
 use std::collections::BTreeMap;
@@ -29,7 +31,12 @@ fn skip(kind: BackendKind, name: &str) -> bool {
     slow && !matches!(name, "no_relay.toml" | "unreachable_target.toml")
 }
 
-fn solve(s: &Scenario, kind: BackendKind, formulation: FormulationOptions, strategy: Strategy) -> rccs::pipeline::PipelineOutcome {
+fn solve(
+    s: &Scenario,
+    kind: BackendKind,
+    formulation: FormulationOptions,
+    strategy: Strategy,
+) -> rccs::pipeline::PipelineOutcome {
     let options = PipelineOptions {
         backend: kind,
         time_limit: Duration::from_secs(60),
@@ -56,7 +63,10 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
                 continue;
             }
             assert_eq!(out.status, SolveStatus::Optimal, "{kind} on {name}");
-            assert!(out.rejected.is_none(), "{kind} on {name}: a plan failed verification");
+            assert!(
+                out.rejected.is_none(),
+                "{kind} on {name}: a plan failed verification"
+            );
             let plan = out.plan.expect("optimal comes with a plan");
             let check = out.verification.expect("verified plan has a report");
             assert!(check.is_valid(), "{kind} on {name}: {check}");
@@ -79,11 +89,25 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 fn formulation_variants_keep_the_optimum() {
     let kind = BackendKind::default();
     let variants = [
-        FormulationOptions { heading: HeadingEncoding::Adjacency, ..FormulationOptions::default() },
-        FormulationOptions { no_facing: NoFacingEncoding::Paper, ..FormulationOptions::default() },
-        FormulationOptions { los: LosEncoding::Faces, ..FormulationOptions::default() },
+        FormulationOptions {
+            heading: HeadingEncoding::Adjacency,
+            ..FormulationOptions::default()
+        },
+        FormulationOptions {
+            no_facing: NoFacingEncoding::Paper,
+            ..FormulationOptions::default()
+        },
+        FormulationOptions {
+            los: LosEncoding::Faces,
+            ..FormulationOptions::default()
+        },
     ];
-    for name in ["no_relay.toml", "one_relay_wall.toml", "open_far_target.toml", "three_relays.toml"] {
+    for name in [
+        "no_relay.toml",
+        "one_relay_wall.toml",
+        "open_far_target.toml",
+        "three_relays.toml",
+    ] {
         let s = scenario(name);
         let base = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
         let reference = base.objective.expect("feasible");
@@ -93,15 +117,32 @@ fn formulation_variants_keep_the_optimum() {
             let obj = out.objective.expect("objective");
             // Faces LOS is more conservative: never better, equal where no corner matters.
             if v.los == LosEncoding::Faces {
-                assert!(obj >= reference - 1e-6 * reference.abs(), "{name} {v:?}: {obj} < {reference}");
+                assert!(
+                    obj >= reference - 1e-6 * reference.abs(),
+                    "{name} {v:?}: {obj} < {reference}"
+                );
             } else {
-                assert!((obj - reference).abs() <= 1e-6 * reference.abs().max(1.0), "{name} {v:?}: {obj} vs {reference}");
+                assert!(
+                    (obj - reference).abs() <= 1e-6 * reference.abs().max(1.0),
+                    "{name} {v:?}: {obj} vs {reference}"
+                );
             }
         }
         // The fixed chain is a restriction: never better than the free chain.
-        let fixed = solve(&s, kind, FormulationOptions { chain: ChainMode::Fixed, ..FormulationOptions::default() }, Strategy::Plain);
+        let fixed = solve(
+            &s,
+            kind,
+            FormulationOptions {
+                chain: ChainMode::Fixed,
+                ..FormulationOptions::default()
+            },
+            Strategy::Plain,
+        );
         if let Some(o) = fixed.objective {
-            assert!(o >= reference - 1e-6 * reference.abs(), "{name}: fixed chain {o} < free {reference}");
+            assert!(
+                o >= reference - 1e-6 * reference.abs(),
+                "{name}: fixed chain {o} < free {reference}"
+            );
         }
     }
 }
@@ -118,7 +159,10 @@ fn staged_pipeline_plans_verify_and_match_plain() {
         assert_eq!(staged.phases.len(), 2, "{name}: fixed-chain then full");
         assert_eq!(staged.phases[0].name, "fixed-chain");
         let (a, b) = (plain.objective.unwrap(), staged.objective.unwrap());
-        assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{name}: plain {a}, staged {b}");
+        assert!(
+            (a - b).abs() <= 1e-6 * a.abs().max(1.0),
+            "{name}: plain {a}, staged {b}"
+        );
         assert!(!staged.incumbents.is_empty());
     }
 }

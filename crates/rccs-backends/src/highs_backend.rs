@@ -218,7 +218,10 @@ impl Backend for HighsBackend {
 
 /// A model without variables: optimal at its constant if every (empty) row admits 0, else infeasible.
 fn empty_model_outcome(model: &MilpModel) -> RawOutcome {
-    let feasible = model.rows().iter().all(|r| r.lower <= 0.0 && 0.0 <= r.upper);
+    let feasible = model
+        .rows()
+        .iter()
+        .all(|r| r.lower <= 0.0 && 0.0 <= r.upper);
     let constant = model.objective().constant;
     RawOutcome {
         status: if feasible {

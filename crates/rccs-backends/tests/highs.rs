@@ -24,7 +24,9 @@ fn time_limit_model_is_hard() {
         time_limit: Some(Duration::from_secs(10)),
         ..SolveOptions::default()
     };
-    let report = HighsBackend.solve(&model, &options, &mut ()).expect("solve");
+    let report = HighsBackend
+        .solve(&model, &options, &mut ())
+        .expect("solve");
     eprintln!(
         "market_split(5, 7) after 10 s: {} obj {:?} bound {:?} nodes {:?}",
         report.status, report.objective, report.bound, report.nodes

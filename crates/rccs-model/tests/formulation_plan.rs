@@ -5,7 +5,7 @@ use rccs_model::formulation::{formulate, Formulation, FormulationOptions};
 use rccs_model::ir::check::{check_solution, Tolerances};
 use rccs_model::plan::{AgentControls, Link, Plan};
 use rccs_model::scenario::Scenario;
-use rccs_model::verify::{verify_plan, ViolationKind, VerifyOptions};
+use rccs_model::verify::{verify_plan, VerifyOptions, ViolationKind};
 use std::collections::BTreeSet;
 
 /// `no_relay.toml` plus a low box the straight path clears but a link to (2.0, 0.3) crosses.
@@ -88,12 +88,21 @@ fn rejected(
     let (s, f, mut plan) = setup();
     mutate(&mut plan);
     let report = verify_plan(&s, &plan, &VerifyOptions::default());
-    assert!(report.has(&kind), "{name}: verifier did not name it: {report}");
+    assert!(
+        report.has(&kind),
+        "{name}: verifier did not name it: {report}"
+    );
     let x = f.assign(&plan).expect("shape unchanged");
     let fams = violated_families(&f, &x);
-    assert!(fams.contains(family), "{name}: checker families {fams:?}, expected {family}");
+    assert!(
+        fams.contains(family),
+        "{name}: checker families {fams:?}, expected {family}"
+    );
     let tol = Tolerances::default();
-    assert!(!check_solution(&f.model, &x, &tol).is_feasible(&tol), "{name}");
+    assert!(
+        !check_solution(&f.model, &x, &tol).is_feasible(&tol),
+        "{name}"
+    );
     assert!(f.encode(&plan).is_err(), "{name}");
 }
 

@@ -92,8 +92,11 @@ pub trait OrExit<T> {
     /// Maps the error to a [`CliError`] with exit code `exit`.
     fn or_exit(self, exit: Exit) -> Result<T, CliError>;
     /// Like [`OrExit::or_exit`], with a context message in front of the error.
-    fn or_exit_with<C: fmt::Display>(self, exit: Exit, context: impl FnOnce() -> C)
-        -> Result<T, CliError>;
+    fn or_exit_with<C: fmt::Display>(
+        self,
+        exit: Exit,
+        context: impl FnOnce() -> C,
+    ) -> Result<T, CliError>;
 }
 
 impl<T, E> OrExit<T> for Result<T, E>

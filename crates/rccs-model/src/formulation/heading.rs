@@ -16,9 +16,9 @@
 //! `τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)` for every allowed pair (this family then creates τ).
 
 use super::bigm::{add_indicator_le, Indicator};
-use crate::plan::wrap_angle;
 use super::{ConstraintFamily, FormulationContext, FormulationError, HeadingEncoding};
 use crate::ir::VarKind;
+use crate::plan::wrap_angle;
 use std::f64::consts::PI;
 
 /// The `heading_increments` family.
@@ -162,7 +162,13 @@ fn add_adjacency(name: &str, ctx: &mut FormulationContext<'_>) -> Result<(), For
                 );
                 b.add_row(format!("adj_{i}_{k}_{g2}"), f, &row, f64::NEG_INFINITY, 0.0);
             }
-            let tau = b.add_var(format!("dpsiabs_{i}_{k}"), 0.0, hmax, VarKind::Continuous, f);
+            let tau = b.add_var(
+                format!("dpsiabs_{i}_{k}"),
+                0.0,
+                hmax,
+                VarKind::Continuous,
+                f,
+            );
             for g in 0..n_psi {
                 let from = v.heading[i][k][g];
                 if !live(b, from) {

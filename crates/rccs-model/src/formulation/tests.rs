@@ -112,8 +112,14 @@ fn heading_rows_by_hand() {
 
 #[test]
 fn wrap_330_to_0_is_plus_30() {
-    assert!(close(crate::plan::wrap_angle(0.0 - 330f64.to_radians()), 30f64.to_radians()));
-    assert!(close(crate::plan::wrap_angle(330f64.to_radians()), -30f64.to_radians()));
+    assert!(close(
+        crate::plan::wrap_angle(0.0 - 330f64.to_radians()),
+        30f64.to_radians()
+    ));
+    assert!(close(
+        crate::plan::wrap_angle(330f64.to_radians()),
+        -30f64.to_radians()
+    ));
     // In the model: ψ(k) = 330° (g = 11 of 12), ψ(k+1) = 0 forces b2 = 1 and Δψ̄ = +30°.
     let psi_k = 330f64.to_radians();
     let (b1, b2) = (0.0, 1.0);
@@ -138,7 +144,8 @@ fn chain_cone_targets_cost_rows_by_hand() {
     assert!(close(c["ry_1_1"], h0.normal.y));
     // M from the region: max of n·(r_leader − r_base) over the leader's box.
     let free = s.free_region();
-    let maxact = h0.normal.x.max(0.0) * free.max.x + h0.normal.x.min(0.0) * free.min.x
+    let maxact = h0.normal.x.max(0.0) * free.max.x
+        + h0.normal.x.min(0.0) * free.min.x
         + h0.normal.y.max(0.0) * free.max.y
         + h0.normal.y.min(0.0) * free.min.y
         - h0.normal.x * 0.5
@@ -153,7 +160,11 @@ fn chain_cone_targets_cost_rows_by_hand() {
     let (c, lo, _) = row(m, "horizon_0");
     assert!(close(c["N"], 1.0) && close(c["btar_0_2"], -2.0) && !c.contains_key("btar_0_1"));
     let nv = m.var_by_name("N").unwrap();
-    assert_eq!(m.vars()[nv.0].lower, 2.0, "N is at least the earliest possible visit");
+    assert_eq!(
+        m.vars()[nv.0].lower,
+        2.0,
+        "N is at least the earliest possible visit"
+    );
     assert!(close(lo, 0.0));
     // Cost: N + 0.1|a| + 0.1|Δψ̄| over k = 0..N̄−1.
     let obj = &m.objective().coefficients;
@@ -161,7 +172,10 @@ fn chain_cone_targets_cost_rows_by_hand() {
     assert_eq!(obj[n.0], 1.0);
     assert_eq!(obj[m.var_by_name("aabs_1_1").unwrap().0], 0.1);
     assert_eq!(obj[m.var_by_name("dpsiabs_0_0").unwrap().0], 0.1);
-    assert!(m.var_by_name("aabs_0_0").is_none(), "the base never accelerates");
+    assert!(
+        m.var_by_name("aabs_0_0").is_none(),
+        "the base never accelerates"
+    );
     assert!(m.var_by_name("aabs_1_2").is_none(), "no input at k = N̄");
 }
 
@@ -188,7 +202,11 @@ fn collision_rows_by_hand() {
         .iter()
         .filter(|v| v.name.starts_with("bobs_1_0_1_"))
         .collect();
-    assert_eq!(faces.len(), 3, "the face below the floor cannot be chosen and is not created");
+    assert_eq!(
+        faces.len(),
+        3,
+        "the face below the floor cannot be chosen and is not created"
+    );
     let (_, lo, _) = row(m, "obs_any_1_0_1");
     assert_eq!(lo, 1.0);
 }
@@ -216,7 +234,11 @@ fn big_m_valid_and_tight_on_paper_mission() {
                 }
             })
             .sum();
-        assert!(rest.is_finite(), "row {} has an unbounded variable", rowdef.name);
+        assert!(
+            rest.is_finite(),
+            "row {} has an unbounded variable",
+            rowdef.name
+        );
         for &(off, _) in &bm.terms {
             // Indicator contributions: the one switched off at its inactive value, the others active.
             let mut act = rest;
@@ -225,7 +247,11 @@ fn big_m_valid_and_tight_on_paper_mission() {
                 assert_eq!(var.kind, VarKind::Binary);
                 let active_at_one = coef > 0.0;
                 let value = if c == off.0 {
-                    if active_at_one { 0.0 } else { 1.0 }
+                    if active_at_one {
+                        0.0
+                    } else {
+                        1.0
+                    }
                 } else if active_at_one {
                     1.0
                 } else {
@@ -234,8 +260,17 @@ fn big_m_valid_and_tight_on_paper_mission() {
                 act += coef * value;
             }
             let slack = rowdef.upper - act;
-            assert!(slack >= -1e-9, "row {}: M too small by {}", rowdef.name, -slack);
-            assert!(slack <= 1e-6, "row {}: M larger than needed by {slack}", rowdef.name);
+            assert!(
+                slack >= -1e-9,
+                "row {}: M too small by {}",
+                rowdef.name,
+                -slack
+            );
+            assert!(
+                slack <= 1e-6,
+                "row {}: M larger than needed by {slack}",
+                rowdef.name
+            );
             checked += 1;
         }
     }
@@ -276,7 +311,11 @@ fn unreachable_target_gives_an_infeasible_row_not_an_error() {
     ))
     .unwrap();
     let f = formulate(&s, &FormulationOptions::default()).unwrap();
-    assert!(f.vars.target.iter().any(|cols| cols.iter().all(Option::is_none)));
+    assert!(f
+        .vars
+        .target
+        .iter()
+        .any(|cols| cols.iter().all(Option::is_none)));
 }
 
 #[test]

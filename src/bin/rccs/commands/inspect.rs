@@ -328,7 +328,10 @@ fn print_text(
             "  the formulation ({}) accepts the data at k = 0",
             describe_formulation(options)
         ),
-        Some(m) => println!("  the formulation ({}) rejects it: {m}", describe_formulation(options)),
+        Some(m) => println!(
+            "  the formulation ({}) rejects it: {m}",
+            describe_formulation(options)
+        ),
     }
     if let Some(stats) = model {
         let t = &stats.total;

@@ -76,8 +76,9 @@ struct RejectedPlan<'a> {
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text)
-        .or_exit_with(Exit::Internal, || format!("cannot write {}", path.display()))
+    std::fs::write(path, text).or_exit_with(Exit::Internal, || {
+        format!("cannot write {}", path.display())
+    })
 }
 
 /// Runs `rccs plan`.
@@ -170,7 +171,8 @@ fn write_outputs(
     if let Some(plan) = &outcome.plan {
         plan.write_json(out.join("plan.json"))
             .or_exit(Exit::Internal)?;
-        plan.write_csv(out.join("plan.csv")).or_exit(Exit::Internal)?;
+        plan.write_csv(out.join("plan.csv"))
+            .or_exit(Exit::Internal)?;
         files.extend(["plan.json".to_string(), "plan.csv".to_string()]);
         for (file, title, render) in FIGURES {
             match render(scenario, plan) {
@@ -308,12 +310,10 @@ fn print_summary(
         "  {} in {} s{}{}; phases: {}",
         report.backend,
         num(report.time_s, 2),
-        report
-            .time_to_first_s
-            .map_or(String::new(), |t| format!(
-                " (first verified plan after {} s)",
-                num(t, 2)
-            )),
+        report.time_to_first_s.map_or(String::new(), |t| format!(
+            " (first verified plan after {} s)",
+            num(t, 2)
+        )),
         report
             .nodes
             .map_or(String::new(), |n| format!(", {n} nodes")),

@@ -49,10 +49,9 @@ pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
     progress.begin_phase("solve", &stats);
     let result = backend.solve(&model, &options, &mut progress);
     progress.finish();
-    let report = result
-        .or_exit_with(Exit::Internal, || {
-            format!("{}: the solver backend failed", args.file.display())
-        })?;
+    let report = result.or_exit_with(Exit::Internal, || {
+        format!("{}: the solver backend failed", args.file.display())
+    })?;
     let out = MpsReport::new(
         &report,
         &stats,
