@@ -18,11 +18,7 @@ pub fn backend_names() -> String {
 
 /// Help text of `--backend`.
 fn backend_help() -> String {
-    format!(
-        "Solver backend; this build has: {} (default {})",
-        backend_names(),
-        BackendKind::default()
-    )
+    format!("Solver backend; this build has: {}", backend_names())
 }
 
 /// Parses a backend name; the error lists the compiled-in choices.
