@@ -12,6 +12,12 @@
 //! progress callback, so `bound` and `nodes` are always `None` and the observer sees only the start,
 //! the final incumbent and the end.
 //!
+//! Integer range: good_lp's microlp adapter clamps infinite bounds of integer variables to the `i32`
+//! range and refuses finite ones beyond it. The microlp backend therefore rejects such finite bounds up
+//! front ([`BackendError::Rejected`]) and reports `unbounded` when an integer variable without a bound
+//! ends at the clamp (measured: `max x` over integers `x >= 0` otherwise comes back "optimal" at
+//! `x = 2^31 - 1`). [`GoodLpBackend::with_integer_range`] sets the same guard for other solvers.
+//!
 //! Limits: generic good_lp solvers get no options at all ([`GoodLpBackend::new`]); a
 //! [`GoodLpBackend::with_configure`] hook can hand them whatever their model type supports. The
 //! microlp backend ([`GoodLpBackend::microlp`]) passes the remaining time as microlp's own time limit
@@ -69,6 +75,7 @@ pub struct GoodLpBackend<S: Solver = MicroLpSolver> {
     solver: S,
     name: &'static str,
     configure: Configure<S::Model>,
+    integer_range: Option<f64>,
 }
 
 impl<S: Solver> fmt::Debug for GoodLpBackend<S> {
@@ -85,6 +92,7 @@ impl<S: Solver + Clone> Clone for GoodLpBackend<S> {
             solver: self.solver.clone(),
             name: self.name,
             configure: self.configure,
+            integer_range: self.integer_range,
         }
     }
 }
@@ -96,8 +104,40 @@ impl GoodLpBackend<MicroLpSolver> {
             solver: good_lp::microlp as MicroLpSolver,
             name: "good_lp/microlp",
             configure: configure_microlp,
+            integer_range: Some(f64::from(i32::MAX)),
         }
     }
+}
+
+/// Rejects finite integer bounds outside `±range` (the solver cannot represent them).
+fn check_integer_range(
+    model: &MilpModel,
+    range: f64,
+    name: &'static str,
+) -> Result<(), BackendError> {
+    for v in model.vars().iter().filter(|v| v.kind.is_integral()) {
+        for b in [v.lower, v.upper] {
+            if b.is_finite() && b.abs() > range {
+                return Err(BackendError::Rejected {
+                    backend: name,
+                    message: format!(
+                        "integer variable '{}' has bound {b}, beyond the solver's integer range ±{range}",
+                        v.name
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// True when an integer variable without a bound on one side ends at the solver's clamp on that side.
+fn at_artificial_bound(model: &MilpModel, x: &[f64], range: f64) -> bool {
+    model.vars().iter().zip(x).any(|(v, &xv)| {
+        v.kind.is_integral()
+            && ((v.upper == f64::INFINITY && xv >= range - 0.5)
+                || (v.lower == f64::NEG_INFINITY && xv <= -range - 0.5))
+    })
 }
 
 fn configure_microlp(
@@ -126,6 +166,7 @@ impl<S: Solver> GoodLpBackend<S> {
             solver,
             name,
             configure: |m, _| Ok(m),
+            integer_range: None,
         }
     }
 
@@ -135,7 +176,17 @@ impl<S: Solver> GoodLpBackend<S> {
             solver,
             name,
             configure,
+            integer_range: None,
         }
+    }
+}
+
+impl<S: Solver> GoodLpBackend<S> {
+    /// Declares that the solver clamps integer variables to `±range`: finite integer bounds beyond it are
+    /// rejected, and a solution at the clamp of an unbounded integer variable is reported as unbounded.
+    pub fn with_integer_range(mut self, range: f64) -> Self {
+        self.integer_range = Some(range);
+        self
     }
 }
 
@@ -159,6 +210,9 @@ where
         options: &SolveOptions,
         recorder: &mut ProgressRecorder<'_>,
     ) -> Result<RawOutcome, BackendError> {
+        if let Some(range) = self.integer_range {
+            check_integer_range(model, range, self.name)?;
+        }
         let mut vars = ProblemVariables::new();
         let columns: Vec<Variable> = model
             .vars()
@@ -240,6 +294,13 @@ where
                         backend: self.name,
                         message: "the solver returned a non-finite variable value".to_string(),
                     });
+                }
+                if let Some(range) = self.integer_range {
+                    if at_artificial_bound(model, &x, range) {
+                        // The solver stopped at the clamp of an unbounded integer variable: the IR's
+                        // objective keeps improving past it.
+                        return Ok(outcome(SolveStatus::Unbounded));
+                    }
                 }
                 let status = match solution.status() {
                     SolutionStatus::Optimal | SolutionStatus::GapLimit => SolveStatus::Optimal,

@@ -9,5 +9,8 @@ backend_tests! {
     make: GoodLpBackend::microlp(),
     name: "microlp",
     progress: false,
-    skip: [],
+    skip: [
+        observer_can_stop => "good_lp has no callback, so an observer's stop request cannot reach microlp \
+            during a solve (measured: it runs on to its 20 s time limit)",
+    ],
 }

@@ -398,8 +398,12 @@ pub fn observer_stop(backend: &dyn Backend) {
 
 /// Re-solving with the optimum as a MIP start gives the same optimum, with the first incumbent at once
 /// (when the backend reports progress during the solve).
+///
+/// With progress, egout: without a start HiGHS's first incumbent there is 666.6 (optimum 568.1), so a
+/// first incumbent at the optimum shows the start was used. Without progress only the final optimum
+/// can be compared, and the quicker gt2 is used (microlp needs about 35 s for egout, 0.3 s for gt2).
 pub fn mip_start(backend: &dyn Backend, progress: bool) {
-    let model = load("egout.mps");
+    let model = load(if progress { "egout.mps" } else { "gt2.mps" });
     let options = SolveOptions {
         time_limit: Some(INSTANCE_LIMIT),
         ..SolveOptions::default()
