@@ -210,6 +210,8 @@ where
         options: &SolveOptions,
         recorder: &mut ProgressRecorder<'_>,
     ) -> Result<RawOutcome, BackendError> {
+        // `run` is public: a MIP start naming unknown variables must be an error, not a panic.
+        options.validate(model)?;
         if let Some(range) = self.integer_range {
             check_integer_range(model, range, self.name)?;
         }

@@ -89,6 +89,9 @@ impl Backend for HighsBackend {
         options: &SolveOptions,
         recorder: &mut ProgressRecorder<'_>,
     ) -> Result<RawOutcome, BackendError> {
+        // `solve` validated already; `run` is public, and the MIP start's length is a safety condition
+        // of `Highs_setSolution` below, so check again.
+        options.validate(model)?;
         if model.num_vars() == 0 {
             // HiGHS reports "model empty" without a solution; the answer needs no solver.
             return Ok(empty_model_outcome(model));
@@ -516,8 +519,8 @@ impl Highs {
     fn set_start(&mut self, start: &MipStart) -> Result<(), BackendError> {
         let status = match start {
             MipStart::Full(x) => {
-                // SAFETY: `x` has one value per column (checked by `SolveOptions::validate`); the other
-                // arrays are optional and passed as null; HiGHS copies the values.
+                // SAFETY: `x` has one value per column (checked by `SolveOptions::validate` in `run`);
+                // the other arrays are optional and passed as null; HiGHS copies the values.
                 unsafe {
                     Highs_setSolution(
                         self.ptr.as_ptr(),
@@ -536,7 +539,7 @@ impl Highs {
                 let value: Vec<f64> = pairs.iter().map(|&(_, v)| v).collect();
                 let count = to_highs_int(pairs.len(), "MIP start length")?;
                 // SAFETY: `index` and `value` both have `count` entries, indices are in range (checked by
-                // `SolveOptions::validate`), and HiGHS copies them.
+                // `SolveOptions::validate` in `run`), and HiGHS copies them.
                 unsafe {
                     Highs_setSparseSolution(
                         self.ptr.as_ptr(),
@@ -809,6 +812,24 @@ mod tests {
             .solve(&model, &SolveOptions::default(), &mut ())
             .unwrap();
         assert_eq!(report.status, SolveStatus::Unbounded);
+    }
+
+    #[test]
+    fn infeasible_mip_with_an_unbounded_ray_is_infeasible() {
+        // The LP relaxation is unbounded (x) and feasible (y = 0.5); the MIP is infeasible (2y = 1).
+        let mut b = ModelBuilder::new("inf_ray");
+        let f = b.family("f");
+        let x = b.add_var("x", 0.0, f64::INFINITY, VarKind::Integer, f);
+        let y = b.add_var("y", 0.0, 5.0, VarKind::Integer, f);
+        let z = b.add_var("z", 0.0, 5.0, VarKind::Integer, f);
+        b.add_row("odd", f, &[(y, 2.0), (z, 4.0)], 1.0, 1.0);
+        b.add_row("link", f, &[(x, 1.0), (y, -1.0)], 0.0, f64::INFINITY);
+        b.set_objective(Sense::Maximize, &[(x, 1.0)], 0.0);
+        let model = b.build().unwrap();
+        let report = HighsBackend
+            .solve(&model, &SolveOptions::default(), &mut ())
+            .unwrap();
+        assert_eq!(report.status, SolveStatus::Infeasible);
     }
 
     #[test]

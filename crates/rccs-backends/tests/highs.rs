@@ -33,3 +33,64 @@ fn time_limit_model_is_hard() {
     );
     assert_eq!(report.status, SolveStatus::Feasible);
 }
+
+/// A panic inside an observer called from HiGHS's C callback does not unwind into C: it is caught,
+/// HiGHS is interrupted, and the panic resumes in Rust once `Highs_run` has returned.
+#[test]
+fn observer_panic_resumes_after_the_run() {
+    use rccs_backends::{Backend, SolveObserver, SolveOptions};
+    struct Boom;
+    impl SolveObserver for Boom {
+        fn stop_requested(&mut self) -> bool {
+            panic!("observer exploded");
+        }
+    }
+    let model = common::market_split(4, 3);
+    let result = std::panic::catch_unwind(|| {
+        HighsBackend.solve(&model, &SolveOptions::default(), &mut Boom)
+    });
+    let payload = result.expect_err("the observer's panic must come through");
+    let message = payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or_default();
+    assert_eq!(message, "observer exploded");
+    // The thread is still usable for HiGHS afterwards.
+    let again = HighsBackend
+        .solve(
+            &common::small_knapsack("after"),
+            &SolveOptions::default(),
+            &mut (),
+        )
+        .expect("solve");
+    assert_eq!(again.objective, Some(10.0));
+}
+
+/// Changing `threads` between solves on one OS thread works (the thread's scheduler is reset).
+#[test]
+fn thread_count_may_change_between_solves() {
+    use rccs_backends::{Backend, SolveOptions, SolveStatus};
+    let model = common::load("p01.mps");
+    for threads in [1, 2, 1] {
+        let options = SolveOptions {
+            threads,
+            ..SolveOptions::default()
+        };
+        let report = HighsBackend
+            .solve(&model, &options, &mut ())
+            .expect("solve");
+        assert_eq!(report.status, SolveStatus::Optimal, "threads = {threads}");
+        assert_eq!(report.objective, Some(263.0));
+        common::check_report(&model, &report);
+    }
+}
+
+/// The version comes from the linked library.
+#[test]
+fn version_is_reported() {
+    use rccs_backends::Backend;
+    let v = HighsBackend.solver_version().expect("HiGHS has a version");
+    eprintln!("HiGHS {v}");
+    assert!(v.starts_with("1."), "{v}");
+}
