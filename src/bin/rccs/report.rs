@@ -10,6 +10,7 @@ use rccs::formulation::FormulationOptions;
 use rccs::ir::{FamilyStatistics, ModelStatistics};
 use rccs::pipeline::{IncumbentRecord, PipelineOutcome, PipelineTracePoint, Strategy};
 use rccs::plan::Plan;
+use rccs::scenario::Scenario;
 use rccs::verify::VerifyReport;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -284,6 +285,15 @@ pub fn statistics_table(stats: &ModelStatistics) -> String {
     s
 }
 
+/// The scenario's label of agent `i` (`base`, `relays[r]`, `leader`), or `agent i` if unknown.
+fn agent_label(scenario: &Scenario, i: usize) -> String {
+    if i < scenario.n_agents() {
+        scenario.agent_label(i)
+    } else {
+        format!("agent {i}")
+    }
+}
+
 fn strategy_name(s: Strategy) -> &'static str {
     match s {
         Strategy::Plain => "plain",
@@ -295,6 +305,7 @@ fn strategy_name(s: Strategy) -> &'static str {
 pub fn plan_markdown(
     report: &PlanReport,
     outcome: &PipelineOutcome,
+    scenario: &Scenario,
     plan: Option<&Plan>,
     figures: &[(&str, &str)],
     trace_written: bool,
@@ -413,7 +424,13 @@ pub fn plan_markdown(
         for (k, links) in plan.links.iter().enumerate() {
             let l: Vec<String> = links
                 .iter()
-                .map(|l| format!("{} → {}", l.from, l.to))
+                .map(|l| {
+                    format!(
+                        "{} → {}",
+                        agent_label(scenario, l.from),
+                        agent_label(scenario, l.to)
+                    )
+                })
                 .collect();
             let _ = writeln!(s, "| {k} | {} |", l.join(", "));
         }

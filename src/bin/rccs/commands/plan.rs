@@ -214,6 +214,7 @@ fn write_outputs(
     let md = plan_markdown(
         &report,
         outcome,
+        scenario,
         outcome.plan.as_ref(),
         &figures,
         trace_written,
