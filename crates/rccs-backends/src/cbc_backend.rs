@@ -84,7 +84,11 @@
 //! - a solution → optimal if the bound-implied gap is within the requested gap (`|objective − bound| ≤
 //!   g·|objective|`, or `≤ 1e-9·max(1, |objective|)`, round-off on an objective near 0 — CBC's own
 //!   default absolute gap is `1e-10`), or if the model has no integer variable and CBC proved the LP
-//!   optimal; otherwise feasible;
+//!   optimal, or if CBC completed the search (status 0, secondary status 0, or 1 = root worse than the incumbent's cutoff; no time limit
+//!   reached):
+//!   CBC then leaves its best possible value stale when the tree runs out under a good incumbent, so
+//!   the bound reported is the one the completed search implies (objective ∓ the allowed gap) when
+//!   that is tighter; otherwise feasible;
 //! - no solution: stopped on a limit → no solution; abandoned (numerical difficulties) or finished
 //!   without a solution and without an infeasibility proof → [`BackendError::Solver`].
 
@@ -570,10 +574,36 @@ impl<'m> Problem<'m> {
             };
         };
         let objective = self.model.objective_value(&x);
-        let bound =
-            bound.and_then(|b| consistent_bound(self.model.objective().sense, objective, b));
+        let sense = self.model.objective().sense;
+        let mut bound = bound.and_then(|b| consistent_bound(sense, objective, b));
+        // A search CBC completed (status 0, secondary 0, no limit hit) proves the incumbent within the
+        // requested gap, but CBC does not always update its best possible value when the tree runs
+        // out (with a MIP start at the optimum it stays at the root bound): the completed search
+        // itself implies the bound `objective ∓ allowed gap`, used when it is the tighter one.
+        // Secondary status 1 with a solution: the relaxation was worse than the incumbent's cutoff
+        // (a MIP start at the optimum cuts off the root), which also completes the search.
+        let completed = status == 0
+            && matches!(
+                secondary,
+                Secondary::Other(0) | Secondary::RelaxationInfeasible
+            )
+            && !cbc.is_seconds_limit_reached()
+            && self.has_integers;
+        if completed {
+            let allowed =
+                (requested_gap * objective.abs()).max(ABS_GAP_TOL * objective.abs().max(1.0));
+            let implied = match sense {
+                Sense::Minimize => objective - allowed,
+                Sense::Maximize => objective + allowed,
+            };
+            bound = Some(match (sense, bound) {
+                (_, None) => implied,
+                (Sense::Minimize, Some(b)) => b.max(implied),
+                (Sense::Maximize, Some(b)) => b.min(implied),
+            });
+        }
         let lp_optimal = !self.has_integers && cbc.is_proven_optimal();
-        let status = if lp_optimal || within_gap(objective, bound, requested_gap) {
+        let status = if lp_optimal || completed || within_gap(objective, bound, requested_gap) {
             SolveStatus::Optimal
         } else {
             SolveStatus::Feasible

@@ -422,12 +422,17 @@ pub fn mip_start(backend: &dyn Backend, progress: bool) {
         .solve(&model, &with_start, &mut rec)
         .expect("solve with start");
     eprintln!(
-        "{}: time to first {:?} without start, {:?} with start (totals {:.3} s, {:.3} s)",
+        "{}: time to first {:?} without start, {:?} with start (totals {:.3} s, {:.3} s); \
+         with start: status {:?}, objective {:?}, bound {:?}, nodes {:?}",
         backend.name(),
         first.time_to_first_s,
         second.time_to_first_s,
         first.time_s,
-        second.time_s
+        second.time_s,
+        second.status,
+        second.objective,
+        second.bound,
+        second.nodes
     );
     assert_eq!(second.status, SolveStatus::Optimal);
     assert!(close(
