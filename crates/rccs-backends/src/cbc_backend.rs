@@ -84,9 +84,8 @@
 //! - a solution → optimal if the bound-implied gap is within the requested gap (`|objective − bound| ≤
 //!   g·|objective|`, or `≤ 1e-9·max(1, |objective|)`, round-off on an objective near 0 — CBC's own
 //!   default absolute gap is `1e-10`), or if the model has no integer variable and CBC proved the LP
-//!   optimal, or if CBC completed the search (status 0, secondary status 0, or 1 = root worse than the incumbent's cutoff; no time limit
-//!   reached):
-//!   CBC then leaves its best possible value stale when the tree runs out under a good incumbent, so
+//!   optimal, or if CBC completed the search (status 0 with secondary status 0, or 1 = root worse
+//!   than the incumbent's cutoff; no time limit reached): CBC then leaves its best possible value stale when the tree runs out under a good incumbent, so
 //!   the bound reported is the one the completed search implies (objective ∓ the allowed gap) when
 //!   that is tighter; otherwise feasible;
 //! - no solution: stopped on a limit → no solution; abandoned (numerical difficulties) or finished
