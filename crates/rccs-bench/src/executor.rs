@@ -1,0 +1,221 @@
+//! The executor: runs every run of an [`ExperimentPlan`] through the plan pipeline, one after the
+//! other, and reports to its observers (the shape of argmin's `core::executor::Executor`).
+//!
+//! ```no_run
+//! use rccs_bench::{Executor, Experiment, ObserverMode, ProgressMode, ProgressObserver};
+//! use std::time::Duration;
+//! let plan = Experiment::load("benches/experiments/quick.toml")?;
+//! let mut results = Executor::new(plan)
+//!     .add_observer(ProgressObserver::new(ProgressMode::detect(), Duration::from_secs(10)), ObserverMode::Always)
+//!     .run();
+//! rccs_bench::output::write_outputs(&mut results, "bench-out/quick".as_ref())?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Runs are sequential (a benchmark that runs two solvers at once measures their contention); a
+//! failing run (a formulation or backend error) is recorded with its error and the experiment goes on.
+
+use crate::environment::Environment;
+use crate::experiment::{ExperimentPlan, RunSpec};
+use crate::observers::{Observe, ObserverMode, Observers, RunProgress};
+use crate::record::{Results, RunRecord, SCHEMA_VERSION};
+use rccs::backends::{relative_gap, SolveEvent};
+use rccs::ir::ModelStatistics;
+use rccs::pipeline::{run_pipeline, PipelineObserver, PipelineOptions};
+use std::time::{Duration, Instant};
+
+/// Runs an experiment.
+pub struct Executor {
+    plan: ExperimentPlan,
+    observers: Observers,
+}
+
+impl Executor {
+    /// An executor for `plan`, with no observer.
+    pub fn new(plan: ExperimentPlan) -> Executor {
+        Executor {
+            plan,
+            observers: Observers::new(),
+        }
+    }
+
+    /// Adds an observer with its [`ObserverMode`].
+    #[must_use]
+    pub fn add_observer<O: Observe + 'static>(
+        mut self,
+        observer: O,
+        mode: ObserverMode,
+    ) -> Executor {
+        self.observers.push(observer, mode);
+        self
+    }
+
+    /// The experiment this executor runs.
+    pub fn plan(&self) -> &ExperimentPlan {
+        &self.plan
+    }
+
+    /// Runs every run in order and returns the results.
+    pub fn run(mut self) -> Results {
+        let start = Instant::now();
+        let mut environment = Environment::start(&self.plan.backends());
+        self.observers.observe_init(&self.plan);
+        let total = self.plan.runs.len();
+        let mut runs = Vec::with_capacity(total);
+        let mut plans = Vec::with_capacity(total);
+        for spec in &self.plan.runs {
+            self.observers.observe_run_start(spec, total);
+            let (record, plan) = run_one(&self.plan, spec, &mut self.observers);
+            self.observers.observe_run_end(spec, &record);
+            runs.push(record);
+            plans.push(plan);
+        }
+        environment.finish(start.elapsed().as_secs_f64());
+        let results = Results {
+            schema_version: SCHEMA_VERSION,
+            experiment: self.plan.experiment.clone(),
+            experiment_origin: self.plan.origin.clone(),
+            environment,
+            skipped_backends: self.plan.skipped_backends.clone(),
+            runs,
+            plans,
+        };
+        self.observers.observe_final(&results);
+        results
+    }
+}
+
+/// Adapts the pipeline's observer to [`RunProgress`] events.
+struct RunAdapter<'a> {
+    spec: &'a RunSpec,
+    observers: &'a mut Observers,
+    phase: String,
+    best: Option<f64>,
+    bound: Option<f64>,
+    nodes: Option<u64>,
+    index: u64,
+}
+
+impl RunAdapter<'_> {
+    fn emit(&mut self, elapsed_s: f64, new_best: bool) {
+        let progress = RunProgress {
+            phase: self.phase.clone(),
+            elapsed_s,
+            incumbent: self.best,
+            bound: self.bound,
+            gap: relative_gap(self.best, self.bound),
+            nodes: self.nodes,
+            new_best,
+            index: self.index,
+        };
+        self.index += 1;
+        self.observers.observe_progress(self.spec, &progress);
+    }
+}
+
+impl PipelineObserver for RunAdapter<'_> {
+    fn phase_started(&mut self, phase: &str, _statistics: &ModelStatistics) {
+        self.phase = phase.to_string();
+        self.nodes = None;
+    }
+
+    fn event(&mut self, phase: &str, offset_s: f64, event: &SolveEvent<'_>) {
+        // The pipeline minimises; bounds of restricted phases are not bounds of the full model.
+        let full = phase == "full";
+        match *event {
+            SolveEvent::Incumbent { time_s, objective } => {
+                let better = self.best.is_none_or(|b| objective < b);
+                if better {
+                    self.best = Some(objective);
+                }
+                self.emit(offset_s + time_s, better);
+            }
+            SolveEvent::Bound { time_s, bound } => {
+                if full {
+                    self.bound = Some(bound);
+                }
+                self.emit(offset_s + time_s, false);
+            }
+            SolveEvent::Tick {
+                time_s,
+                bound,
+                nodes,
+                ..
+            } => {
+                if full && bound.is_some() {
+                    self.bound = bound;
+                }
+                self.nodes = nodes;
+                self.emit(offset_s + time_s, false);
+            }
+            SolveEvent::Started { .. } | SolveEvent::Finished { .. } => {}
+        }
+    }
+}
+
+/// Runs one spec: the pipeline with the run's options, then the record.
+fn run_one(
+    plan: &ExperimentPlan,
+    spec: &RunSpec,
+    observers: &mut Observers,
+) -> (RunRecord, Option<rccs::plan::Plan>) {
+    let e = &plan.experiment;
+    let loaded = &plan.scenarios[spec.scenario_index];
+    let mut record = RunRecord::from_spec(spec, &loaded.file, e.threads, e.relative_gap);
+    let Some(backend) = spec.backend_kind() else {
+        record.error = Some(format!(
+            "backend '{}' is not compiled into this build",
+            spec.backend
+        ));
+        return (record, None);
+    };
+    let options = PipelineOptions {
+        backend,
+        time_limit: Duration::from_secs_f64(spec.time_limit_s),
+        relative_gap: e.relative_gap,
+        threads: e.threads,
+        seed: spec.seed,
+        formulation: spec.formulation_options,
+        strategy: spec.variant,
+        restricted_share: e.restricted_share,
+        ..PipelineOptions::default()
+    };
+    let mut adapter = RunAdapter {
+        spec,
+        observers,
+        phase: String::new(),
+        best: None,
+        bound: None,
+        nodes: None,
+        index: 0,
+    };
+    let start = Instant::now();
+    match run_pipeline(&loaded.scenario, &options, &mut adapter) {
+        Ok(outcome) => {
+            record.status = Some(outcome.status);
+            record.verified = outcome.plan.is_some();
+            record.rejected_plan = outcome.rejected.is_some();
+            record.objective = outcome.objective;
+            record.bound = outcome.bound;
+            record.gap = outcome.gap;
+            record.nodes = outcome.nodes;
+            record.time_s = outcome.time_s;
+            record.time_to_first_incumbent_s = outcome
+                .incumbents
+                .iter()
+                .map(|i| i.time_s)
+                .min_by(f64::total_cmp);
+            record.time_to_first_verified_s = outcome.time_to_first_s;
+            record.model = Some(outcome.statistics);
+            record.phases = outcome.phases;
+            record.incumbents = outcome.incumbents;
+            record.trace = outcome.trace;
+            (record, outcome.plan)
+        }
+        Err(err) => {
+            record.error = Some(err.to_string());
+            record.time_s = start.elapsed().as_secs_f64();
+            (record, None)
+        }
+    }
+}

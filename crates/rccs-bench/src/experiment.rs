@@ -1,0 +1,778 @@
+//! Experiments: the TOML file format, its validation (errors name the field), and the expanded run list.
+//!
+//! An experiment is a list of run groups; each group is the cross product scenarios × backends ×
+//! formulations × variants, with one time limit, repeated `repetitions` times:
+//!
+//! ```toml
+//! name = "quick"
+//! description = "small scenarios, short limits"
+//! repetitions = 3            # default 3 (a group may override)
+//! threads = 1                # solver threads per run (default 1)
+//! seed = 0                   # solver seed (default 0)
+//! seed_per_repetition = false  # true: repetition r uses seed + r - 1 (default false: same seed)
+//! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
+//! restricted_share = 0.4     # staged pipeline: budget share of the fixed-chain phase (default 0.4)
+//! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
+//!
+//! [formulations]             # named formulation options; `default` is always defined
+//! paper_facing = { no_facing = "paper" }
+//!
+//! [[runs]]
+//! scenarios = ["../../scenarios/no_relay.toml"]   # relative to the experiment file
+//! backends = ["all"]                               # names, or "all" = every compiled-in backend
+//! variants = ["plain", "staged"]                   # default ["staged"]
+//! formulations = ["default"]                       # default ["default"]
+//! time_limit_s = 10
+//! repetitions = 1                                  # optional override
+//! ```
+//!
+//! [`Experiment::from_toml_str`] parses (unknown keys are errors), [`Experiment::resolve`] checks
+//! every value, loads every scenario and expands the runs into an [`ExperimentPlan`]. Runs are
+//! ordered repetition-major (every cell once, then every cell again, ...) so that slow drifts of
+//! the machine hit every backend alike.
+
+use rccs::backends::BackendKind;
+use rccs::formulation::FormulationOptions;
+use rccs::pipeline::Strategy;
+use rccs::scenario::{Scenario, ScenarioError};
+use serde::{Deserialize, Serialize};
+use std::collections::{BTreeMap, HashMap};
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// The name of the formulation that is always defined ([`FormulationOptions::default`]).
+pub const DEFAULT_FORMULATION: &str = "default";
+
+/// Every backend name the project knows, with the rccs-bench feature that compiles it in.
+pub const KNOWN_BACKENDS: [(&str, &str); 4] = [
+    ("highs", "highs"),
+    ("cbc", "cbc"),
+    ("microlp", "good_lp"),
+    ("bnb", "bnb"),
+];
+
+fn default_repetitions() -> usize {
+    3
+}
+fn default_threads() -> usize {
+    1
+}
+fn default_gap() -> f64 {
+    1e-6
+}
+fn default_share() -> f64 {
+    0.4
+}
+fn default_variants() -> Vec<Strategy> {
+    vec![Strategy::Staged]
+}
+fn default_formulation_names() -> Vec<String> {
+    vec![DEFAULT_FORMULATION.to_string()]
+}
+
+/// An experiment file (see the [module docs](self) for the format).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Experiment {
+    /// Name; also the default output directory `bench-out/<name>/`.
+    pub name: String,
+    /// Free text, copied into the summary.
+    #[serde(default)]
+    pub description: String,
+    /// Repetitions of every run (a group may override). Default 3.
+    #[serde(default = "default_repetitions")]
+    pub repetitions: usize,
+    /// Solver threads per run. Default 1.
+    #[serde(default = "default_threads")]
+    pub threads: usize,
+    /// Solver seed. Default 0.
+    #[serde(default)]
+    pub seed: u64,
+    /// Whether repetition `r` uses `seed + r − 1` (measuring seed variance) instead of the same
+    /// seed (measuring timing noise). Default false.
+    #[serde(default)]
+    pub seed_per_repetition: bool,
+    /// Relative gap at which a run stops. Default `1e-6`.
+    #[serde(default = "default_gap")]
+    pub relative_gap: f64,
+    /// Budget share of the staged pipeline's fixed-chain phase, in (0, 1). Default 0.4.
+    #[serde(default = "default_share")]
+    pub restricted_share: f64,
+    /// What to do with a backend the experiment names that is not compiled in: `error` (default)
+    /// or `skip` (the summary lists the skipped backends).
+    #[serde(default)]
+    pub missing_backends: MissingBackends,
+    /// Named formulation options; `default` is [`FormulationOptions::default`] unless redefined.
+    #[serde(default)]
+    pub formulations: BTreeMap<String, FormulationOptions>,
+    /// The run groups.
+    pub runs: Vec<RunGroup>,
+}
+
+/// What to do with a known backend that is not compiled into this build.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MissingBackends {
+    /// Refuse the experiment, listing the compiled-in backends.
+    #[default]
+    Error,
+    /// Leave the backend's runs out (recorded in [`ExperimentPlan::skipped_backends`]).
+    Skip,
+}
+
+/// One block of runs: the cross product of its lists, with one time limit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunGroup {
+    /// Scenario files, relative to the experiment file's directory.
+    pub scenarios: Vec<PathBuf>,
+    /// Backend names (`highs`, `cbc`, `microlp`, `bnb`) or `all` (every compiled-in backend).
+    pub backends: Vec<String>,
+    /// Pipeline variants. Default `["staged"]`.
+    #[serde(default = "default_variants")]
+    pub variants: Vec<Strategy>,
+    /// Names of formulations (keys of the experiment's `formulations`). Default `["default"]`.
+    #[serde(default = "default_formulation_names")]
+    pub formulations: Vec<String>,
+    /// Wall-clock limit of every run of the group, in seconds.
+    pub time_limit_s: f64,
+    /// Overrides the experiment's repetitions.
+    #[serde(default)]
+    pub repetitions: Option<usize>,
+}
+
+/// Errors of reading and validating an experiment; each names the file and the field.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    /// The experiment file could not be read.
+    #[error("{}: cannot read experiment file: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Not TOML, or not the shape of an experiment (unknown key, wrong type, missing key).
+    #[error("{origin}{}: TOML error{}: {message}", at(*line, *column), in_field(field.as_deref()))]
+    Parse {
+        /// The file (or label).
+        origin: String,
+        /// 1-based line, when known.
+        line: Option<usize>,
+        /// 1-based column, when known.
+        column: Option<usize>,
+        /// Dotted path of the offending key, when it can be located.
+        field: Option<String>,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value the runner cannot accept.
+    #[error("{origin}: invalid `{field}`: {message}")]
+    Invalid {
+        /// The file (or label).
+        origin: String,
+        /// Dotted path with indices, e.g. `runs[1].time_limit_s`.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A backend that is not compiled into this build (or does not exist).
+    #[error("{origin}: invalid `{field}`: {message}; this build has: {}", available.join(", "))]
+    Backend {
+        /// The file (or label).
+        origin: String,
+        /// Dotted path, e.g. `runs[0].backends[1]`.
+        field: String,
+        /// Why it is refused.
+        message: String,
+        /// The compiled-in backends.
+        available: Vec<&'static str>,
+    },
+    /// A scenario file that does not load.
+    #[error("{origin}: invalid `{field}`: {source}")]
+    Scenario {
+        /// The file (or label).
+        origin: String,
+        /// Dotted path, e.g. `runs[0].scenarios[2]`.
+        field: String,
+        /// The scenario's own error (with its file, line and field).
+        #[source]
+        source: Box<ScenarioError>,
+    },
+}
+
+impl ExperimentError {
+    /// The dotted path of the offending field, when the error has one.
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            ExperimentError::Io { .. } => None,
+            ExperimentError::Parse { field, .. } => field.as_deref(),
+            ExperimentError::Invalid { field, .. }
+            | ExperimentError::Backend { field, .. }
+            | ExperimentError::Scenario { field, .. } => Some(field),
+        }
+    }
+}
+
+fn at(line: Option<usize>, column: Option<usize>) -> String {
+    match (line, column) {
+        (Some(l), Some(c)) => format!(":{l}:{c}"),
+        (Some(l), None) => format!(":{l}"),
+        _ => String::new(),
+    }
+}
+
+fn in_field(field: Option<&str>) -> String {
+    field.map(|f| format!(" in `{f}`")).unwrap_or_default()
+}
+
+/// One run of an expanded experiment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSpec {
+    /// Index in the run list (0-based, execution order).
+    pub id: usize,
+    /// Index of the group (`runs[group]`) it comes from.
+    pub group: usize,
+    /// Repetition, 1-based.
+    pub repetition: usize,
+    /// Index into [`ExperimentPlan::scenarios`].
+    pub scenario_index: usize,
+    /// The scenario's name.
+    pub scenario: String,
+    /// The formulation's name (a key of the experiment's `formulations`).
+    pub formulation: String,
+    /// The formulation options.
+    pub formulation_options: FormulationOptions,
+    /// The backend's name ([`BackendKind::as_str`]).
+    pub backend: String,
+    /// The pipeline variant.
+    pub variant: Strategy,
+    /// The run's time limit in seconds.
+    pub time_limit_s: f64,
+    /// Solver seed of this run.
+    pub seed: u64,
+}
+
+impl RunSpec {
+    /// The backend to run (the name was checked against the compiled-in backends).
+    pub fn backend_kind(&self) -> Option<BackendKind> {
+        self.backend.parse().ok()
+    }
+
+    /// A one-line label, e.g. `no-relay highs staged default #1`.
+    pub fn label(&self) -> String {
+        format!(
+            "{} {} {} {} #{}",
+            self.scenario,
+            self.backend,
+            strategy_name(self.variant),
+            self.formulation,
+            self.repetition
+        )
+    }
+}
+
+/// `plain` or `staged`.
+pub fn strategy_name(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Plain => "plain",
+        Strategy::Staged => "staged",
+    }
+}
+
+/// A scenario of an experiment, loaded and validated.
+#[derive(Debug, Clone)]
+pub struct LoadedScenario {
+    /// The path as written in the experiment file.
+    pub file: PathBuf,
+    /// The resolved path that was read.
+    pub path: PathBuf,
+    /// The scenario.
+    pub scenario: Scenario,
+}
+
+/// A validated experiment with its scenarios loaded and its runs expanded.
+#[derive(Debug, Clone)]
+pub struct ExperimentPlan {
+    /// The experiment as parsed (with `default` added to `formulations`).
+    pub experiment: Experiment,
+    /// Where the experiment came from (a path or a label).
+    pub origin: String,
+    /// Every distinct scenario, in first-use order.
+    pub scenarios: Vec<LoadedScenario>,
+    /// Every run, in execution order.
+    pub runs: Vec<RunSpec>,
+    /// Backends named by the experiment but not compiled in, left out (`missing_backends = "skip"`).
+    pub skipped_backends: Vec<String>,
+}
+
+impl ExperimentPlan {
+    /// The sum of all time limits: an upper bound on solver time (formulation, verification and
+    /// chart drawing come on top; they take seconds).
+    pub fn total_time_limit(&self) -> Duration {
+        Duration::from_secs_f64(self.runs.iter().map(|r| r.time_limit_s).sum())
+    }
+
+    /// The distinct backends of the experiment, in [`BackendKind::ALL`] order.
+    pub fn backends(&self) -> Vec<BackendKind> {
+        BackendKind::ALL
+            .iter()
+            .copied()
+            .filter(|k| self.runs.iter().any(|r| r.backend == k.as_str()))
+            .collect()
+    }
+}
+
+impl Experiment {
+    /// Parses experiment TOML; `origin` labels errors. Unknown keys are errors.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Experiment, ExperimentError> {
+        toml::from_str::<Experiment>(text).map_err(|e| parse_error(&e, text, origin))
+    }
+
+    /// Reads and parses an experiment file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Experiment, ExperimentError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Experiment::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Reads, validates and expands an experiment file; scenario paths are relative to its directory.
+    pub fn load(path: impl AsRef<Path>) -> Result<ExperimentPlan, ExperimentError> {
+        let path = path.as_ref();
+        let experiment = Experiment::from_file(path)?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        experiment.resolve(base, &path.display().to_string())
+    }
+
+    /// Checks every value, loads the scenarios (paths relative to `base_dir`) and expands the runs.
+    pub fn resolve(
+        &self,
+        base_dir: &Path,
+        origin: &str,
+    ) -> Result<ExperimentPlan, ExperimentError> {
+        let invalid = |field: &str, message: String| ExperimentError::Invalid {
+            origin: origin.to_string(),
+            field: field.to_string(),
+            message,
+        };
+        if self.name.trim().is_empty() {
+            return Err(invalid("name", "must not be empty".into()));
+        }
+        if self.repetitions == 0 {
+            return Err(invalid("repetitions", "must be at least 1".into()));
+        }
+        if self.threads == 0 {
+            return Err(invalid("threads", "must be at least 1".into()));
+        }
+        if !(self.relative_gap.is_finite() && self.relative_gap >= 0.0) {
+            return Err(invalid(
+                "relative_gap",
+                format!("must be a finite number >= 0, got {}", self.relative_gap),
+            ));
+        }
+        if !(self.restricted_share > 0.0 && self.restricted_share < 1.0) {
+            return Err(invalid(
+                "restricted_share",
+                format!("must lie in (0, 1), got {}", self.restricted_share),
+            ));
+        }
+        let mut experiment = self.clone();
+        experiment
+            .formulations
+            .entry(DEFAULT_FORMULATION.to_string())
+            .or_default();
+        for (name, f) in &experiment.formulations {
+            if name.trim().is_empty() {
+                return Err(invalid(
+                    "formulations",
+                    "a formulation name is empty".into(),
+                ));
+            }
+            f.validate()
+                .map_err(|e| invalid(&format!("formulations.{name}"), e.to_string()))?;
+        }
+        if experiment.runs.is_empty() {
+            return Err(invalid("runs", "needs at least one [[runs]] group".into()));
+        }
+
+        let available: Vec<&'static str> = BackendKind::ALL.iter().map(|k| k.as_str()).collect();
+        let mut scenarios: Vec<LoadedScenario> = Vec::new();
+        let mut scenario_by_path: HashMap<PathBuf, usize> = HashMap::new();
+        let mut cells: Vec<Cell> = Vec::new();
+        let mut skipped: Vec<String> = Vec::new();
+        let mut seen: HashMap<(usize, &'static str, &'static str, String), usize> = HashMap::new();
+
+        for (g, group) in experiment.runs.iter().enumerate() {
+            let field = |f: &str| format!("runs[{g}].{f}");
+            if !(group.time_limit_s.is_finite() && group.time_limit_s > 0.0) {
+                return Err(invalid(
+                    &field("time_limit_s"),
+                    format!(
+                        "must be a positive number of seconds, got {}",
+                        group.time_limit_s
+                    ),
+                ));
+            }
+            let reps = group.repetitions.unwrap_or(experiment.repetitions);
+            if reps == 0 {
+                return Err(invalid(&field("repetitions"), "must be at least 1".into()));
+            }
+            for (name, list_empty) in [
+                ("scenarios", group.scenarios.is_empty()),
+                ("backends", group.backends.is_empty()),
+                ("variants", group.variants.is_empty()),
+                ("formulations", group.formulations.is_empty()),
+            ] {
+                if list_empty {
+                    return Err(invalid(&field(name), "must not be empty".into()));
+                }
+            }
+            // Backends.
+            let mut kinds: Vec<BackendKind> = Vec::new();
+            for (b, name) in group.backends.iter().enumerate() {
+                let wanted = name.trim().to_ascii_lowercase();
+                let found: Vec<BackendKind> = if wanted == "all" {
+                    BackendKind::ALL.to_vec()
+                } else {
+                    match wanted.parse::<BackendKind>() {
+                        Ok(k) => vec![k],
+                        Err(_) => {
+                            let known = KNOWN_BACKENDS.iter().find(|(n, _)| *n == wanted);
+                            if known.is_some()
+                                && experiment.missing_backends == MissingBackends::Skip
+                            {
+                                if !skipped.contains(&wanted) {
+                                    skipped.push(wanted.clone());
+                                }
+                                continue;
+                            }
+                            let message = match known {
+                                Some((n, feature)) => format!(
+                                    "backend '{n}' is not compiled into this build (build rccs-bench with `--features {feature}`)"
+                                ),
+                                None => format!(
+                                    "unknown backend '{name}' (known: highs, cbc, microlp, bnb, or all)"
+                                ),
+                            };
+                            return Err(ExperimentError::Backend {
+                                origin: origin.to_string(),
+                                field: field(&format!("backends[{b}]")),
+                                message,
+                                available: available.clone(),
+                            });
+                        }
+                    }
+                };
+                for k in found {
+                    if !kinds.contains(&k) {
+                        kinds.push(k);
+                    }
+                }
+            }
+            // Formulations.
+            for (f, name) in group.formulations.iter().enumerate() {
+                if !experiment.formulations.contains_key(name) {
+                    let known: Vec<&str> =
+                        experiment.formulations.keys().map(|s| s.as_str()).collect();
+                    return Err(invalid(
+                        &field(&format!("formulations[{f}]")),
+                        format!(
+                            "no formulation named '{name}' (defined: {}; add it under [formulations])",
+                            known.join(", ")
+                        ),
+                    ));
+                }
+            }
+            // Variants: duplicates are an error.
+            for (v, variant) in group.variants.iter().enumerate() {
+                if group.variants[..v].contains(variant) {
+                    return Err(invalid(
+                        &field(&format!("variants[{v}]")),
+                        format!("'{}' is listed twice", strategy_name(*variant)),
+                    ));
+                }
+            }
+            // Scenarios.
+            let mut group_scenarios = Vec::new();
+            for (s, file) in group.scenarios.iter().enumerate() {
+                let path = if file.is_absolute() {
+                    file.clone()
+                } else {
+                    base_dir.join(file)
+                };
+                let idx = match scenario_by_path.get(&path) {
+                    Some(&i) => i,
+                    None => {
+                        let scenario = Scenario::from_file(&path).map_err(|source| {
+                            ExperimentError::Scenario {
+                                origin: origin.to_string(),
+                                field: field(&format!("scenarios[{s}]")),
+                                source: Box::new(source),
+                            }
+                        })?;
+                        if let Some(other) =
+                            scenarios.iter().find(|l| l.scenario.name == scenario.name)
+                        {
+                            return Err(invalid(
+                                &field(&format!("scenarios[{s}]")),
+                                format!(
+                                    "{} has the scenario name '{}', like {}; names must be unique within an experiment",
+                                    path.display(),
+                                    scenario.name,
+                                    other.path.display()
+                                ),
+                            ));
+                        }
+                        scenarios.push(LoadedScenario {
+                            file: file.clone(),
+                            path: path.clone(),
+                            scenario,
+                        });
+                        scenario_by_path.insert(path, scenarios.len() - 1);
+                        scenarios.len() - 1
+                    }
+                };
+                if group_scenarios.contains(&idx) {
+                    return Err(invalid(
+                        &field(&format!("scenarios[{s}]")),
+                        format!("{} is listed twice", file.display()),
+                    ));
+                }
+                group_scenarios.push(idx);
+            }
+            for &si in &group_scenarios {
+                for f in &group.formulations {
+                    for &v in &group.variants {
+                        for &k in &kinds {
+                            let key = (si, k.as_str(), strategy_name(v), f.clone());
+                            if let Some(&other) = seen.get(&key) {
+                                return Err(invalid(
+                                    &format!("runs[{g}]"),
+                                    format!(
+                                        "scenario '{}' × backend {} × variant {} × formulation {} is already in runs[{other}]; each combination may appear once",
+                                        scenarios[si].scenario.name,
+                                        k.as_str(),
+                                        strategy_name(v),
+                                        f
+                                    ),
+                                ));
+                            }
+                            seen.insert(key, g);
+                            cells.push(Cell {
+                                group: g,
+                                scenario: si,
+                                backend: k,
+                                variant: v,
+                                formulation: f.clone(),
+                                time_limit_s: group.time_limit_s,
+                                repetitions: reps,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+
+        if cells.is_empty() {
+            return Err(ExperimentError::Backend {
+                origin: origin.to_string(),
+                field: "runs".into(),
+                message: format!(
+                    "no run left: every backend it names is missing from this build (skipped: {})",
+                    skipped.join(", ")
+                ),
+                available,
+            });
+        }
+        let max_reps = cells.iter().map(|c| c.repetitions).max().unwrap_or(1);
+        let mut runs = Vec::new();
+        for rep in 1..=max_reps {
+            for c in &cells {
+                if rep > c.repetitions {
+                    continue;
+                }
+                let seed = if experiment.seed_per_repetition {
+                    experiment.seed.wrapping_add(rep as u64 - 1)
+                } else {
+                    experiment.seed
+                };
+                runs.push(RunSpec {
+                    id: runs.len(),
+                    group: c.group,
+                    repetition: rep,
+                    scenario_index: c.scenario,
+                    scenario: scenarios[c.scenario].scenario.name.clone(),
+                    formulation: c.formulation.clone(),
+                    formulation_options: experiment.formulations[&c.formulation],
+                    backend: c.backend.as_str().to_string(),
+                    variant: c.variant,
+                    time_limit_s: c.time_limit_s,
+                    seed,
+                });
+            }
+        }
+        Ok(ExperimentPlan {
+            experiment,
+            origin: origin.to_string(),
+            scenarios,
+            runs,
+            skipped_backends: skipped,
+        })
+    }
+}
+
+/// One cell of the cross product (before repetition).
+struct Cell {
+    group: usize,
+    scenario: usize,
+    backend: BackendKind,
+    variant: Strategy,
+    formulation: String,
+    time_limit_s: f64,
+    repetitions: usize,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parse errors with the field's path
+// ---------------------------------------------------------------------------------------------
+
+fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> ExperimentError {
+    let span = e.span();
+    let (line, column) = match span.as_ref().map(|s| line_col(text, s.start)) {
+        Some((l, c)) => (Some(l), Some(c)),
+        None => (None, None),
+    };
+    let message = e.message().trim().to_string();
+    let mut field = span.and_then(|s| key_path_at(text, s.start));
+    // A missing key is reported on the table that lacks it: name the key too.
+    if let Some(missing) = message
+        .strip_prefix("missing field `")
+        .and_then(|m| m.split('`').next())
+    {
+        field = Some(match field {
+            Some(f) if !f.is_empty() => format!("{f}.{missing}"),
+            _ => missing.to_string(),
+        });
+    }
+    ExperimentError::Parse {
+        origin: origin.to_string(),
+        line,
+        column,
+        field,
+        message,
+    }
+}
+
+/// 1-based line and column (in characters) of a byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = text.get(..offset).unwrap_or(text);
+    let line = before.matches('\n').count() + 1;
+    let col = before
+        .rsplit('\n')
+        .next()
+        .map(|l| l.chars().count())
+        .unwrap_or(0)
+        + 1;
+    (line, col)
+}
+
+/// The dotted path (with array indices) of the innermost key or value covering `offset`.
+fn key_path_at(text: &str, offset: usize) -> Option<String> {
+    let doc = DeTable::parse(text).ok()?;
+    let mut best: Option<(usize, String)> = None;
+    walk_table(doc.get_ref(), "", offset, &mut best);
+    best.map(|(_, p)| p)
+}
+
+fn consider(span: Range<usize>, path: &str, offset: usize, best: &mut Option<(usize, String)>) {
+    if span.start <= offset && offset < span.end.max(span.start + 1) {
+        let len = span.end.saturating_sub(span.start);
+        if best.as_ref().is_none_or(|(l, _)| len <= *l) {
+            *best = Some((len, path.to_string()));
+        }
+    }
+}
+
+fn walk_table(t: &DeTable<'_>, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
+    for (k, v) in t.iter() {
+        let path = if prefix.is_empty() {
+            k.get_ref().to_string()
+        } else {
+            format!("{prefix}.{}", k.get_ref())
+        };
+        consider(k.span(), &path, offset, best);
+        walk_value(v, &path, offset, best);
+    }
+}
+
+fn walk_value(
+    v: &Spanned<DeValue<'_>>,
+    path: &str,
+    offset: usize,
+    best: &mut Option<(usize, String)>,
+) {
+    consider(v.span(), path, offset, best);
+    match v.get_ref() {
+        DeValue::Table(t) => walk_table(t, path, offset, best),
+        DeValue::Array(a) => {
+            for (i, item) in a.iter().enumerate() {
+                walk_value(item, &format!("{path}[{i}]"), offset, best);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OK: &str = r#"
+name = "t"
+[[runs]]
+scenarios = ["no_relay.toml"]
+backends = ["all"]
+time_limit_s = 5
+"#;
+
+    fn scenarios_dir() -> PathBuf {
+        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios"))
+    }
+
+    #[test]
+    fn minimal_experiment_expands() {
+        let e = Experiment::from_toml_str(OK, "t.toml").expect("parses");
+        let plan = e.resolve(&scenarios_dir(), "t.toml").expect("valid");
+        assert_eq!(plan.runs.len(), 3 * BackendKind::ALL.len());
+        assert_eq!(plan.scenarios.len(), 1);
+        // Repetition-major order.
+        assert!(plan
+            .runs
+            .windows(2)
+            .all(|w| w[0].repetition <= w[1].repetition));
+        assert!(plan.runs.iter().all(|r| r.variant == Strategy::Staged));
+    }
+
+    #[test]
+    fn type_error_names_the_field() {
+        let text = OK.replace("time_limit_s = 5", "time_limit_s = \"five\"");
+        let err = Experiment::from_toml_str(&text, "t.toml").unwrap_err();
+        assert_eq!(err.field(), Some("runs[0].time_limit_s"), "{err}");
+        assert!(err.to_string().contains("runs[0].time_limit_s"), "{err}");
+    }
+
+    #[test]
+    fn missing_key_names_the_field() {
+        let text = OK.replace("time_limit_s = 5", "");
+        let err = Experiment::from_toml_str(&text, "t.toml").unwrap_err();
+        assert!(err.to_string().contains("time_limit_s"), "{err}");
+    }
+}

@@ -1,0 +1,128 @@
+//! Writing an experiment's results: `results.json`, `results.csv`, `summary.md`, `charts/*.svg` and
+//! the verified plans `plans/run-<id>.json`.
+//!
+//! Stale outputs of an earlier experiment in the same directory (these files, and the `charts/`
+//! and `plans/` folders) are removed first, so a directory never mixes two experiments.
+
+pub mod charts;
+pub mod csv;
+pub mod summary;
+
+use crate::record::Results;
+use std::path::{Path, PathBuf};
+
+pub use charts::{ChartError, ChartFile, ChartKind};
+
+/// The files at the top of the output directory.
+pub const TOP_FILES: [&str; 3] = ["results.json", "results.csv", "summary.md"];
+
+/// Errors while writing the outputs.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// A file or folder could not be written or removed.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A chart could not be drawn.
+    #[error(transparent)]
+    Chart(#[from] ChartError),
+    /// The results could not be serialised.
+    #[error("cannot serialise the results: {0}")]
+    Json(#[from] serde_json::Error),
+    /// A plan could not be written.
+    #[error("cannot write plan {path}: {message}", path = path.display())]
+    Plan {
+        /// The plan file.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> OutputError + '_ {
+    move |source| OutputError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// What [`write_outputs`] wrote.
+#[derive(Debug, Clone)]
+pub struct Written {
+    /// Every file, in writing order.
+    pub files: Vec<PathBuf>,
+    /// The charts.
+    pub charts: Vec<ChartFile>,
+}
+
+/// Creates `dir` (with parents) and removes stale outputs of an earlier experiment. Call it before
+/// running so that an unwritable directory fails before any solve.
+pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    for f in TOP_FILES {
+        let p = dir.join(f);
+        if p.is_file() {
+            std::fs::remove_file(&p).map_err(io(&p))?;
+        }
+    }
+    for sub in ["charts", "plans"] {
+        let p = dir.join(sub);
+        if p.is_dir() {
+            std::fs::remove_dir_all(&p).map_err(io(&p))?;
+        }
+    }
+    Ok(())
+}
+
+/// Writes every output of `results` into `dir` (see the [module docs](self)) and returns what it
+/// wrote. Sets each record's `plan_file` to the plan it writes, so call it on the results you
+/// keep: `results.json` lists the plan files.
+pub fn write_outputs(results: &mut Results, dir: &Path) -> Result<Written, OutputError> {
+    prepare_dir(dir)?;
+    let mut files = Vec::new();
+    let plans_dir = dir.join("plans");
+    for (record, plan) in results.runs.iter_mut().zip(&results.plans) {
+        let Some(plan) = plan else {
+            record.plan_file = None;
+            continue;
+        };
+        std::fs::create_dir_all(&plans_dir).map_err(io(&plans_dir))?;
+        let rel = format!("plans/run-{}.json", record.id);
+        let path = dir.join(&rel);
+        plan.write_json(&path).map_err(|e| OutputError::Plan {
+            path: path.clone(),
+            message: e.to_string(),
+        })?;
+        record.plan_file = Some(rel);
+        files.push(path);
+    }
+
+    let charts = charts::charts(results)?;
+    let charts_dir = dir.join("charts");
+    std::fs::create_dir_all(&charts_dir).map_err(io(&charts_dir))?;
+    for c in &charts {
+        let path = dir.join(&c.path);
+        std::fs::write(&path, &c.svg).map_err(io(&path))?;
+        files.push(path);
+    }
+
+    let json = serde_json::to_string_pretty(&*results)?;
+    let path = dir.join("results.json");
+    std::fs::write(&path, json + "\n").map_err(io(&path))?;
+    files.push(path);
+
+    let path = dir.join("results.csv");
+    std::fs::write(&path, csv::to_csv(&results.runs)).map_err(io(&path))?;
+    files.push(path);
+
+    let path = dir.join("summary.md");
+    std::fs::write(&path, summary::summary_markdown(results, &charts)).map_err(io(&path))?;
+    files.push(path);
+
+    Ok(Written { files, charts })
+}

@@ -1,0 +1,342 @@
+//! What one run records, the results of an experiment, and the figures derived from a run's trace.
+
+use crate::environment::Environment;
+use crate::experiment::{Experiment, RunSpec};
+use rccs::backends::{relative_gap, SolveStatus};
+use rccs::formulation::FormulationOptions;
+use rccs::ir::ModelStatistics;
+use rccs::pipeline::{IncumbentRecord, PhaseOutcome, PipelineTracePoint, Strategy};
+use rccs::plan::Plan;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Version of the `results.json` layout.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Everything one run produced. Figures a backend cannot give are `None`; times are seconds since
+/// the start of the run's pipeline (formulation included).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Index in execution order.
+    pub id: usize,
+    /// The `[[runs]]` group it comes from.
+    pub group: usize,
+    /// Repetition, 1-based.
+    pub repetition: usize,
+    /// Scenario name.
+    pub scenario: String,
+    /// Scenario file as written in the experiment.
+    pub scenario_file: String,
+    /// Formulation name.
+    pub formulation: String,
+    /// Formulation options.
+    pub formulation_options: FormulationOptions,
+    /// Backend name.
+    pub backend: String,
+    /// Pipeline variant.
+    pub variant: Strategy,
+    /// Time limit in seconds.
+    pub time_limit_s: f64,
+    /// Solver threads.
+    pub threads: usize,
+    /// Solver seed.
+    pub seed: u64,
+    /// Relative gap at which the run stops.
+    pub relative_gap: f64,
+    /// Final status (of the full model); `None` if the run failed with an error.
+    pub status: Option<SolveStatus>,
+    /// The pipeline's error, if the run failed.
+    pub error: Option<String>,
+    /// Whether the run ended with a plan that passed the verifier.
+    pub verified: bool,
+    /// Whether a backend returned a plan that the verifier rejected (never counted as a plan).
+    pub rejected_plan: bool,
+    /// Objective of the best verified plan (recomputed from the plan).
+    pub objective: Option<f64>,
+    /// Dual bound of the full model.
+    pub bound: Option<f64>,
+    /// `|objective − bound| / |objective|`.
+    pub gap: Option<f64>,
+    /// Branch-and-bound nodes over all phases (where every phase reported them).
+    pub nodes: Option<u64>,
+    /// Wall-clock seconds of the run.
+    pub time_s: f64,
+    /// Seconds until the first incumbent any phase's solver reported (before verification).
+    pub time_to_first_incumbent_s: Option<f64>,
+    /// Seconds until the first plan that passed the verifier (plans are decoded and verified when
+    /// a phase ends, so for `plain` this is the end of the solve).
+    pub time_to_first_verified_s: Option<f64>,
+    /// Statistics of the full model.
+    pub model: Option<ModelStatistics>,
+    /// The phases with their full solver reports (solution vectors dropped).
+    pub phases: Vec<PhaseOutcome>,
+    /// Every incumbent with the phase that found it.
+    pub incumbents: Vec<IncumbentRecord>,
+    /// Incumbent and bound over time (bounds of the full model only).
+    pub trace: Vec<PipelineTracePoint>,
+    /// The verified plan's file, relative to the output directory (`plans/run-<id>.json`).
+    pub plan_file: Option<String>,
+}
+
+impl RunRecord {
+    /// The fields of the run that come from its spec, with no outcome yet.
+    pub fn from_spec(spec: &RunSpec, scenario_file: &Path, threads: usize, gap: f64) -> RunRecord {
+        RunRecord {
+            id: spec.id,
+            group: spec.group,
+            repetition: spec.repetition,
+            scenario: spec.scenario.clone(),
+            scenario_file: scenario_file.display().to_string(),
+            formulation: spec.formulation.clone(),
+            formulation_options: spec.formulation_options,
+            backend: spec.backend.clone(),
+            variant: spec.variant,
+            time_limit_s: spec.time_limit_s,
+            threads,
+            seed: spec.seed,
+            relative_gap: gap,
+            status: None,
+            error: None,
+            verified: false,
+            rejected_plan: false,
+            objective: None,
+            bound: None,
+            gap: None,
+            nodes: None,
+            time_s: 0.0,
+            time_to_first_incumbent_s: None,
+            time_to_first_verified_s: None,
+            model: None,
+            phases: Vec::new(),
+            incumbents: Vec::new(),
+            trace: Vec::new(),
+            plan_file: None,
+        }
+    }
+
+    /// The state of the run at `t` seconds, from its trace (see [`GapAt`]).
+    pub fn gap_at(&self, t: f64) -> GapAt {
+        gap_at(&self.trace, self.time_limit_s, t)
+    }
+
+    /// The cell the run belongs to: (scenario, formulation, variant, backend).
+    pub fn cell(&self) -> (&str, &str, Strategy, &str) {
+        (
+            &self.scenario,
+            &self.formulation,
+            self.variant,
+            &self.backend,
+        )
+    }
+}
+
+/// The gap of a run at one time, read off its trace.
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+pub enum GapAt {
+    /// A relative gap (incumbent and bound known).
+    Gap(f64),
+    /// An incumbent, but no bound of the full model yet.
+    NoBound,
+    /// No incumbent yet.
+    NoIncumbent,
+    /// The time lies beyond the run's time limit: no figure.
+    BeyondLimit,
+}
+
+impl GapAt {
+    /// The gap, if there is one.
+    pub fn value(self) -> Option<f64> {
+        match self {
+            GapAt::Gap(g) => Some(g),
+            _ => None,
+        }
+    }
+
+    /// A sort key: gaps first (ascending), then no bound, no incumbent, beyond the limit.
+    pub fn rank(self) -> (u8, f64) {
+        match self {
+            GapAt::Gap(g) => (0, g),
+            GapAt::NoBound => (1, 0.0),
+            GapAt::NoIncumbent => (2, 0.0),
+            GapAt::BeyondLimit => (3, 0.0),
+        }
+    }
+}
+
+/// The gap at `t` seconds of a pipeline trace of a run with limit `limit_s`.
+///
+/// The incumbent at `t` is the best (lowest: the pipeline minimises) incumbent of any point at or
+/// before `t`, the bound the latest bound of the full model at or before `t`; a run that ended
+/// before `t` keeps its final state. `t` beyond the limit is [`GapAt::BeyondLimit`].
+pub fn gap_at(trace: &[PipelineTracePoint], limit_s: f64, t: f64) -> GapAt {
+    if t > limit_s * (1.0 + 1e-9) {
+        return GapAt::BeyondLimit;
+    }
+    let (incumbent, bound) = state_at(trace, t);
+    match (incumbent, bound) {
+        (None, _) => GapAt::NoIncumbent,
+        (Some(_), None) => GapAt::NoBound,
+        (i, b) => relative_gap(i, b).map_or(GapAt::NoBound, GapAt::Gap),
+    }
+}
+
+/// Best incumbent and latest bound at `t` (see [`gap_at`]).
+pub fn state_at(trace: &[PipelineTracePoint], t: f64) -> (Option<f64>, Option<f64>) {
+    let mut incumbent: Option<f64> = None;
+    let mut bound: Option<f64> = None;
+    let mut points: Vec<&PipelineTracePoint> = trace.iter().filter(|p| p.time_s <= t).collect();
+    points.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    for p in points {
+        if let Some(i) = p.incumbent.filter(|v| v.is_finite()) {
+            incumbent = Some(incumbent.map_or(i, |c: f64| c.min(i)));
+        }
+        if let Some(b) = p.bound.filter(|v| v.is_finite()) {
+            bound = Some(b);
+        }
+    }
+    (incumbent, bound)
+}
+
+/// One step of [`trace_steps`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TraceStep {
+    /// Seconds since the run started.
+    pub time_s: f64,
+    /// Best incumbent so far.
+    pub incumbent: Option<f64>,
+    /// Latest bound of the full model so far.
+    pub bound: Option<f64>,
+    /// Their relative gap.
+    pub gap: Option<f64>,
+}
+
+/// The step function of a trace: at every trace time, the best incumbent, latest bound and gap.
+pub fn trace_steps(trace: &[PipelineTracePoint]) -> Vec<TraceStep> {
+    let mut points: Vec<&PipelineTracePoint> = trace.iter().collect();
+    points.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    let mut out: Vec<TraceStep> = Vec::new();
+    let mut incumbent: Option<f64> = None;
+    let mut bound: Option<f64> = None;
+    for p in points {
+        if let Some(i) = p.incumbent.filter(|v| v.is_finite()) {
+            incumbent = Some(incumbent.map_or(i, |c: f64| c.min(i)));
+        }
+        if let Some(b) = p.bound.filter(|v| v.is_finite()) {
+            bound = Some(b);
+        }
+        let step = TraceStep {
+            time_s: p.time_s,
+            incumbent,
+            bound,
+            gap: relative_gap(incumbent, bound),
+        };
+        match out.last_mut() {
+            Some(last) if last.time_s == p.time_s => *last = step,
+            _ => out.push(step),
+        }
+    }
+    out
+}
+
+/// The results of an experiment: what ran, where, and every run's record.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Results {
+    /// Layout version ([`SCHEMA_VERSION`]).
+    pub schema_version: u32,
+    /// The experiment (with `default` in its formulations).
+    pub experiment: Experiment,
+    /// Where it came from.
+    pub experiment_origin: String,
+    /// Machine, build, crate and solver versions, dates.
+    pub environment: Environment,
+    /// Backends the experiment names that this build lacks, left out.
+    #[serde(default)]
+    pub skipped_backends: Vec<String>,
+    /// One record per run, in execution order.
+    pub runs: Vec<RunRecord>,
+    /// The verified plan of each run (written to `plans/`, not into `results.json`).
+    #[serde(skip)]
+    pub plans: Vec<Option<Plan>>,
+}
+
+impl Results {
+    /// Reads `results.json` back (plans are not part of it).
+    pub fn from_json(text: &str) -> Result<Results, serde_json::Error> {
+        serde_json::from_str(text)
+    }
+
+    /// The distinct scenario names, in first-run order.
+    pub fn scenarios(&self) -> Vec<&str> {
+        let mut out: Vec<&str> = Vec::new();
+        for r in &self.runs {
+            if !out.contains(&r.scenario.as_str()) {
+                out.push(&r.scenario);
+            }
+        }
+        out
+    }
+
+    /// The distinct backend names, in first-run order.
+    pub fn backends(&self) -> Vec<&str> {
+        let mut out: Vec<&str> = Vec::new();
+        for r in &self.runs {
+            if !out.contains(&r.backend.as_str()) {
+                out.push(&r.backend);
+            }
+        }
+        out
+    }
+}
+
+/// Median (mean of the two middle values for an even count), min and max of `values`.
+pub fn median_min_max(values: &[f64]) -> Option<(f64, f64, f64)> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| !x.is_nan()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let median = if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    };
+    Some((median, v[0], v[n - 1]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(t: f64, i: Option<f64>, b: Option<f64>) -> PipelineTracePoint {
+        PipelineTracePoint {
+            time_s: t,
+            incumbent: i,
+            bound: b,
+            phase: "full".into(),
+        }
+    }
+
+    #[test]
+    fn gap_at_carries_state_forward() {
+        let trace = vec![
+            p(0.0, None, None),
+            p(1.0, Some(10.0), None),
+            p(2.0, None, Some(8.0)),
+            p(3.0, Some(9.0), None),
+        ];
+        assert_eq!(gap_at(&trace, 60.0, 0.5), GapAt::NoIncumbent);
+        assert_eq!(gap_at(&trace, 60.0, 1.5), GapAt::NoBound);
+        assert_eq!(gap_at(&trace, 60.0, 2.5), GapAt::Gap(0.2));
+        let g = gap_at(&trace, 60.0, 50.0).value().unwrap();
+        assert!((g - 1.0 / 9.0).abs() < 1e-12);
+        assert_eq!(gap_at(&trace, 60.0, 61.0), GapAt::BeyondLimit);
+    }
+
+    #[test]
+    fn medians() {
+        assert_eq!(median_min_max(&[3.0, 1.0, 2.0]), Some((2.0, 1.0, 3.0)));
+        assert_eq!(median_min_max(&[4.0, 1.0]), Some((2.5, 1.0, 4.0)));
+        assert_eq!(median_min_max(&[]), None);
+    }
+}

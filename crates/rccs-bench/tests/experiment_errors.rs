@@ -1,0 +1,221 @@
+//! Experiment files with mistakes: every error names the offending field (and the file).
+
+use rccs::backends::BackendKind;
+use rccs_bench::{Experiment, ExperimentError};
+use std::path::PathBuf;
+
+fn scenarios_dir() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios"))
+}
+
+const GOOD: &str = r#"
+name = "t"
+repetitions = 2
+
+[formulations]
+paper = { no_facing = "paper" }
+
+[[runs]]
+scenarios = ["no_relay.toml"]
+backends = ["all"]
+variants = ["plain", "staged"]
+formulations = ["default", "paper"]
+time_limit_s = 5
+"#;
+
+/// Parses and resolves `text`, expecting an error that names `field`.
+fn error_of(text: &str) -> ExperimentError {
+    match Experiment::from_toml_str(text, "exp.toml") {
+        Err(e) => e,
+        Ok(e) => e
+            .resolve(&scenarios_dir(), "exp.toml")
+            .expect_err("the experiment should be refused"),
+    }
+}
+
+fn assert_names(text: &str, field: &str) {
+    let err = error_of(text);
+    let msg = err.to_string();
+    assert_eq!(err.field(), Some(field), "{msg}");
+    assert!(
+        msg.contains(field),
+        "message does not name `{field}`: {msg}"
+    );
+    assert!(
+        msg.contains("exp.toml"),
+        "message does not name the file: {msg}"
+    );
+}
+
+#[test]
+fn good_experiment_resolves() {
+    let e = Experiment::from_toml_str(GOOD, "exp.toml").unwrap();
+    let plan = e.resolve(&scenarios_dir(), "exp.toml").unwrap();
+    assert_eq!(plan.runs.len(), 2 * 2 * 2 * BackendKind::ALL.len());
+    assert!(plan.skipped_backends.is_empty());
+}
+
+#[test]
+fn unknown_key_is_refused_with_its_name() {
+    let err = error_of(&GOOD.replace("time_limit_s = 5", "time_limit_s = 5\ntime_limt = 3"));
+    let msg = err.to_string();
+    assert!(msg.contains("time_limt"), "{msg}");
+    assert!(msg.contains("exp.toml:"), "{msg}");
+    let err = error_of(&GOOD.replace("repetitions = 2", "repetitons = 2"));
+    assert!(err.to_string().contains("repetitons"), "{err}");
+}
+
+#[test]
+fn wrong_types_name_the_field() {
+    assert_names(
+        &GOOD.replace("time_limit_s = 5", "time_limit_s = \"five\""),
+        "runs[0].time_limit_s",
+    );
+    assert_names(
+        &GOOD.replace("repetitions = 2", "repetitions = -1"),
+        "repetitions",
+    );
+    assert_names(
+        &GOOD.replace(
+            r#"variants = ["plain", "staged"]"#,
+            r#"variants = ["plain", "fast"]"#,
+        ),
+        "runs[0].variants[1]",
+    );
+    assert_names(
+        &GOOD.replace(r#"no_facing = "paper""#, r#"no_facing = "sometimes""#),
+        "formulations.paper.no_facing",
+    );
+}
+
+#[test]
+fn bad_values_name_the_field() {
+    assert_names(
+        &GOOD.replace("time_limit_s = 5", "time_limit_s = 0"),
+        "runs[0].time_limit_s",
+    );
+    assert_names(
+        &GOOD.replace("time_limit_s = 5", "time_limit_s = nan"),
+        "runs[0].time_limit_s",
+    );
+    assert_names(
+        &GOOD.replace("repetitions = 2", "repetitions = 0"),
+        "repetitions",
+    );
+    assert_names(&GOOD.replace(r#"name = "t""#, r#"name = " ""#), "name");
+    assert_names(
+        &GOOD.replace(
+            r#"formulations = ["default", "paper"]"#,
+            r#"formulations = ["default", "papr"]"#,
+        ),
+        "runs[0].formulations[1]",
+    );
+    assert_names(
+        &GOOD.replace(
+            r#"variants = ["plain", "staged"]"#,
+            r#"variants = ["plain", "plain"]"#,
+        ),
+        "runs[0].variants[1]",
+    );
+    assert_names(
+        &GOOD.replace(r#"backends = ["all"]"#, "backends = []"),
+        "runs[0].backends",
+    );
+    assert_names(
+        &GOOD.replace(
+            r#"paper = { no_facing = "paper" }"#,
+            "paper = { los = { sampled = { points = 0 } } }",
+        ),
+        "formulations.paper",
+    );
+    assert_names(
+        &GOOD.replace("repetitions = 2", "repetitions = 2\nrestricted_share = 1.5"),
+        "restricted_share",
+    );
+}
+
+#[test]
+fn unknown_backend_lists_the_compiled_in_ones() {
+    let err = error_of(&GOOD.replace(r#"backends = ["all"]"#, r#"backends = ["highs", "gurobi"]"#));
+    let msg = err.to_string();
+    assert_eq!(err.field(), Some("runs[0].backends[1]"), "{msg}");
+    assert!(msg.contains("gurobi"), "{msg}");
+    for k in BackendKind::ALL {
+        assert!(msg.contains(k.as_str()), "{msg} does not list {k}");
+    }
+}
+
+#[test]
+fn missing_backend_is_an_error_or_skipped() {
+    let compiled: Vec<&str> = BackendKind::ALL.iter().map(|k| k.as_str()).collect();
+    let Some(missing) = ["highs", "cbc", "microlp", "bnb"]
+        .into_iter()
+        .find(|b| !compiled.contains(b))
+    else {
+        return; // every backend is compiled in: nothing can be missing
+    };
+    let with = |extra: &str| {
+        GOOD.replace(
+            r#"backends = ["all"]"#,
+            &format!(r#"backends = ["{}", "{missing}"]"#, compiled[0]),
+        )
+        .replace("repetitions = 2", &format!("repetitions = 2\n{extra}"))
+    };
+    let err = error_of(&with(""));
+    let msg = err.to_string();
+    assert_eq!(err.field(), Some("runs[0].backends[1]"), "{msg}");
+    assert!(
+        msg.contains("not compiled into this build") && msg.contains("--features"),
+        "{msg}"
+    );
+    let e = Experiment::from_toml_str(&with(r#"missing_backends = "skip""#), "exp.toml").unwrap();
+    let plan = e.resolve(&scenarios_dir(), "exp.toml").unwrap();
+    assert_eq!(plan.skipped_backends, vec![missing.to_string()]);
+    assert!(plan.runs.iter().all(|r| r.backend == compiled[0]));
+}
+
+#[test]
+fn scenario_errors_name_the_entry() {
+    assert_names(
+        &GOOD.replace(
+            r#"scenarios = ["no_relay.toml"]"#,
+            r#"scenarios = ["no_relay.toml", "nope.toml"]"#,
+        ),
+        "runs[0].scenarios[1]",
+    );
+    assert_names(
+        &GOOD.replace(
+            r#"scenarios = ["no_relay.toml"]"#,
+            r#"scenarios = ["no_relay.toml", "no_relay.toml"]"#,
+        ),
+        "runs[0].scenarios[1]",
+    );
+    // An invalid scenario file: the scenario's own error (file, field) is part of the message.
+    let bad = std::fs::read_dir(scenarios_dir().join("invalid"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|x| x == "toml"))
+        .expect("an invalid scenario file");
+    let text = GOOD.replace(
+        r#"scenarios = ["no_relay.toml"]"#,
+        &format!("scenarios = [{:?}]", bad.display().to_string()),
+    );
+    let err = error_of(&text);
+    assert_eq!(err.field(), Some("runs[0].scenarios[0]"));
+    assert!(
+        err.to_string().contains(&bad.display().to_string()),
+        "{err}"
+    );
+}
+
+#[test]
+fn duplicate_cells_across_groups_are_refused() {
+    let text = format!(
+        "{GOOD}\n[[runs]]\nscenarios = [\"no_relay.toml\"]\nbackends = [\"{}\"]\nvariants = [\"plain\"]\ntime_limit_s = 7\n",
+        BackendKind::ALL[0].as_str()
+    );
+    let err = error_of(&text);
+    assert_eq!(err.field(), Some("runs[1]"), "{err}");
+    assert!(err.to_string().contains("runs[0]"), "{err}");
+}

@@ -1,0 +1,279 @@
+//! End-to-end test of the runner: the quick experiment (two small scenarios, every compiled-in
+//! backend, plain and staged, 10 s limits) through the executor and every output file.
+//!
+//! Checks correctness only (never wall time): the JSON against the in-memory records, the CSV
+//! against the JSON, every plan recorded as verified against the independent verifier (what
+//! `rccs verify` runs), the SVGs parse as XML and hold one series per backend.
+
+use rccs::backends::BackendKind;
+use rccs::plan::Plan;
+use rccs::scenario::Scenario;
+use rccs::verify::{verify_plan, VerifyOptions};
+use rccs_bench::output::csv::{header, parse_csv, row, GAP_TIMES_S};
+use rccs_bench::output::{self, ChartKind};
+use rccs_bench::{
+    Executor, Experiment, Observe, ObserverMode, Results, RunProgress, RunRecord, RunSpec,
+};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+/// Counts observer calls.
+#[derive(Default)]
+struct Counts {
+    init: usize,
+    starts: usize,
+    progress: usize,
+    ends: usize,
+    finals: usize,
+}
+
+struct Counter(Arc<Mutex<Counts>>);
+
+impl Observe for Counter {
+    fn observe_init(&mut self, _plan: &rccs_bench::ExperimentPlan) {
+        self.0.lock().unwrap().init += 1;
+    }
+    fn observe_run_start(&mut self, _run: &RunSpec, _total: usize) {
+        self.0.lock().unwrap().starts += 1;
+    }
+    fn observe_progress(&mut self, _run: &RunSpec, _p: &RunProgress) {
+        self.0.lock().unwrap().progress += 1;
+    }
+    fn observe_run_end(&mut self, _run: &RunSpec, _r: &RunRecord) {
+        self.0.lock().unwrap().ends += 1;
+    }
+    fn observe_final(&mut self, _r: &Results) {
+        self.0.lock().unwrap().finals += 1;
+    }
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn series_backends(doc: &roxmltree::Document<'_>, kind: &str) -> Vec<String> {
+    let mut ids = BTreeSet::new();
+    let mut backends = BTreeSet::new();
+    for n in doc.descendants().filter(|n| n.is_element()) {
+        let class = n.attribute("class").unwrap_or("");
+        let classes: Vec<&str> = class.split_whitespace().collect();
+        if classes.contains(&"series") && classes.contains(&kind) {
+            let id = n.attribute("id").expect("series have ids");
+            assert!(ids.insert(id.to_string()), "duplicate id {id}");
+            backends.insert(
+                n.attribute("data-backend")
+                    .expect("data-backend")
+                    .to_string(),
+            );
+        }
+    }
+    backends.into_iter().collect()
+}
+
+fn opt_cell<T: ToString>(v: Option<T>) -> String {
+    v.map(|x| x.to_string()).unwrap_or_default()
+}
+
+#[test]
+fn quick_experiment_writes_consistent_outputs() {
+    let plan = Experiment::load(rccs_bench::QUICK_EXPERIMENT).expect("quick.toml is valid");
+    let n_backends = BackendKind::ALL.len();
+    assert_eq!(plan.scenarios.len(), 2);
+    assert_eq!(
+        plan.runs.len(),
+        2 * n_backends * 2,
+        "2 scenarios × backends × 2 variants"
+    );
+    assert!(plan.runs.iter().all(|r| r.time_limit_s <= 10.0));
+    let scenarios: Vec<(String, Scenario)> = plan
+        .scenarios
+        .iter()
+        .map(|l| (l.scenario.name.clone(), l.scenario.clone()))
+        .collect();
+
+    let counts = Arc::new(Mutex::new(Counts::default()));
+    let mut results = Executor::new(plan.clone())
+        .add_observer(Counter(Arc::clone(&counts)), ObserverMode::Always)
+        .add_observer((), ObserverMode::Never)
+        .run();
+    {
+        let c = counts.lock().unwrap();
+        assert_eq!((c.init, c.finals), (1, 1));
+        assert_eq!(c.starts, plan.runs.len());
+        assert_eq!(c.ends, plan.runs.len());
+        assert!(c.progress > 0, "solver events reach the observers");
+    }
+    assert_eq!(results.runs.len(), plan.runs.len());
+    for r in &results.runs {
+        assert!(r.error.is_none(), "run {} failed: {:?}", r.id, r.error);
+        // Both small scenarios are feasible with a hand-built witness: every backend finds a plan.
+        assert!(
+            r.verified,
+            "run {} ({} {:?}) has no verified plan",
+            r.id, r.backend, r.variant
+        );
+        assert!(
+            r.time_s <= r.time_limit_s + 5.0,
+            "run {} overran its limit: {}",
+            r.id,
+            r.time_s
+        );
+        assert!(r.objective.is_some() && !r.trace.is_empty() && !r.phases.is_empty());
+        let ttf = r
+            .time_to_first_verified_s
+            .expect("verified ⇒ time to first plan");
+        assert!(ttf <= r.time_s + 1e-9);
+    }
+
+    let dir = out_dir("quick");
+    let written = output::write_outputs(&mut results, &dir).expect("outputs written");
+    for f in output::TOP_FILES {
+        assert!(dir.join(f).is_file(), "{f} missing");
+    }
+    for f in &written.files {
+        assert!(f.is_file(), "{} missing", f.display());
+    }
+
+    // JSON against the in-memory records.
+    let json = std::fs::read_to_string(dir.join("results.json")).unwrap();
+    let back = Results::from_json(&json).expect("results.json parses");
+    assert_eq!(
+        back.runs, results.runs,
+        "results.json holds exactly the records"
+    );
+    assert_eq!(back.experiment, results.experiment);
+    assert_eq!(back.environment, results.environment);
+    assert!(back.environment.solvers.len() == n_backends);
+    assert!(!back.environment.build.crates.is_empty());
+
+    // CSV against the JSON: one row per run, every cell as the JSON record gives it.
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    let rows = parse_csv(&csv);
+    assert_eq!(rows.len(), back.runs.len() + 1, "header + one row per run");
+    assert_eq!(rows[0], header());
+    let col = |name: &str| rows[0].iter().position(|h| h == name).expect(name);
+    for (cells, r) in rows[1..].iter().zip(&back.runs) {
+        assert_eq!(cells, &row(r));
+        assert_eq!(cells[col("id")], r.id.to_string());
+        assert_eq!(cells[col("backend")], r.backend);
+        assert_eq!(cells[col("status")], opt_cell(r.status.map(|s| s.as_str())));
+        assert_eq!(cells[col("verified")], r.verified.to_string());
+        let parse = |name: &str| -> Option<f64> {
+            let c = &cells[col(name)];
+            (!c.is_empty()).then(|| c.parse::<f64>().expect(name))
+        };
+        assert_eq!(parse("objective"), r.objective);
+        assert_eq!(parse("bound"), r.bound);
+        assert_eq!(parse("gap"), r.gap);
+        assert_eq!(parse("time_s"), Some(r.time_s));
+        assert_eq!(
+            parse("time_to_first_verified_s"),
+            r.time_to_first_verified_s
+        );
+        assert_eq!(parse("nodes"), r.nodes.map(|n| n as f64));
+        for t in GAP_TIMES_S {
+            assert_eq!(parse(&format!("gap_at_{t}s")), r.gap_at(t).value());
+            if t > r.time_limit_s {
+                assert!(cells[col(&format!("gap_at_{t}s"))].is_empty());
+            }
+        }
+        assert_eq!(
+            cells[col("plan_file")],
+            r.plan_file.clone().unwrap_or_default()
+        );
+    }
+
+    // Every plan recorded as verified passes the verifier again, read back from its file.
+    for r in &back.runs {
+        let file = r
+            .plan_file
+            .as_ref()
+            .expect("verified runs have a plan file");
+        let plan = Plan::from_file(dir.join(file)).expect("plan file parses");
+        let scenario = &scenarios.iter().find(|(n, _)| *n == r.scenario).unwrap().1;
+        let report = verify_plan(scenario, &plan, &VerifyOptions::default());
+        assert!(report.is_valid(), "run {}: {report}", r.id);
+        let objective = r.objective.unwrap();
+        assert!((plan.objective - objective).abs() <= 1e-9 * objective.abs().max(1.0));
+    }
+
+    // Charts: valid XML, one series per backend.
+    let backends: BTreeSet<String> = back.runs.iter().map(|r| r.backend.clone()).collect();
+    let backends: Vec<String> = backends.into_iter().collect();
+    let (mut traces, mut gaps, mut bars) = (0, 0, 0);
+    for c in &written.charts {
+        let text = std::fs::read_to_string(dir.join(&c.path)).unwrap();
+        let doc = roxmltree::Document::parse(&text)
+            .unwrap_or_else(|e| panic!("{} is not XML: {e}", c.path));
+        assert_eq!(doc.root_element().tag_name().name(), "svg");
+        match c.kind {
+            ChartKind::Trace => {
+                traces += 1;
+                assert_eq!(series_backends(&doc, "incumbent"), backends, "{}", c.path);
+            }
+            ChartKind::Gap => {
+                gaps += 1;
+                // Backends without a bound have no gap; those that report one have a series.
+                let with_bound: BTreeSet<String> = back
+                    .runs
+                    .iter()
+                    .filter(|r| {
+                        r.scenario == c.scenario && r.trace.iter().any(|p| p.bound.is_some())
+                    })
+                    .map(|r| r.backend.clone())
+                    .collect();
+                let found = series_backends(&doc, "gap");
+                assert!(found.iter().all(|b| with_bound.contains(b)), "{}", c.path);
+                let mut listed = c.backends.clone();
+                listed.sort();
+                assert_eq!(found, listed, "{}", c.path);
+            }
+            ChartKind::TimeToFirstPlan => {
+                bars += 1;
+                assert_eq!(
+                    series_backends(&doc, "time-to-first-plan"),
+                    backends,
+                    "{}",
+                    c.path
+                );
+            }
+        }
+    }
+    assert_eq!(traces, 2 * 2, "per scenario and variant");
+    assert_eq!(gaps, 2 * 2);
+    assert_eq!(bars, 2);
+
+    // The summary: machine and date at the top, one section per scenario, every cell a row.
+    let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    assert!(md.contains("**Machine:**") && md.contains("**Date:**"));
+    for (name, _) in &scenarios {
+        assert!(md.contains(&format!("## {name} (")), "section for {name}");
+    }
+    let table_rows = md
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| backend"))
+        .count();
+    assert_eq!(
+        table_rows,
+        2 * 2 * n_backends,
+        "one row per scenario × variant × backend"
+    );
+}
+
+#[test]
+fn shipped_experiments_are_valid() {
+    for path in [rccs_bench::QUICK_EXPERIMENT, rccs_bench::DEFAULT_EXPERIMENT] {
+        let text = std::fs::read_to_string(path).unwrap();
+        let e = Experiment::from_toml_str(&text, path).expect("parses");
+        // The default experiment may name backends this build lacks; check with every one removed.
+        let base = Path::new(path).parent().unwrap();
+        match e.resolve(base, path) {
+            Ok(plan) => assert!(!plan.runs.is_empty()),
+            Err(rccs_bench::ExperimentError::Backend { .. }) => {}
+            Err(other) => panic!("{path}: {other}"),
+        }
+    }
+}
