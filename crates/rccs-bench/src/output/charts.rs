@@ -205,6 +205,18 @@ struct Line {
     width: u32,
 }
 
+impl Line {
+    /// Where a line starts and ends: marked, so that a run of a few milliseconds stays visible.
+    fn marks(&self) -> Vec<(f64, f64)> {
+        self.points
+            .first()
+            .into_iter()
+            .chain(self.points.last())
+            .copied()
+            .collect()
+    }
+}
+
 /// Draws a log-time line chart with a legend of backend colours.
 #[allow(clippy::too_many_arguments)]
 fn draw_time_chart(
@@ -248,6 +260,13 @@ fn draw_time_chart(
                 l.points.iter().copied(),
                 l.colour.stroke_width(l.width),
             ))
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(
+                l.marks()
+                    .into_iter()
+                    .map(|p| Circle::new(p, 4, l.colour.filled())),
+            )
             .map_err(|e| e.to_string())?;
     }
     // Legend: filled squares (never polylines, so they are not tagged as series).
@@ -298,7 +317,8 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
         .flat_map(|(_, v)| v.iter().copied())
         .collect();
     let x = time_range(&all);
-    let mut lines = Vec::new();
+    let mut inc_lines = Vec::new();
+    let mut bound_lines = Vec::new();
     let mut tags = Vec::new();
     let mut legend = Vec::new();
     let mut with_series = Vec::new();
@@ -324,7 +344,7 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
             let t_end = r.time_s.max(st.last().map_or(0.0, |s| s.time_s));
             if !inc.is_empty() {
                 any = true;
-                lines.push(Line {
+                inc_lines.push(Line {
                     points: steps(&inc, t_end, x.start),
                     colour: inc_c,
                     width: 2,
@@ -332,7 +352,7 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
             }
             if !bnd.is_empty() {
                 any_bound = true;
-                lines.push(Line {
+                bound_lines.push(Line {
                     points: steps(&bnd, t_end, x.start),
                     colour: bnd_c,
                     width: 2,
@@ -361,6 +381,10 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
             }
         }
     }
+    // Bounds under incumbents; the first backend (HiGHS) drawn last, on top.
+    inc_lines.reverse();
+    let mut lines = bound_lines;
+    lines.extend(inc_lines);
     if !(lo.is_finite() && hi.is_finite()) {
         lo = 0.0;
         hi = 1.0;
@@ -555,7 +579,7 @@ fn ttf_chart(
                 .margin(14)
                 .x_label_area_size(44)
                 .y_label_area_size(80)
-                .build_cartesian_2d((0..n).into_segmented(), 0.0..y_max)
+                .build_cartesian_2d((0..n - 1).into_segmented(), 0.0..y_max)
                 .map_err(|e| e.to_string())?;
             chart
                 .configure_mesh()
