@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-#! Installs the system packages rccs needs (cmake, libclang-dev, coinor-libcbc-dev), idempotently.
+#! Installs the system packages rccs needs (cmake, libclang-dev, coinor-libcbc-dev, ccache), idempotently.
 # Skips what is already present; uses sudo when not root; safe to run many times.
 set -euo pipefail
 
-packages=(cmake libclang-dev coinor-libcbc-dev pkg-config)
+packages=(cmake libclang-dev coinor-libcbc-dev pkg-config ccache)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -7,10 +7,16 @@
 //! Strategies ([`Strategy`]):
 //! - `plain`: one solve of the requested formulation for the whole time limit;
 //! - `staged` (default): phase `fixed-chain` solves a restriction of the same model (the relays in file
-//!   order at every step, heading transitions as adjacency) for part of the budget; its verified plan
-//!   is encoded as a MIP start for phase `full`, the requested formulation, which improves it for the
-//!   rest of the time. The restriction is a subset of the full model's plans, so its plan is a valid
-//!   start and the full model's bound is the one reported.
+//!   order at every step, heading transitions as adjacency, line of sight by obstacle faces only);
+//!   its verified plan is encoded as a MIP start for phase `full`, the requested formulation, which
+//!   improves it for the rest of the time. The restriction is a subset of the full model's plans
+//!   (a segment that one face of an obstacle separates from it is separated by every safe or sampled
+//!   encoding too), so its plan is a valid start and the full model's bound is the one reported.
+//!
+//! The fixed-chain phase's budget adapts: it stops once it has spent
+//! [`PipelineOptions::restricted_share`] of the time limit **and** found an incumbent (or proved its
+//! optimum); without an incumbent it goes on, up to [`PipelineOptions::full_reserve`] before the end,
+//! because on the paper mission a first plan is what the full model cannot find on its own.
 //!
 //! Progress goes to a [`PipelineObserver`] (no-op by default): phase starts and every solver event,
 //! with times measured from the start of the pipeline.
@@ -20,7 +26,7 @@ use rccs_backends::{
     SolveReport, SolveStatus, Verbosity,
 };
 use rccs_model::formulation::{
-    formulate, ChainMode, FormulationError, FormulationOptions, HeadingEncoding,
+    formulate, ChainMode, FormulationError, FormulationOptions, HeadingEncoding, LosEncoding,
 };
 use rccs_model::ir::ModelStatistics;
 use rccs_model::plan::Plan;
@@ -70,8 +76,12 @@ pub struct PipelineOptions {
     pub formulation: FormulationOptions,
     /// Plain or staged.
     pub strategy: Strategy,
-    /// Share of the budget the fixed-chain phase may use (staged only), in (0, 1).
+    /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
+    /// only), in (0, 1).
     pub restricted_share: f64,
+    /// Share of the budget always left to the full phase (staged only), in [0, 1 − restricted_share]:
+    /// the fixed-chain phase never runs past `time_limit · (1 − full_reserve)`.
+    pub full_reserve: f64,
     /// Verifier options.
     pub verify: VerifyOptions,
     /// Solver log verbosity.
@@ -89,6 +99,7 @@ impl Default for PipelineOptions {
             formulation: FormulationOptions::default(),
             strategy: Strategy::Staged,
             restricted_share: 0.4,
+            full_reserve: 0.1,
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
         }
@@ -212,7 +223,14 @@ struct PhaseObserver<'a> {
     phase: &'a str,
     offset_s: f64,
     incumbents: Vec<IncumbentRecord>,
+    /// The user (through the pipeline observer) asked to stop everything.
     stopped: bool,
+    /// Phase-local time (s) after which the phase ends as soon as it has an incumbent.
+    soft_limit_s: Option<f64>,
+    /// When the phase started.
+    phase_start: Instant,
+    /// The phase ended early by its soft limit (not a user stop).
+    soft_stopped: bool,
 }
 
 impl SolveObserver for PhaseObserver<'_> {
@@ -228,7 +246,12 @@ impl SolveObserver for PhaseObserver<'_> {
     }
     fn stop_requested(&mut self) -> bool {
         self.stopped = self.stopped || self.inner.stop_requested();
-        self.stopped
+        if let Some(limit) = self.soft_limit_s {
+            if !self.incumbents.is_empty() && self.phase_start.elapsed().as_secs_f64() >= limit {
+                self.soft_stopped = true;
+            }
+        }
+        self.stopped || self.soft_stopped
     }
 }
 
@@ -242,6 +265,13 @@ pub fn run_pipeline(
         return Err(PipelineError::Options(format!(
             "restricted_share must lie in (0, 1), got {}",
             options.restricted_share
+        )));
+    }
+    if !(options.full_reserve >= 0.0 && options.full_reserve <= 1.0 - options.restricted_share) {
+        return Err(PipelineError::Options(format!(
+            "full_reserve must lie in [0, 1 − restricted_share] = [0, {}], got {}",
+            1.0 - options.restricted_share,
+            options.full_reserve
         )));
     }
     let start = Instant::now();
@@ -267,6 +297,7 @@ pub fn run_pipeline(
         let restricted = FormulationOptions {
             chain: ChainMode::Fixed,
             heading: HeadingEncoding::Adjacency,
+            los: LosEncoding::Faces,
             ..options.formulation
         };
         plan_specs.push(("fixed-chain", restricted, options.restricted_share));
@@ -291,10 +322,17 @@ pub fn run_pipeline(
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
-        let budget = if is_full {
-            remaining
+        // The fixed-chain phase may run until the full phase's reserve; its soft limit (the share)
+        // ends it early once it has an incumbent.
+        let (budget, soft_limit_s) = if is_full {
+            (remaining, None)
         } else {
-            options.time_limit.mul_f64(share).min(remaining)
+            let hard = options
+                .time_limit
+                .mul_f64(1.0 - options.full_reserve)
+                .saturating_sub(elapsed);
+            let soft = options.time_limit.mul_f64(share).saturating_sub(elapsed);
+            (hard.min(remaining), Some(soft.as_secs_f64()))
         };
         let mip_start = match (&best, is_full) {
             (Some((plan, _)), true) => formulation.encode(plan).ok().map(MipStart::Full),
@@ -317,6 +355,9 @@ pub fn run_pipeline(
             offset_s,
             incumbents: Vec::new(),
             stopped: false,
+            soft_limit_s,
+            phase_start: Instant::now(),
+            soft_stopped: false,
         };
         let report = backend.solve(&formulation.model, &solve_options, &mut phase_observer)?;
         stopped = phase_observer.stopped;

@@ -394,48 +394,59 @@ impl Small {
 }
 
 fn small_strategy() -> impl Strategy<Value = Small> {
-    (1usize..=8, 1usize..=4, any::<bool>(), any::<bool>()).prop_flat_map(|(n, m, cont, max)| {
-        let bounds = prop::collection::vec((-2i64..=1, 0i64..=2), n);
-        let rows = prop::collection::vec(
-            (
-                prop::collection::vec(-4i64..=4, n),
-                -3i64..=3,
-                -6i64..=6,
-                0i64..=6,
-                0u8..3,
-            ),
-            m,
-        );
-        let obj = prop::collection::vec(-5i64..=5, n);
-        (bounds, rows, obj, -4i64..=4, Just(cont), Just(max)).prop_map(
-            |(bounds, rows, obj, oc, cont, maximize)| {
-                let ints: Vec<(i64, i64)> = bounds
-                    .into_iter()
-                    .map(|(l, w)| if w == 1 && l == 0 { (0, 1) } else { (l, l + w) })
-                    .collect();
-                let rows = rows
-                    .into_iter()
-                    .map(|(a, ay, lo, w, kind)| {
-                        let lo = lo as f64;
-                        let (l, u) = match kind {
-                            0 => (f64::NEG_INFINITY, lo + w as f64),
-                            1 => (lo, lo),
-                            _ => (lo, lo + w as f64),
-                        };
-                        (a, ay as f64 / 2.0, l, u)
-                    })
-                    .collect();
-                Small {
-                    ints,
-                    cont: cont.then_some((-1.5, 2.5)),
-                    rows,
-                    obj,
-                    obj_cont: oc as f64 / 3.0,
-                    maximize,
-                }
-            },
-        )
-    })
+    sized_strategy(8, 4)
+}
+
+/// Random small MILPs with 1..=`max_ints` integer variables and 1..=`max_rows` rows.
+fn sized_strategy(max_ints: usize, max_rows: usize) -> impl Strategy<Value = Small> {
+    (
+        1usize..=max_ints,
+        1usize..=max_rows,
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_flat_map(|(n, m, cont, max)| {
+            let bounds = prop::collection::vec((-2i64..=1, 0i64..=2), n);
+            let rows = prop::collection::vec(
+                (
+                    prop::collection::vec(-4i64..=4, n),
+                    -3i64..=3,
+                    -6i64..=6,
+                    0i64..=6,
+                    0u8..3,
+                ),
+                m,
+            );
+            let obj = prop::collection::vec(-5i64..=5, n);
+            (bounds, rows, obj, -4i64..=4, Just(cont), Just(max)).prop_map(
+                |(bounds, rows, obj, oc, cont, maximize)| {
+                    let ints: Vec<(i64, i64)> = bounds
+                        .into_iter()
+                        .map(|(l, w)| if w == 1 && l == 0 { (0, 1) } else { (l, l + w) })
+                        .collect();
+                    let rows = rows
+                        .into_iter()
+                        .map(|(a, ay, lo, w, kind)| {
+                            let lo = lo as f64;
+                            let (l, u) = match kind {
+                                0 => (f64::NEG_INFINITY, lo + w as f64),
+                                1 => (lo, lo),
+                                _ => (lo, lo + w as f64),
+                            };
+                            (a, ay as f64 / 2.0, l, u)
+                        })
+                        .collect();
+                    Small {
+                        ints,
+                        cont: cont.then_some((-1.5, 2.5)),
+                        rows,
+                        obj,
+                        obj_cont: oc as f64 / 3.0,
+                        maximize,
+                    }
+                },
+            )
+        })
 }
 
 proptest! {
@@ -458,6 +469,38 @@ proptest! {
                 prop_assert_eq!(report.status, SolveStatus::Optimal, "{:?}", report);
                 let got = report.objective.expect("objective");
                 prop_assert!((got - best).abs() <= 1e-6 * best.abs().max(1.0), "got {} oracle {}", got, best);
+            }
+        }
+    }
+}
+
+/// bnb against HiGHS on random bounded MILPs with up to 12 integer variables (beyond what the
+/// enumeration oracle above can afford): same status, same optimal objective (1e-6 relative).
+/// Needs both features: `cargo test -p rccs-backends --all-features --test bnb` (scripts/test.sh).
+#[cfg(feature = "highs")]
+mod against_highs {
+    use super::*;
+    use rccs_backends::highs_backend::HighsBackend;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 40, .. ProptestConfig::default() })]
+
+        #[test]
+        fn bnb_and_highs_agree(small in sized_strategy(12, 6), pick in 0u8..2) {
+            let model = small.model();
+            let options = SolveOptions { time_limit: Some(Duration::from_secs(30)), ..SolveOptions::default() };
+            let bnb = BnbBackend::new(BnbSettings {
+                branching: if pick == 0 { Branching::MostFractional } else { Branching::Pseudocost },
+                ..BnbSettings::default()
+            });
+            let ours = bnb.solve(&model, &options, &mut ()).expect("bnb solve");
+            let reference = HighsBackend.solve(&model, &options, &mut ()).expect("highs solve");
+            common::check_report(&model, &ours);
+            common::check_report(&model, &reference);
+            prop_assert_eq!(ours.status, reference.status, "bnb {:?} vs highs {:?}", ours, reference);
+            if ours.status == SolveStatus::Optimal {
+                let (a, b) = (ours.objective.expect("objective"), reference.objective.expect("objective"));
+                prop_assert!((a - b).abs() <= 1e-6 * b.abs().max(1.0), "bnb {} highs {}", a, b);
             }
         }
     }
