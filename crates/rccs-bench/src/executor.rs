@@ -94,6 +94,7 @@ struct RunAdapter<'a> {
     bound: Option<f64>,
     nodes: Option<u64>,
     index: u64,
+    start: Instant,
 }
 
 impl RunAdapter<'_> {
@@ -117,6 +118,8 @@ impl PipelineObserver for RunAdapter<'_> {
     fn phase_started(&mut self, phase: &str, _statistics: &ModelStatistics) {
         self.phase = phase.to_string();
         self.nodes = None;
+        let elapsed_s = self.start.elapsed().as_secs_f64();
+        self.emit(elapsed_s, false);
     }
 
     fn event(&mut self, phase: &str, offset_s: f64, event: &SolveEvent<'_>) {
@@ -178,6 +181,7 @@ fn run_one(
         formulation: spec.formulation_options,
         strategy: spec.variant,
         restricted_share: e.restricted_share,
+        full_reserve: e.full_reserve,
         ..PipelineOptions::default()
     };
     let mut adapter = RunAdapter {
@@ -188,6 +192,7 @@ fn run_one(
         bound: None,
         nodes: None,
         index: 0,
+        start: Instant::now(),
     };
     let start = Instant::now();
     match run_pipeline(&loaded.scenario, &options, &mut adapter) {

@@ -11,7 +11,8 @@
 //! seed = 0                   # solver seed (default 0)
 //! seed_per_repetition = false  # true: repetition r uses seed + r - 1 (default false: same seed)
 //! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
-//! restricted_share = 0.4     # staged pipeline: budget share of the fixed-chain phase (default 0.4)
+//! restricted_share = 0.4     # staged: the fixed-chain phase stops after this share once it has a plan
+//! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
 //!
 //! [formulations]             # named formulation options; `default` is always defined
@@ -33,7 +34,7 @@
 
 use rccs::backends::BackendKind;
 use rccs::formulation::FormulationOptions;
-use rccs::pipeline::Strategy;
+use rccs::pipeline::{PipelineOptions, Strategy};
 use rccs::scenario::{Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -64,7 +65,10 @@ fn default_gap() -> f64 {
     1e-6
 }
 fn default_share() -> f64 {
-    0.4
+    PipelineOptions::default().restricted_share
+}
+fn default_reserve() -> f64 {
+    PipelineOptions::default().full_reserve
 }
 fn default_variants() -> Vec<Strategy> {
     vec![Strategy::Staged]
@@ -98,9 +102,14 @@ pub struct Experiment {
     /// Relative gap at which a run stops. Default `1e-6`.
     #[serde(default = "default_gap")]
     pub relative_gap: f64,
-    /// Budget share of the staged pipeline's fixed-chain phase, in (0, 1). Default 0.4.
+    /// Staged pipeline: share of the budget after which the fixed-chain phase stops once it has an
+    /// incumbent, in (0, 1). Default: the pipeline's (0.4).
     #[serde(default = "default_share")]
     pub restricted_share: f64,
+    /// Staged pipeline: share of the budget always left to the full phase, in
+    /// [0, 1 − restricted_share]. Default: the pipeline's (0.1).
+    #[serde(default = "default_reserve")]
+    pub full_reserve: f64,
     /// What to do with a backend the experiment names that is not compiled in: `error` (default)
     /// or `skip` (the summary lists the skipped backends).
     #[serde(default)]
@@ -381,6 +390,16 @@ impl Experiment {
             return Err(invalid(
                 "restricted_share",
                 format!("must lie in (0, 1), got {}", self.restricted_share),
+            ));
+        }
+        if !(self.full_reserve >= 0.0 && self.full_reserve <= 1.0 - self.restricted_share) {
+            return Err(invalid(
+                "full_reserve",
+                format!(
+                    "must lie in [0, 1 − restricted_share] = [0, {}], got {}",
+                    1.0 - self.restricted_share,
+                    self.full_reserve
+                ),
             ));
         }
         let mut experiment = self.clone();

@@ -5,10 +5,13 @@
 //! [`ProgressObserver`] is the progress display of the binary: an indicatif bar (which run, elapsed,
 //! incumbent, gap) on a terminal, plain lines when stdout is not a terminal.
 
-use crate::experiment::{strategy_name, ExperimentPlan, RunSpec};
+use crate::experiment::{ExperimentPlan, RunSpec};
 use crate::record::{Results, RunRecord};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
+use std::sync::mpsc::{self, RecvTimeoutError, Sender};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 /// Progress of the running run, as the executor sees it.
@@ -167,26 +170,57 @@ impl ProgressMode {
     }
 }
 
-/// Shows which run is going, its elapsed time, incumbent and gap.
+/// What the display knows about the running run.
+#[derive(Debug, Clone, Default)]
+struct LiveState {
+    /// `[i/n] scenario backend variant formulation #rep`, empty between runs.
+    head: String,
+    started: Option<Instant>,
+    phase: String,
+    incumbent: Option<f64>,
+    gap: Option<f64>,
+}
+
+impl LiveState {
+    fn line(&self) -> Option<String> {
+        let started = self.started?;
+        Some(format!(
+            "{} | {:.1} s | phase {} | incumbent {} | gap {}",
+            self.head,
+            started.elapsed().as_secs_f64(),
+            if self.phase.is_empty() {
+                "—"
+            } else {
+                &self.phase
+            },
+            num(self.incumbent),
+            pct(self.gap)
+        ))
+    }
+}
+
+/// Shows which run is going, its elapsed time, incumbent and gap: an indicatif bar redrawn by a
+/// background thread on a terminal, or a plain line every `interval` (also while a solver reports
+/// nothing), plus one line per finished run.
 pub struct ProgressObserver {
     mode: ProgressMode,
     interval: Duration,
+    state: Arc<Mutex<LiveState>>,
     bar: Option<ProgressBar>,
-    last_line: Option<Instant>,
-    run_started: Instant,
+    heartbeat: Option<(Sender<()>, JoinHandle<()>)>,
     position: usize,
     total: usize,
 }
 
 impl ProgressObserver {
-    /// A display in `mode`; in [`ProgressMode::Lines`] a progress line comes at most every `interval`.
+    /// A display in `mode`; in [`ProgressMode::Lines`] a progress line comes every `interval`.
     pub fn new(mode: ProgressMode, interval: Duration) -> ProgressObserver {
         ProgressObserver {
             mode,
             interval,
+            state: Arc::new(Mutex::new(LiveState::default())),
             bar: None,
-            last_line: None,
-            run_started: Instant::now(),
+            heartbeat: None,
             position: 0,
             total: 0,
         }
@@ -196,6 +230,57 @@ impl ProgressObserver {
         match &self.bar {
             Some(b) => b.println(line),
             None => println!("{line}"),
+        }
+    }
+
+    fn update(&self, f: impl FnOnce(&mut LiveState)) {
+        if let Ok(mut s) = self.state.lock() {
+            f(&mut s);
+        }
+    }
+
+    fn start_heartbeat(&mut self) {
+        let (tx, rx) = mpsc::channel::<()>();
+        let state = Arc::clone(&self.state);
+        let bar = self.bar.clone();
+        let period = if bar.is_some() {
+            Duration::from_millis(500)
+        } else {
+            self.interval
+        };
+        let handle = std::thread::spawn(move || loop {
+            match rx.recv_timeout(period) {
+                Err(RecvTimeoutError::Timeout) => {
+                    let line = match state.lock() {
+                        Ok(s) => s.line(),
+                        Err(_) => return,
+                    };
+                    if let Some(line) = line {
+                        match &bar {
+                            Some(b) => b.set_message(line),
+                            None => println!("{line}"),
+                        }
+                    }
+                }
+                _ => return,
+            }
+        });
+        self.heartbeat = Some((tx, handle));
+    }
+
+    fn stop_heartbeat(&mut self) {
+        if let Some((tx, handle)) = self.heartbeat.take() {
+            let _ = tx.send(());
+            let _ = handle.join();
+        }
+    }
+}
+
+impl Drop for ProgressObserver {
+    fn drop(&mut self) {
+        self.stop_heartbeat();
+        if let Some(b) = self.bar.take() {
+            b.finish_and_clear();
         }
     }
 }
@@ -241,54 +326,44 @@ impl Observe for ProgressObserver {
             self.bar = Some(bar);
         }
         self.print(&line);
+        self.start_heartbeat();
     }
 
     fn observe_run_start(&mut self, run: &RunSpec, total: usize) {
         self.position = run.id + 1;
         self.total = total;
-        self.run_started = Instant::now();
-        self.last_line = Some(Instant::now());
-        let head = format!(
-            "[{}/{}] {} (limit {} s)",
-            self.position,
-            total,
-            run.label(),
-            run.time_limit_s
-        );
+        let head = format!("[{}/{}] {}", self.position, total, run.label());
+        self.update(|s| {
+            *s = LiveState {
+                head: head.clone(),
+                started: Some(Instant::now()),
+                ..LiveState::default()
+            }
+        });
         match &self.bar {
             Some(b) => {
                 b.set_position(run.id as u64);
                 b.set_message(format!("{head} | starting"));
             }
-            None => println!("{head}: started"),
+            None => println!("{head} (limit {} s): started", run.time_limit_s),
         }
     }
 
-    fn observe_progress(&mut self, run: &RunSpec, p: &RunProgress) {
-        let text = format!(
-            "[{}/{}] {} {} {} | {:.1} s | phase {} | incumbent {} | gap {}",
-            self.position,
-            self.total,
-            run.scenario,
-            run.backend,
-            strategy_name(run.variant),
-            p.elapsed_s,
-            p.phase,
-            num(p.incumbent),
-            pct(p.gap)
-        );
-        match &self.bar {
-            Some(b) => b.set_message(text),
-            None => {
-                if self.last_line.is_none_or(|t| t.elapsed() >= self.interval) {
-                    self.last_line = Some(Instant::now());
-                    println!("{text}");
-                }
+    fn observe_progress(&mut self, _run: &RunSpec, p: &RunProgress) {
+        self.update(|s| {
+            s.phase.clone_from(&p.phase);
+            s.incumbent = p.incumbent;
+            s.gap = p.gap;
+        });
+        if let (Some(b), Ok(s)) = (&self.bar, self.state.lock()) {
+            if let Some(line) = s.line() {
+                b.set_message(line);
             }
         }
     }
 
     fn observe_run_end(&mut self, run: &RunSpec, r: &RunRecord) {
+        self.update(|s| s.started = None);
         let line = format!(
             "[{}/{}] {}: {} in {:.1} s, objective {}, gap {}, first verified plan {}{}",
             self.position,
@@ -312,6 +387,7 @@ impl Observe for ProgressObserver {
     }
 
     fn observe_final(&mut self, results: &Results) {
+        self.stop_heartbeat();
         if let Some(b) = self.bar.take() {
             b.finish_and_clear();
         }

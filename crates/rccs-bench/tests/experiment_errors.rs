@@ -132,6 +132,13 @@ fn bad_values_name_the_field() {
         &GOOD.replace("repetitions = 2", "repetitions = 2\nrestricted_share = 1.5"),
         "restricted_share",
     );
+    assert_names(
+        &GOOD.replace(
+            "repetitions = 2",
+            "repetitions = 2\nrestricted_share = 0.5\nfull_reserve = 0.6",
+        ),
+        "full_reserve",
+    );
 }
 
 #[test]

@@ -198,13 +198,15 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
     let max_reps = results.runs.iter().map(|r| r.repetition).max().unwrap_or(0);
     let _ = writeln!(
         md,
-        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; up to {} repetition(s), run one after the other, repetition-major",
+        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase; up to {} repetition(s), run one after the other, repetition-major",
         results.runs.len(),
         results.experiment_origin,
         e.threads,
         e.relative_gap,
         e.seed,
         if e.seed_per_repetition { " + repetition − 1" } else { "" },
+        100.0 * e.restricted_share,
+        100.0 * e.full_reserve,
         max_reps
     );
     let _ = writeln!(
