@@ -362,6 +362,9 @@ pub fn run_pipeline(
         let report = backend.solve(&formulation.model, &solve_options, &mut phase_observer)?;
         stopped = phase_observer.stopped;
         let phase_incumbents = std::mem::take(&mut phase_observer.incumbents);
+        // The best verified objective of the earlier phases: this phase's trace points improve on it,
+        // never on what the phase itself finds later.
+        let prior_best = best.as_ref().map(|(p, _)| p.objective);
         let mut verified = None;
         if let Some(x) = &report.x {
             let plan = formulation.decode(scenario, x);
@@ -379,7 +382,7 @@ pub fn run_pipeline(
                 rejected = Some((plan, check));
             }
         }
-        let best_obj = best.as_ref().map(|(p, _)| p.objective);
+        let best_obj = prior_best;
         for inc in &phase_incumbents {
             trace.push(PipelineTracePoint {
                 time_s: inc.time_s,

@@ -164,5 +164,17 @@ fn staged_pipeline_plans_verify_and_match_plain() {
             "{name}: plain {a}, staged {b}"
         );
         assert!(!staged.incumbents.is_empty());
+        // The trace's incumbent at time t is one some phase had found by t (never a later one).
+        for point in &staged.trace {
+            if let Some(value) = point.incumbent {
+                assert!(
+                    staged
+                        .incumbents
+                        .iter()
+                        .any(|i| i.time_s <= point.time_s + 1e-9 && i.objective <= value + 1e-9),
+                    "{name}: trace point {point:?} is better than every incumbent found by then"
+                );
+            }
+        }
     }
 }
