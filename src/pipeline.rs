@@ -21,6 +21,7 @@
 //! Progress goes to a [`PipelineObserver`] (no-op by default): phase starts and every solver event,
 //! with times measured from the start of the pipeline.
 
+use crate::portfolio::solve_portfolio;
 use rccs_backends::{
     relative_gap, BackendError, BackendKind, MipStart, SolveEvent, SolveObserver, SolveOptions,
     SolveReport, SolveStatus, Verbosity,
@@ -79,6 +80,10 @@ pub struct PipelineOptions {
     /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
     /// only), in (0, 1).
     pub restricted_share: f64,
+    /// Number of fixed-chain solves run side by side with seeds `seed, seed + 1, …` (staged only;
+    /// ≥ 1; see [`crate::portfolio`]): the phase ends with the first member's incumbent past the
+    /// soft limit. 1 = one single-threaded solve.
+    pub restricted_portfolio: usize,
     /// Share of the budget always left to the full phase (staged only), in [0, 1 − restricted_share]:
     /// the fixed-chain phase never runs past `time_limit · (1 − full_reserve)`.
     pub full_reserve: f64,
@@ -100,6 +105,7 @@ impl Default for PipelineOptions {
             strategy: Strategy::Staged,
             restricted_share: 0.4,
             full_reserve: 0.1,
+            restricted_portfolio: 1,
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
         }
@@ -267,6 +273,11 @@ pub fn run_pipeline(
             options.restricted_share
         )));
     }
+    if options.restricted_portfolio == 0 {
+        return Err(PipelineError::Options(
+            "restricted_portfolio must be at least 1".to_string(),
+        ));
+    }
     if !(options.full_reserve >= 0.0 && options.full_reserve <= 1.0 - options.restricted_share) {
         return Err(PipelineError::Options(format!(
             "full_reserve must lie in [0, 1 − restricted_share] = [0, {}], got {}",
@@ -359,7 +370,17 @@ pub fn run_pipeline(
             phase_start: Instant::now(),
             soft_stopped: false,
         };
-        let report = backend.solve(&formulation.model, &solve_options, &mut phase_observer)?;
+        let report = if is_full {
+            backend.solve(&formulation.model, &solve_options, &mut phase_observer)?
+        } else {
+            solve_portfolio(
+                options.backend,
+                &formulation.model,
+                &solve_options,
+                options.restricted_portfolio,
+                &mut phase_observer,
+            )?
+        };
         stopped = phase_observer.stopped;
         let phase_incumbents = std::mem::take(&mut phase_observer.incumbents);
         // The best verified objective of the earlier phases: this phase's trace points improve on it,

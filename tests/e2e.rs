@@ -178,3 +178,39 @@ fn staged_pipeline_plans_verify_and_match_plain() {
         }
     }
 }
+
+#[test]
+fn fixed_chain_portfolio_keeps_the_optimum() {
+    // Two seeds side by side in the fixed-chain phase: same verified optimum as one solve.
+    let s = scenario("one_relay_wall.toml");
+    let options = PipelineOptions {
+        backend: BackendKind::default(),
+        time_limit: Duration::from_secs(60),
+        restricted_portfolio: 2,
+        ..PipelineOptions::default()
+    };
+    let two = run_pipeline(&s, &options, &mut ()).expect("portfolio pipeline");
+    let one = solve(
+        &s,
+        BackendKind::default(),
+        FormulationOptions::default(),
+        Strategy::Staged,
+    );
+    assert_eq!(two.status, SolveStatus::Optimal);
+    assert!(two.verification.as_ref().is_some_and(|v| v.is_valid()));
+    assert_eq!(two.phases[0].name, "fixed-chain");
+    assert_eq!(two.phases[0].verified, Some(true));
+    let (a, b) = (one.objective.expect("one"), two.objective.expect("two"));
+    assert!(
+        (a - b).abs() <= 1e-6 * a.abs().max(1.0),
+        "one seed {a}, two seeds {b}"
+    );
+    let zero = PipelineOptions {
+        restricted_portfolio: 0,
+        ..options
+    };
+    assert!(matches!(
+        run_pipeline(&s, &zero, &mut ()),
+        Err(rccs::pipeline::PipelineError::Options(_))
+    ));
+}

@@ -131,6 +131,8 @@ pub struct PlanInputs {
     pub seed: u64,
     /// Strategy.
     pub strategy: Strategy,
+    /// Fixed-chain solves side by side (staged).
+    pub portfolio: usize,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// Sampling period T [s] (for the mission duration N·T).
@@ -188,6 +190,8 @@ pub struct PlanReport {
     pub seed: u64,
     /// plain | staged.
     pub strategy: Strategy,
+    /// Fixed-chain solves side by side with consecutive seeds (staged).
+    pub portfolio: usize,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// The files written next to this report.
@@ -252,6 +256,7 @@ impl PlanReport {
             threads: inputs.threads,
             seed: inputs.seed,
             strategy: inputs.strategy,
+            portfolio: inputs.portfolio,
             formulation: inputs.formulation,
             files,
             rccs_version: env!("CARGO_PKG_VERSION"),
@@ -365,6 +370,15 @@ pub fn plan_markdown(
     let _ = writeln!(s, "| time limit | {} s |", num(report.time_limit_s, 3));
     let _ = writeln!(s, "| relative gap | {} |", report.relative_gap);
     let _ = writeln!(s, "| strategy | {} |", strategy_name(report.strategy));
+    if report.strategy == Strategy::Staged && report.portfolio > 1 {
+        let _ = writeln!(
+            s,
+            "| fixed-chain portfolio | {} solves side by side (seeds {}–{}) |",
+            report.portfolio,
+            report.seed,
+            report.seed + report.portfolio as u64 - 1
+        );
+    }
     let _ = writeln!(
         s,
         "| formulation | {} |",

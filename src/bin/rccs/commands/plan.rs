@@ -29,6 +29,12 @@ pub struct PlanArgs {
     /// warm-starts the full model.
     #[arg(long, value_name = "S", default_value = "staged")]
     pub strategy: Strategy,
+    /// Staged only: run the fixed-chain phase as N single-threaded solves side by side with seeds
+    /// SEED, SEED+1, … (the first plan's time varies much with the seed); 2 uses both cores of a
+    /// 2-core machine.
+    #[arg(long, value_name = "N", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub portfolio: u32,
     /// Formulation choices.
     #[command(flatten)]
     pub formulation: FormulationArgs,
@@ -94,6 +100,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         seed: args.solver.seed,
         formulation,
         strategy: args.strategy,
+        restricted_portfolio: args.portfolio as usize,
         ..PipelineOptions::default()
     };
     let out = args
@@ -125,7 +132,11 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             scenario.params.max_horizon,
             args.solver.backend,
             num(args.solver.time_limit.as_secs_f64(), 3),
-            strategy_name(args.strategy),
+            match (args.strategy, args.portfolio) {
+                (Strategy::Staged, n) if n > 1 =>
+                    format!("staged (fixed-chain phase: {n} seeds side by side)"),
+                (s, _) => strategy_name(s).to_string(),
+            },
             describe_formulation(&formulation),
         );
     }
@@ -144,6 +155,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         threads: args.solver.threads as usize,
         seed: args.solver.seed,
         strategy: args.strategy,
+        portfolio: args.portfolio as usize,
         formulation,
         sampling_period: scenario.params.sampling_period,
     };
