@@ -35,7 +35,8 @@ pub use environment::{Build, Environment, Machine};
 pub use executor::Executor;
 pub use experiment::{Experiment, ExperimentError, ExperimentPlan, RunGroup, RunSpec};
 pub use observers::{
-    Observe, ObserverMode, Observers, ProgressMode, ProgressObserver, RunProgress,
+    CheckpointObserver, Observe, ObserverMode, Observers, ProgressMode, ProgressObserver,
+    RunProgress,
 };
 pub use record::{GapAt, Results, RunRecord};
 

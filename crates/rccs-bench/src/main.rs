@@ -10,7 +10,8 @@ use clap::{Parser, Subcommand};
 use rccs_bench::experiment::strategy_name;
 use rccs_bench::output::charts::safe_name;
 use rccs_bench::{
-    output, Executor, Experiment, ExperimentPlan, ObserverMode, ProgressMode, ProgressObserver,
+    output, CheckpointObserver, Executor, Experiment, ExperimentPlan, ObserverMode, ProgressMode,
+    ProgressObserver,
 };
 use std::path::PathBuf;
 use std::time::Duration;
@@ -100,7 +101,9 @@ fn main() -> Result<()> {
             // Fail before solving if the results could not be written.
             output::prepare_dir(&dir)
                 .with_context(|| format!("cannot use output directory {}", dir.display()))?;
-            let mut executor = Executor::new(plan);
+            let checkpoint = dir.join(output::CHECKPOINT_FILE);
+            let mut executor = Executor::new(plan)
+                .add_observer(CheckpointObserver::new(&checkpoint), ObserverMode::Always);
             if !quiet {
                 executor = executor.add_observer(
                     ProgressObserver::new(

@@ -9,6 +9,7 @@ use crate::experiment::{ExperimentPlan, RunSpec};
 use crate::record::{Results, RunRecord};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
+use std::path::PathBuf;
 use std::sync::mpsc::{self, RecvTimeoutError, Sender};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
@@ -396,6 +397,44 @@ impl Observe for ProgressObserver {
             results.runs.len(),
             results.environment.wall_s
         );
+    }
+}
+
+/// Writes the records finished so far to a JSON file after every run (`results.partial.json` in
+/// the binary), so that an interrupted experiment keeps its finished runs. Write errors are
+/// reported once on stderr; they do not stop the experiment.
+pub struct CheckpointObserver {
+    path: PathBuf,
+    records: Vec<RunRecord>,
+    warned: bool,
+}
+
+impl CheckpointObserver {
+    /// Checkpoints into `path`.
+    pub fn new(path: impl Into<PathBuf>) -> CheckpointObserver {
+        CheckpointObserver {
+            path: path.into(),
+            records: Vec::new(),
+            warned: false,
+        }
+    }
+}
+
+impl Observe for CheckpointObserver {
+    fn observe_run_end(&mut self, _run: &RunSpec, record: &RunRecord) {
+        self.records.push(record.clone());
+        let written = serde_json::to_string_pretty(&self.records)
+            .map_err(|e| e.to_string())
+            .and_then(|text| std::fs::write(&self.path, text).map_err(|e| e.to_string()));
+        if let Err(e) = written {
+            if !self.warned {
+                eprintln!(
+                    "warning: cannot write checkpoint {}: {e}",
+                    self.path.display()
+                );
+                self.warned = true;
+            }
+        }
     }
 }
 

@@ -137,6 +137,42 @@ fn quick_experiment_writes_consistent_outputs() {
         assert!(f.is_file(), "{} missing", f.display());
     }
 
+    // The records against the solver reports of their phases.
+    for r in &results.runs {
+        let full = r.phases.last().expect("a full phase");
+        assert_eq!(full.name, "full");
+        assert_eq!(
+            r.bound, full.report.bound,
+            "run {}: bound of the full model",
+            r.id
+        );
+        assert_eq!(
+            r.nodes,
+            r.phases.iter().map(|p| p.report.nodes).sum::<Option<u64>>(),
+            "run {}: nodes over the phases",
+            r.id
+        );
+        assert_eq!(r.gap, rccs::backends::relative_gap(r.objective, r.bound));
+        let status = r.status.expect("no error");
+        if status == rccs::backends::SolveStatus::Optimal {
+            assert_eq!(full.report.status, status);
+        }
+        for p in &r.phases {
+            assert!(p.report.x.is_none(), "solution vectors are dropped");
+            assert!(p.start_s + p.report.time_s <= r.time_s + 1e-6);
+        }
+        let first_incumbent = r
+            .time_to_first_incumbent_s
+            .expect("verified ⇒ an incumbent");
+        let first_report = r
+            .phases
+            .iter()
+            .filter_map(|p| p.report.time_to_first_s.map(|t| p.start_s + t))
+            .fold(f64::INFINITY, f64::min);
+        assert!(first_incumbent <= first_report + 1e-6, "run {}", r.id);
+        assert!(r.trace.len() > 1);
+    }
+
     // JSON against the in-memory records.
     let json = std::fs::read_to_string(dir.join("results.json")).unwrap();
     let back = Results::from_json(&json).expect("results.json parses");

@@ -1,8 +1,9 @@
 //! Writing an experiment's results: `results.json`, `results.csv`, `summary.md`, `charts/*.svg` and
 //! the verified plans `plans/run-<id>.json`.
 //!
-//! Stale outputs of an earlier experiment in the same directory (these files, and the `charts/`
-//! and `plans/` folders) are removed first, so a directory never mixes two experiments.
+//! Stale outputs of an earlier experiment in the same directory (these files, the checkpoint
+//! `results.partial.json`, and the `charts/` and `plans/` folders) are removed first, so a
+//! directory never mixes two experiments.
 
 pub mod charts;
 pub mod csv;
@@ -15,6 +16,9 @@ pub use charts::{ChartError, ChartFile, ChartKind};
 
 /// The files at the top of the output directory.
 pub const TOP_FILES: [&str; 3] = ["results.json", "results.csv", "summary.md"];
+
+/// The checkpoint of finished runs while an experiment runs (removed once the outputs are written).
+pub const CHECKPOINT_FILE: &str = "results.partial.json";
 
 /// Errors while writing the outputs.
 #[derive(Debug, thiserror::Error)]
@@ -64,7 +68,7 @@ pub struct Written {
 /// running so that an unwritable directory fails before any solve.
 pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
     std::fs::create_dir_all(dir).map_err(io(dir))?;
-    for f in TOP_FILES {
+    for f in TOP_FILES.iter().chain(&[CHECKPOINT_FILE]) {
         let p = dir.join(f);
         if p.is_file() {
             std::fs::remove_file(&p).map_err(io(&p))?;
