@@ -333,7 +333,12 @@ impl Observe for ProgressObserver {
     fn observe_run_start(&mut self, run: &RunSpec, total: usize) {
         self.position = run.id + 1;
         self.total = total;
-        let head = format!("[{}/{}] {}", self.position, total, run.label());
+        // The bar shows the count itself.
+        let head = if self.bar.is_some() {
+            run.label()
+        } else {
+            format!("[{}/{}] {}", self.position, total, run.label())
+        };
         self.update(|s| {
             *s = LiveState {
                 head: head.clone(),
