@@ -15,7 +15,7 @@ use rccs_bench::{
     Executor, Experiment, Observe, ObserverMode, Results, RunProgress, RunRecord, RunSpec,
 };
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 /// Counts observer calls.
@@ -302,14 +302,15 @@ fn quick_experiment_writes_consistent_outputs() {
 #[test]
 fn shipped_experiments_are_valid() {
     for path in [rccs_bench::QUICK_EXPERIMENT, rccs_bench::DEFAULT_EXPERIMENT] {
-        let text = std::fs::read_to_string(path).unwrap();
-        let e = Experiment::from_toml_str(&text, path).expect("parses");
-        // The default experiment may name backends this build lacks; check with every one removed.
-        let base = Path::new(path).parent().unwrap();
-        match e.resolve(base, path) {
-            Ok(plan) => assert!(!plan.runs.is_empty()),
-            Err(rccs_bench::ExperimentError::Backend { .. }) => {}
-            Err(other) => panic!("{path}: {other}"),
-        }
+        // Both resolve in every build: quick.toml uses "all", default.toml skips missing backends.
+        let plan = Experiment::load(path).unwrap_or_else(|e| panic!("{e}"));
+        assert!(!plan.runs.is_empty());
+        assert!(plan.runs.iter().all(|r| r.backend_kind().is_some()));
     }
+    let default = Experiment::load(rccs_bench::DEFAULT_EXPERIMENT).unwrap();
+    assert!(default
+        .scenarios
+        .iter()
+        .any(|s| s.scenario.name == "paper-4x3"));
+    assert_eq!(default.experiment.repetitions, 3);
 }

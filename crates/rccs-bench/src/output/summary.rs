@@ -11,6 +11,7 @@ use crate::experiment::strategy_name;
 use crate::output::charts::ChartFile;
 use crate::output::csv::GAP_TIMES_S;
 use crate::record::{median_min_max, GapAt, Results, RunRecord};
+use rccs::backends::SolveStatus;
 use rccs::pipeline::Strategy;
 use std::fmt::Write as _;
 
@@ -85,6 +86,11 @@ fn gap_cell(runs: &[&RunRecord], t: f64) -> String {
     }
     if states.contains(&GapAt::NoBound) {
         "no bound".into()
+    } else if runs
+        .iter()
+        .all(|r| r.status == Some(SolveStatus::Infeasible) && r.time_s <= t)
+    {
+        "infeasible".into()
     } else {
         "no plan".into()
     }
@@ -217,7 +223,7 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
          checked by the independent verifier when a pipeline phase ends, so for `plain` it is the \
          end of the solve. *gap@t*: `|incumbent − bound| / |incumbent|` read off the trace at t \
          (bounds of the full model only; \"no plan\": no incumbent yet; \"no bound\": no bound of \
-         the full model yet; \"—\": t is beyond the run's time limit). *×{REFERENCE_BACKEND}*: ratio \
+         the full model yet; \"infeasible\": proved infeasible by then; \"—\": t is beyond the run's time limit). *×{REFERENCE_BACKEND}*: ratio \
          to {REFERENCE_BACKEND} on the same scenario, formulation, variant and repetition of this \
          experiment (paired), median [min–max]."
     );
