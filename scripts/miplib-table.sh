@@ -16,7 +16,7 @@ echo
 results=$(mktemp)
 for f in "$dir"/*.mps; do
   for b in highs cbc bnb microlp; do
-    json=$(target/release/rccs solve-mps "$f" --backend "$b" --time-limit "$limit" --json --quiet 2>/dev/null || true)
+    json=$(target/release/rccs solve-mps "$f" --backend "$b" --time-limit "$limit" --json --quiet 2>/dev/null | tr -d '\n' || true)
     printf '%s\t%s\t%s\n' "$(basename "$f" .mps)" "$b" "$json" >> "$results"
   done
 done
