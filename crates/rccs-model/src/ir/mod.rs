@@ -32,6 +32,7 @@ pub mod mps;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::fmt;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Index of a variable (a column) in a model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -382,7 +383,8 @@ impl ModelBuilder {
         let n = vars.len();
         let m = rows.len();
 
-        let mut names = HashSet::with_capacity(n.max(m));
+        let mut names: HashSet<&str, BuildHasherDefault<NameHasher>> =
+            HashSet::with_capacity_and_hasher(n.max(m), BuildHasherDefault::default());
         for v in &mut vars {
             check_name("variable", &v.name)?;
             if !names.insert(v.name.as_str()) {
@@ -503,8 +505,38 @@ impl ModelBuilder {
     }
 }
 
+/// A fast multiplicative hasher (FxHash's mixing) for the name-uniqueness check of
+/// [`ModelBuilder::build`]: names are short and not adversarial, and SipHash was a sixth of the
+/// build time of the paper mission's model.
+#[derive(Default)]
+struct NameHasher(u64);
+
+impl Hasher for NameHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        const K: u64 = 0x517c_c1b7_2722_0a95;
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(c);
+            self.0 = (self.0.rotate_left(5) ^ u64::from_le_bytes(word)).wrapping_mul(K);
+        }
+        for &b in chunks.remainder() {
+            self.0 = (self.0.rotate_left(5) ^ u64::from(b)).wrapping_mul(K);
+        }
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 fn check_name(what: &'static str, name: &str) -> Result<(), IrError> {
-    if name.is_empty() || name.chars().any(char::is_whitespace) {
+    let has_space = if name.is_ascii() {
+        // The ASCII White_Space characters of `char::is_whitespace`: U+0009–U+000D and U+0020.
+        name.bytes().any(|b| matches!(b, 9..=13 | 32))
+    } else {
+        name.chars().any(char::is_whitespace)
+    };
+    if name.is_empty() || has_space {
         return Err(IrError::InvalidName {
             what,
             name: name.to_string(),
