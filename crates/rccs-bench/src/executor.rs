@@ -182,6 +182,7 @@ fn run_one(
         strategy: spec.variant,
         restricted_share: e.restricted_share,
         full_reserve: e.full_reserve,
+        restricted_portfolio: e.restricted_portfolio,
         ..PipelineOptions::default()
     };
     let mut adapter = RunAdapter {

@@ -13,6 +13,7 @@
 //! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
 //! restricted_share = 0.4     # staged: the fixed-chain phase stops after this share once it has a plan
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
+//! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
 //!
 //! [formulations]             # named formulation options; `default` is always defined
@@ -67,6 +68,9 @@ fn default_gap() -> f64 {
 fn default_share() -> f64 {
     PipelineOptions::default().restricted_share
 }
+fn default_portfolio() -> usize {
+    PipelineOptions::default().restricted_portfolio
+}
 fn default_reserve() -> f64 {
     PipelineOptions::default().full_reserve
 }
@@ -106,6 +110,10 @@ pub struct Experiment {
     /// incumbent, in (0, 1). Default: the pipeline's (0.4).
     #[serde(default = "default_share")]
     pub restricted_share: f64,
+    /// Staged pipeline: fixed-chain solves run side by side (seeds `seed, seed + 1, …`), ≥ 1.
+    /// Default: the pipeline's (1). More than 1 uses more cores than `threads` says.
+    #[serde(default = "default_portfolio")]
+    pub restricted_portfolio: usize,
     /// Staged pipeline: share of the budget always left to the full phase, in
     /// [0, 1 − restricted_share]. Default: the pipeline's (0.1).
     #[serde(default = "default_reserve")]
@@ -391,6 +399,9 @@ impl Experiment {
                 "restricted_share",
                 format!("must lie in (0, 1), got {}", self.restricted_share),
             ));
+        }
+        if self.restricted_portfolio == 0 {
+            return Err(invalid("restricted_portfolio", "must be at least 1".into()));
         }
         if !(self.full_reserve >= 0.0 && self.full_reserve <= 1.0 - self.restricted_share) {
             return Err(invalid(

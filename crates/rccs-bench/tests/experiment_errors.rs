@@ -139,6 +139,13 @@ fn bad_values_name_the_field() {
         ),
         "full_reserve",
     );
+    assert_names(
+        &GOOD.replace(
+            "repetitions = 2",
+            "repetitions = 2\nrestricted_portfolio = 0",
+        ),
+        "restricted_portfolio",
+    );
 }
 
 #[test]

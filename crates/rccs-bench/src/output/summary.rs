@@ -204,7 +204,7 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
     let max_reps = results.runs.iter().map(|r| r.repetition).max().unwrap_or(0);
     let _ = writeln!(
         md,
-        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase; up to {} repetition(s), run one after the other, repetition-major",
+        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase, {} fixed-chain solve(s) side by side; up to {} repetition(s), run one after the other, repetition-major",
         results.runs.len(),
         results.experiment_origin,
         e.threads,
@@ -213,6 +213,7 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
         if e.seed_per_repetition { " + repetition − 1" } else { "" },
         100.0 * e.restricted_share,
         100.0 * e.full_reserve,
+        e.restricted_portfolio,
         max_reps
     );
     let _ = writeln!(
