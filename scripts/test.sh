@@ -10,12 +10,9 @@ for feature in highs cbc good_lp bnb; do
   echo "== cargo test -p rccs-backends --no-default-features --features $feature"
   cargo test -p rccs-backends --no-default-features --features "$feature"
 done
-# Then everything together. The backend test suites ran above, one feature at a time; here the
-# backends crate runs its unit and doc tests with every feature (e.g. the list of compiled-in backends)
+# Then everything together. The backend test suites ran above, one feature at a time (with their
+# unit and doc tests); with every feature the backends crate adds the bnb-vs-HiGHS proptest.
 echo "== cargo test --workspace --all-features --exclude rccs-backends"
 cargo test --workspace --all-features --exclude rccs-backends
-# ... and the tests that need two backends at once (bnb cross-checked against HiGHS).
-echo "== cargo test -p rccs-backends --all-features (unit, doc, cross-backend tests)"
-cargo test -p rccs-backends --all-features --lib
-cargo test -p rccs-backends --all-features --doc
+echo "== cargo test -p rccs-backends --all-features --test bnb against_highs"
 cargo test -p rccs-backends --all-features --test bnb against_highs

@@ -109,12 +109,35 @@ fn quick_experiment_writes_consistent_outputs() {
     assert_eq!(results.runs.len(), plan.runs.len());
     for r in &results.runs {
         assert!(r.error.is_none(), "run {} failed: {:?}", r.id, r.error);
-        // Both small scenarios are feasible with a hand-built witness: every backend finds a plan.
-        assert!(
-            r.verified,
-            "run {} ({} {:?}) has no verified plan",
-            r.id, r.backend, r.variant
-        );
+        assert!(!r.rejected_plan, "run {}: a plan failed verification", r.id);
+        // Both small scenarios are feasible (hand-built witnesses exist): a run without a verified
+        // plan may only be one stopped by its 10 s limit (microlp, a simplex without cuts, can be
+        // that slow on a loaded machine), never an infeasibility claim or an error.
+        if !r.verified {
+            assert!(
+                matches!(
+                    r.status,
+                    Some(rccs::backends::SolveStatus::NoSolution)
+                        | Some(rccs::backends::SolveStatus::Feasible)
+                ),
+                "run {} ({} {:?}) has no verified plan and status {:?}",
+                r.id,
+                r.backend,
+                r.variant,
+                r.status
+            );
+            assert!(
+                r.time_s >= 0.5 * r.time_limit_s,
+                "run {}: no plan, yet stopped early",
+                r.id
+            );
+            assert!(
+                r.plan_file.is_none(),
+                "run {}: a plan file without a verified plan",
+                r.id
+            );
+            continue;
+        }
         assert!(
             r.time_s <= r.time_limit_s + 5.0,
             "run {} overran its limit: {}",
@@ -126,6 +149,17 @@ fn quick_experiment_writes_consistent_outputs() {
             .time_to_first_verified_s
             .expect("verified ⇒ time to first plan");
         assert!(ttf <= r.time_s + 1e-9);
+    }
+
+    // The consistency checks below must see verified plans of both scenarios.
+    for (name, _) in &scenarios {
+        assert!(
+            results
+                .runs
+                .iter()
+                .any(|r| &r.scenario == name && r.verified),
+            "no backend planned {name}"
+        );
     }
 
     let dir = out_dir("quick");
@@ -160,6 +194,9 @@ fn quick_experiment_writes_consistent_outputs() {
         for p in &r.phases {
             assert!(p.report.x.is_none(), "solution vectors are dropped");
             assert!(p.start_s + p.report.time_s <= r.time_s + 1e-6);
+        }
+        if !r.verified {
+            continue;
         }
         let first_incumbent = r
             .time_to_first_incumbent_s
@@ -223,7 +260,7 @@ fn quick_experiment_writes_consistent_outputs() {
     }
 
     // Every plan recorded as verified passes the verifier again, read back from its file.
-    for r in &back.runs {
+    for r in back.runs.iter().filter(|r| r.verified) {
         let file = r
             .plan_file
             .as_ref()
@@ -237,9 +274,15 @@ fn quick_experiment_writes_consistent_outputs() {
     }
 
     // Charts: valid XML, one series per backend.
-    let backends: BTreeSet<String> = back.runs.iter().map(|r| r.backend.clone()).collect();
-    let backends: Vec<String> = backends.into_iter().collect();
     let (mut traces, mut gaps, mut bars) = (0, 0, 0);
+    let with_incumbent = |scenario: &str| -> BTreeSet<String> {
+        back.runs
+            .iter()
+            .filter(|r| r.scenario == scenario && r.trace.iter().any(|p| p.incumbent.is_some()))
+            .map(|r| r.backend.clone())
+            .collect()
+    };
+    let mut traced: BTreeSet<String> = BTreeSet::new();
     for c in &written.charts {
         let text = std::fs::read_to_string(dir.join(&c.path)).unwrap();
         let doc = roxmltree::Document::parse(&text)
@@ -248,7 +291,21 @@ fn quick_experiment_writes_consistent_outputs() {
         match c.kind {
             ChartKind::Trace => {
                 traces += 1;
-                assert_eq!(series_backends(&doc, "incumbent"), backends, "{}", c.path);
+                // One series per backend that has an incumbent to draw (a backend stopped by the
+                // limit without any, e.g. microlp in 10 s, has none); the chart lists exactly those.
+                let found = series_backends(&doc, "incumbent");
+                let mut listed = c.backends.clone();
+                listed.sort();
+                assert_eq!(found, listed, "{}", c.path);
+                assert!(!found.is_empty(), "{}", c.path);
+                assert!(
+                    found
+                        .iter()
+                        .all(|b| with_incumbent(&c.scenario).contains(b)),
+                    "{}",
+                    c.path
+                );
+                traced.extend(found);
             }
             ChartKind::Gap => {
                 gaps += 1;
@@ -269,9 +326,16 @@ fn quick_experiment_writes_consistent_outputs() {
             }
             ChartKind::TimeToFirstPlan => {
                 bars += 1;
+                // One bar series per backend with a verified plan of the scenario.
+                let planned: BTreeSet<String> = back
+                    .runs
+                    .iter()
+                    .filter(|r| r.scenario == c.scenario && r.verified)
+                    .map(|r| r.backend.clone())
+                    .collect();
                 assert_eq!(
                     series_backends(&doc, "time-to-first-plan"),
-                    backends,
+                    planned.into_iter().collect::<Vec<_>>(),
                     "{}",
                     c.path
                 );
@@ -279,6 +343,14 @@ fn quick_experiment_writes_consistent_outputs() {
         }
     }
     assert_eq!(traces, 2 * 2, "per scenario and variant");
+    // Every backend that found an incumbent anywhere has a trace series somewhere.
+    let any_incumbent: BTreeSet<String> = back
+        .runs
+        .iter()
+        .filter(|r| r.trace.iter().any(|p| p.incumbent.is_some()))
+        .map(|r| r.backend.clone())
+        .collect();
+    assert_eq!(traced, any_incumbent);
     assert_eq!(gaps, 2 * 2);
     assert_eq!(bars, 2);
 
