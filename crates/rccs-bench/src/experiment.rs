@@ -36,14 +36,11 @@
 use rccs::backends::BackendKind;
 use rccs::formulation::FormulationOptions;
 use rccs::pipeline::{PipelineOptions, Strategy};
-use rccs::scenario::{Scenario, ScenarioError};
+use rccs::scenario::{toml_key_path_at, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
-use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
-use toml::de::{DeTable, DeValue};
-use toml::Spanned;
 
 /// The name of the formulation that is always defined ([`FormulationOptions::default`]).
 pub const DEFAULT_FORMULATION: &str = "default";
@@ -680,7 +677,7 @@ fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> ExperimentError
         None => (None, None),
     };
     let message = e.message().trim().to_string();
-    let mut field = span.and_then(|s| key_path_at(text, s.start));
+    let mut field = span.and_then(|s| toml_key_path_at(text, s.start));
     // A missing key is reported on the table that lacks it: name the key too.
     if let Some(missing) = message
         .strip_prefix("missing field `")
@@ -712,53 +709,6 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
         .unwrap_or(0)
         + 1;
     (line, col)
-}
-
-/// The dotted path (with array indices) of the innermost key or value covering `offset`.
-fn key_path_at(text: &str, offset: usize) -> Option<String> {
-    let doc = DeTable::parse(text).ok()?;
-    let mut best: Option<(usize, String)> = None;
-    walk_table(doc.get_ref(), "", offset, &mut best);
-    best.map(|(_, p)| p)
-}
-
-fn consider(span: Range<usize>, path: &str, offset: usize, best: &mut Option<(usize, String)>) {
-    if span.start <= offset && offset < span.end.max(span.start + 1) {
-        let len = span.end.saturating_sub(span.start);
-        if best.as_ref().is_none_or(|(l, _)| len <= *l) {
-            *best = Some((len, path.to_string()));
-        }
-    }
-}
-
-fn walk_table(t: &DeTable<'_>, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
-    for (k, v) in t.iter() {
-        let path = if prefix.is_empty() {
-            k.get_ref().to_string()
-        } else {
-            format!("{prefix}.{}", k.get_ref())
-        };
-        consider(k.span(), &path, offset, best);
-        walk_value(v, &path, offset, best);
-    }
-}
-
-fn walk_value(
-    v: &Spanned<DeValue<'_>>,
-    path: &str,
-    offset: usize,
-    best: &mut Option<(usize, String)>,
-) {
-    consider(v.span(), path, offset, best);
-    match v.get_ref() {
-        DeValue::Table(t) => walk_table(t, path, offset, best),
-        DeValue::Array(a) => {
-            for (i, item) in a.iter().enumerate() {
-                walk_value(item, &format!("{path}[{i}]"), offset, best);
-            }
-        }
-        _ => {}
-    }
 }
 
 #[cfg(test)]

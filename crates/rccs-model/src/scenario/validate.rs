@@ -75,7 +75,7 @@ pub(crate) fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> Scen
             }
         }
     }
-    let field = span.and_then(|s| key_path_at(text, s.start));
+    let field = span.and_then(|s| toml_key_path_at(text, s.start));
     ScenarioError::Parse {
         origin: origin.to_string(),
         line,
@@ -85,8 +85,17 @@ pub(crate) fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> Scen
     }
 }
 
-/// The dotted path (with array indices) of the innermost key or value covering `offset`.
-fn key_path_at(text: &str, offset: usize) -> Option<String> {
+/// The dotted path (with array indices, e.g. `relays[1].position`) of the innermost key or value
+/// of the TOML document `text` covering byte `offset`; `None` if `text` does not parse or no key
+/// covers it. Used to name the field of a serde error that only carries a span.
+///
+/// ```
+/// use rccs_model::scenario::toml_key_path_at;
+/// let text = "[[relays]]\nposition = [0.9, 2.2]\n";
+/// let at = text.find("0.9").unwrap();
+/// assert_eq!(toml_key_path_at(text, at).as_deref(), Some("relays[0].position[0]"));
+/// ```
+pub fn toml_key_path_at(text: &str, offset: usize) -> Option<String> {
     let doc = DeTable::parse(text).ok()?;
     let mut best: Option<(usize, String)> = None;
     walk_table(doc.get_ref(), "", offset, &mut best);
@@ -1128,7 +1137,7 @@ mod tests {
     #[test]
     fn key_paths() {
         let text = "[params]\nspeed = [0.0, \"x\"]\n[[relays]]\nposition = [1, 2]\n[[relays]]\nheadng = 3\n";
-        let at = |needle: &str| key_path_at(text, text.find(needle).unwrap());
+        let at = |needle: &str| toml_key_path_at(text, text.find(needle).unwrap());
         assert_eq!(at("\"x\"").as_deref(), Some("params.speed[1]"));
         assert_eq!(at("headng").as_deref(), Some("relays[1].headng"));
         assert_eq!(at("position").as_deref(), Some("relays[0].position"));
