@@ -18,30 +18,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
-/// A member's progress, owned so it can cross threads.
-#[derive(Debug, Clone, Copy)]
-enum MemberEvent {
-    Started,
-    Incumbent {
-        time_s: f64,
-        objective: f64,
-    },
-    Bound {
-        time_s: f64,
-        bound: f64,
-    },
-    Tick {
-        time_s: f64,
-        incumbent: Option<f64>,
-        bound: Option<f64>,
-        gap: Option<f64>,
-        nodes: Option<u64>,
-    },
-}
-
 /// Messages from the members to the coordinating thread.
 enum Message {
-    Event(usize, MemberEvent),
+    /// A member's event; `Finished` is never sent (the report comes with `Done`).
+    Event(usize, SolveEvent<'static>),
     Done(usize, Result<SolveReport, BackendError>),
 }
 
@@ -54,19 +34,21 @@ struct MemberObserver<'a> {
 
 impl SolveObserver for MemberObserver<'_> {
     fn observe(&mut self, event: &SolveEvent<'_>) {
+        // The same event without its borrow: the coordinator re-announces `Started` with the backend
+        // name itself, and `Finished` is not forwarded (the report arrives with `Message::Done`).
         let owned = match *event {
-            SolveEvent::Started { .. } => MemberEvent::Started,
+            SolveEvent::Started { .. } => SolveEvent::Started { backend: "" },
             SolveEvent::Incumbent { time_s, objective } => {
-                MemberEvent::Incumbent { time_s, objective }
+                SolveEvent::Incumbent { time_s, objective }
             }
-            SolveEvent::Bound { time_s, bound } => MemberEvent::Bound { time_s, bound },
+            SolveEvent::Bound { time_s, bound } => SolveEvent::Bound { time_s, bound },
             SolveEvent::Tick {
                 time_s,
                 incumbent,
                 bound,
                 gap,
                 nodes,
-            } => MemberEvent::Tick {
+            } => SolveEvent::Tick {
                 time_s,
                 incumbent,
                 bound,
@@ -157,7 +139,7 @@ pub fn solve_portfolio(
         while done < members {
             match rx.recv_timeout(Duration::from_millis(20)) {
                 Ok(Message::Event(id, event)) => match event {
-                    MemberEvent::Started => {
+                    SolveEvent::Started { .. } => {
                         if !started {
                             started = true;
                             observer.observe(&SolveEvent::Started {
@@ -165,20 +147,20 @@ pub fn solve_portfolio(
                             });
                         }
                     }
-                    MemberEvent::Incumbent { time_s, objective } => {
+                    SolveEvent::Incumbent { time_s, objective } => {
                         if best_incumbent.is_none_or(|b| better(sense, objective, b)) {
                             best_incumbent = Some(objective);
                             observer.observe(&SolveEvent::Incumbent { time_s, objective });
                         }
                     }
-                    MemberEvent::Bound { time_s, bound } => {
+                    SolveEvent::Bound { time_s, bound } => {
                         // Every member's bound is valid for the model: the best is the tightest.
                         if best_bound.is_none_or(|b| better(sense, b, bound)) {
                             best_bound = Some(bound);
                             observer.observe(&SolveEvent::Bound { time_s, bound });
                         }
                     }
-                    MemberEvent::Tick {
+                    SolveEvent::Tick {
                         time_s,
                         incumbent,
                         bound,
@@ -211,6 +193,8 @@ pub fn solve_portfolio(
                             });
                         }
                     }
+                    // Never sent: a member's report arrives with `Message::Done`.
+                    SolveEvent::Finished { .. } => {}
                 },
                 Ok(Message::Done(id, result)) => {
                     let proved = matches!(
