@@ -36,6 +36,7 @@ backends = list(dict.fromkeys(b for _, b, _ in rows))
 print("| instance | expected | " + " | ".join(backends) + " |")
 print("|---|---|" + "---|" * len(backends))
 table = {}
+measured = {}
 for inst, b, js in rows:
     try:
         r = json.loads(js)
@@ -46,10 +47,35 @@ for inst, b, js in rows:
             cell += f", {r['nodes']} nodes"
         if r["status"] == "feasible" and r.get("gap") is not None:
             cell += f", gap {100 * r['gap']:.2f} %"
+        measured.setdefault(inst, {})[b] = (r["status"], r["time_s"], r.get("nodes"))
     except (ValueError, KeyError, TypeError):
         cell = "error"
     table.setdefault(inst, {})[b] = cell
 for inst, cells in table.items():
     print(f"| {inst} | {expected.get(inst, '?')} | " + " | ".join(cells.get(b, "") for b in backends) + " |")
+# Ratios to HiGHS, paired per instance within this run: wall time (and nodes where both report
+# them). A run that did not finish (feasible / no_solution) gives a lower bound on the time ratio.
+others = [b for b in backends if b != "highs"]
+if "highs" in backends and others:
+    print()
+    print("Ratios to HiGHS in the same run (time ×highs; nodes ×highs where both count nodes; "
+          "'≥' = stopped by the limit):")
+    print()
+    print("| instance | " + " | ".join(others) + " |")
+    print("|---|" + "---|" * len(others))
+    for inst in table:
+        ref = measured.get(inst, {}).get("highs")
+        cells = []
+        for b in others:
+            m = measured.get(inst, {}).get(b)
+            if ref is None or m is None or ref[1] <= 0:
+                cells.append("–")
+                continue
+            done = m[0] in ("optimal", "infeasible", "unbounded")
+            cell = ("" if done else "≥ ") + f"{m[1] / ref[1]:.3g}× time"
+            if m[2] is not None and ref[2]:
+                cell += f", {m[2] / ref[2]:.3g}× nodes"
+            cells.append(cell)
+        print(f"| {inst} | " + " | ".join(cells) + " |")
 PY
 rm -f "$results"

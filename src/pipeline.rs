@@ -6,17 +6,30 @@
 //!
 //! Strategies ([`Strategy`]):
 //! - `plain`: one solve of the requested formulation for the whole time limit;
-//! - `staged` (default): phase `fixed-chain` solves a restriction of the same model (the relays in file
+//! - `staged`: phase `fixed-chain` solves a restriction of the same model (the relays in file
 //!   order at every step, heading transitions as adjacency, line of sight by obstacle faces only);
 //!   its verified plan is encoded as a MIP start for phase `full`, the requested formulation, which
 //!   improves it for the rest of the time. The restriction is a subset of the full model's plans
 //!   (a segment that one face of an obstacle separates from it is separated by every safe or sampled
-//!   encoding too), so its plan is a valid start and the full model's bound is the one reported.
+//!   encoding too), so its plan is a valid start and the full model's bound is the one reported;
+//! - `feasibility_first` (default): `staged` preceded by phase `feasibility`, the same restriction
+//!   with a zero objective ([`rccs_model::ir::MilpModel::with_zero_objective`]): every feasible
+//!   point is then optimal, so the solver stops at its first plan, and a search that looks for feasibility only
+//!   finds one much sooner (paper mission, HiGHS 1.16, one thread: 8.5–21.6 s over three seeds,
+//!   against about 62 s for the fixed-chain model with its objective). That plan warm-starts the
+//!   fixed-chain phase, whose plans warm-start the full model.
 //!
 //! The fixed-chain phase's budget adapts: it stops once it has spent
 //! [`PipelineOptions::restricted_share`] of the time limit **and** found an incumbent (or proved its
 //! optimum); without an incumbent it goes on, up to [`PipelineOptions::full_reserve`] before the end,
-//! because on the paper mission a first plan is what the full model cannot find on its own.
+//! because on the paper mission a first plan is what the full model cannot find on its own. The
+//! feasibility phase ends at its first verified plan (or its proof that the restriction is
+//! infeasible, which skips the fixed-chain phase too), or at
+//! [`PipelineOptions::feasibility_share`] of the time limit without one.
+//!
+//! Plans are verified as they arrive when the backend hands its incumbents over while solving
+//! (HiGHS, bnb: [`SolveEvent::Incumbent`]'s `x`), and at the end of each phase otherwise; the
+//! outcome's `time_to_first_s` is the time of the first plan that passed the verifier.
 //!
 //! Progress goes to a [`PipelineObserver`] (no-op by default): phase starts and every solver event,
 //! with times measured from the start of the pipeline.
@@ -27,7 +40,8 @@ use rccs_backends::{
     SolveReport, SolveStatus, Verbosity,
 };
 use rccs_model::formulation::{
-    formulate, ChainMode, FormulationError, FormulationOptions, HeadingEncoding, LosEncoding,
+    formulate, ChainMode, Formulation, FormulationError, FormulationOptions, HeadingEncoding,
+    LosEncoding,
 };
 use rccs_model::ir::ModelStatistics;
 use rccs_model::plan::Plan;
@@ -42,19 +56,60 @@ use std::time::{Duration, Instant};
 pub enum Strategy {
     /// One solve of the requested formulation.
     Plain,
-    /// A fixed-chain phase, then the full model warm-started with its plan (default).
-    #[default]
+    /// A fixed-chain phase, then the full model warm-started with its plan.
     Staged,
+    /// A feasibility phase (the fixed-chain restriction with a zero objective, ending at its first
+    /// plan), then the fixed-chain phase and the full model, each warm-started with the best plan
+    /// so far (default).
+    #[default]
+    FeasibilityFirst,
+}
+
+impl Strategy {
+    /// Every strategy, in the order of [`Strategy::as_str`]'s list.
+    pub const ALL: [Strategy; 3] = [
+        Strategy::Plain,
+        Strategy::Staged,
+        Strategy::FeasibilityFirst,
+    ];
+
+    /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Strategy::Plain => "plain",
+            Strategy::Staged => "staged",
+            Strategy::FeasibilityFirst => "feasibility_first",
+        }
+    }
+
+    /// Whether the strategy runs restricted (fixed-chain) phases before the full model.
+    pub fn is_staged(self) -> bool {
+        self != Strategy::Plain
+    }
+}
+
+impl std::fmt::Display for Strategy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 impl std::str::FromStr for Strategy {
     type Err = String;
+    /// Parses a strategy name; `feasibility-first` is accepted for `feasibility_first`.
+    ///
+    /// ```
+    /// use rccs::pipeline::Strategy;
+    /// assert_eq!("feasibility-first".parse::<Strategy>(), Ok(Strategy::FeasibilityFirst));
+    /// assert!("fast".parse::<Strategy>().unwrap_err().contains("plain, staged or feasibility_first"));
+    /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "plain" => Ok(Strategy::Plain),
             "staged" => Ok(Strategy::Staged),
+            "feasibility_first" | "feasibility-first" => Ok(Strategy::FeasibilityFirst),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain or staged)"
+                "unknown strategy '{other}' (expected plain, staged or feasibility_first)"
             )),
         }
     }
@@ -80,6 +135,9 @@ pub struct PipelineOptions {
     /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
     /// only), in (0, 1).
     pub restricted_share: f64,
+    /// Share of the budget the feasibility phase may use at most (`feasibility_first` only), in
+    /// (0, 1): without a plan by then it gives way to the fixed-chain phase.
+    pub feasibility_share: f64,
     /// Number of fixed-chain solves run side by side with seeds `seed, seed + 1, …` (staged only;
     /// ≥ 1; see [`crate::portfolio`]): the phase ends with the first member's incumbent past the
     /// soft limit. 1 = one single-threaded solve.
@@ -102,8 +160,9 @@ impl Default for PipelineOptions {
             threads: 1,
             seed: 0,
             formulation: FormulationOptions::default(),
-            strategy: Strategy::Staged,
+            strategy: Strategy::FeasibilityFirst,
             restricted_share: 0.4,
+            feasibility_share: 0.25,
             full_reserve: 0.1,
             restricted_portfolio: 1,
             verify: VerifyOptions::default(),
@@ -122,6 +181,12 @@ pub trait PipelineObserver {
     /// (event times are relative to the phase).
     fn event(&mut self, phase: &str, offset_s: f64, event: &SolveEvent<'_>) {
         let _ = (phase, offset_s, event);
+    }
+    /// A plan found during `phase` passed the verifier, `time_s` seconds after the pipeline
+    /// started, with this objective (only backends that hand their incumbents over while solving
+    /// report these; every phase's final plan is verified when the phase ends).
+    fn plan_verified(&mut self, phase: &str, time_s: f64, objective: f64) {
+        let _ = (phase, time_s, objective);
     }
     /// Polled during solves; `true` stops the current phase and the pipeline.
     fn stop_requested(&mut self) -> bool {
@@ -223,12 +288,55 @@ pub enum PipelineError {
     Options(String),
 }
 
-/// Adapts a [`PipelineObserver`] to one phase's [`SolveObserver`], recording incumbents.
+/// What a phase solves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PhaseKind {
+    /// The restriction with a zero objective (ends at its first plan).
+    Feasibility,
+    /// The restriction with the objective.
+    Restricted,
+    /// The requested formulation.
+    Full,
+}
+
+/// A feasibility phase's report as observers and `report.json` see it: its solver objective (0)
+/// and bound mean nothing for the mission, so the objective is the verified plan's (if any), the
+/// time to the first incumbent that of the first recorded plan (phase-local seconds), and bound,
+/// gap and trace are left out.
+fn feasibility_report(
+    report: &SolveReport,
+    plan_objective: Option<f64>,
+    first_record_s: Option<f64>,
+) -> SolveReport {
+    SolveReport {
+        objective: plan_objective,
+        bound: None,
+        gap: None,
+        time_to_first_s: first_record_s,
+        trace: Vec::new(),
+        ..report.clone()
+    }
+}
+
+/// Adapts a [`PipelineObserver`] to one phase's [`SolveObserver`], recording incumbents and
+/// verifying, as they arrive, the ones whose solution the backend hands over.
 struct PhaseObserver<'a> {
     inner: &'a mut dyn PipelineObserver,
     phase: &'a str,
     offset_s: f64,
     incumbents: Vec<IncumbentRecord>,
+    scenario: &'a Scenario,
+    formulation: &'a Formulation,
+    verify: &'a VerifyOptions,
+    /// Objective to beat (the best verified plan of the earlier phases).
+    prior_best: Option<f64>,
+    /// The best plan verified during the phase, its report and when (seconds since the pipeline
+    /// started) the first one was.
+    in_flight: Option<(Plan, VerifyReport)>,
+    first_verified_s: Option<f64>,
+    /// A feasibility phase: the solver's objective values are not the mission's, so incumbents
+    /// are passed on with their verified plan's objective and bounds are not passed on.
+    feasibility: bool,
     /// The user (through the pipeline observer) asked to stop everything.
     stopped: bool,
     /// Phase-local time (s) after which the phase ends as soon as it has an incumbent.
@@ -241,12 +349,61 @@ struct PhaseObserver<'a> {
 
 impl SolveObserver for PhaseObserver<'_> {
     fn observe(&mut self, event: &SolveEvent<'_>) {
-        if let SolveEvent::Incumbent { time_s, objective } = event {
-            self.incumbents.push(IncumbentRecord {
-                time_s: self.offset_s + time_s,
-                objective: *objective,
-                phase: self.phase.to_string(),
-            });
+        match *event {
+            SolveEvent::Incumbent {
+                time_s,
+                objective,
+                x,
+            } => {
+                if self.feasibility {
+                    let kept = x.and_then(|x| self.verify_in_flight(x).map(|o| (o, x)));
+                    if let Some((objective, x)) = kept {
+                        self.incumbents.push(IncumbentRecord {
+                            time_s: self.offset_s + time_s,
+                            objective,
+                            phase: self.phase.to_string(),
+                        });
+                        let event = SolveEvent::Incumbent {
+                            time_s,
+                            objective,
+                            x: Some(x),
+                        };
+                        self.inner.event(self.phase, self.offset_s, &event);
+                    }
+                    return;
+                }
+                self.incumbents.push(IncumbentRecord {
+                    time_s: self.offset_s + time_s,
+                    objective,
+                    phase: self.phase.to_string(),
+                });
+                if let Some(x) = x {
+                    self.verify_in_flight(x);
+                }
+            }
+            SolveEvent::Bound { .. } if self.feasibility => return,
+            SolveEvent::Tick { time_s, nodes, .. } if self.feasibility => {
+                let event = SolveEvent::Tick {
+                    time_s,
+                    incumbent: self.in_flight.as_ref().map(|(p, _)| p.objective),
+                    bound: None,
+                    gap: None,
+                    nodes,
+                };
+                self.inner.event(self.phase, self.offset_s, &event);
+                return;
+            }
+            SolveEvent::Finished { report } if self.feasibility => {
+                let shown = feasibility_report(
+                    report,
+                    self.in_flight.as_ref().map(|(p, _)| p.objective),
+                    self.incumbents.first().map(|i| i.time_s - self.offset_s),
+                );
+                let event = SolveEvent::Finished { report: &shown };
+                self.inner.event(self.phase, self.offset_s, &event);
+                return;
+            }
+            _ => {}
         }
         self.inner.event(self.phase, self.offset_s, event);
     }
@@ -261,6 +418,36 @@ impl SolveObserver for PhaseObserver<'_> {
     }
 }
 
+impl PhaseObserver<'_> {
+    /// Decodes and verifies an incumbent the backend handed over; keeps it if it passes and beats
+    /// every verified plan so far. A point that fails is only not kept: the phase's final solution
+    /// is verified (and reported if rejected) when the phase ends.
+    /// Returns the kept plan's objective.
+    fn verify_in_flight(&mut self, x: &[f64]) -> Option<f64> {
+        if x.len() != self.formulation.model.num_vars() {
+            return None;
+        }
+        let plan = self.formulation.decode(self.scenario, x);
+        let to_beat = match (&self.in_flight, self.prior_best) {
+            (Some((p, _)), _) => Some(p.objective),
+            (None, prior) => prior,
+        };
+        if to_beat.is_some_and(|b| plan.objective >= b - 1e-12) {
+            return None;
+        }
+        let check = verify_plan(self.scenario, &plan, self.verify);
+        if !check.is_valid() {
+            return None;
+        }
+        let t = self.phase_start.elapsed().as_secs_f64() + self.offset_s;
+        self.first_verified_s.get_or_insert(t);
+        let objective = plan.objective;
+        self.inner.plan_verified(self.phase, t, objective);
+        self.in_flight = Some((plan, check));
+        Some(objective)
+    }
+}
+
 /// Plans `scenario`: formulate, solve (by phases), decode and verify.
 pub fn run_pipeline(
     scenario: &Scenario,
@@ -271,6 +458,12 @@ pub fn run_pipeline(
         return Err(PipelineError::Options(format!(
             "restricted_share must lie in (0, 1), got {}",
             options.restricted_share
+        )));
+    }
+    if !(options.feasibility_share > 0.0 && options.feasibility_share < 1.0) {
+        return Err(PipelineError::Options(format!(
+            "feasibility_share must lie in (0, 1), got {}",
+            options.feasibility_share
         )));
     }
     if options.restricted_portfolio == 0 {
@@ -303,50 +496,88 @@ pub fn run_pipeline(
     let mut time_to_first = None;
     let mut stopped = false;
 
-    let mut plan_specs: Vec<(&str, FormulationOptions, f64)> = Vec::new();
-    if options.strategy == Strategy::Staged && options.formulation.chain == ChainMode::Free {
+    // Phases: (name, kind, formulation options, soft share of the budget).
+    let mut plan_specs: Vec<(&str, PhaseKind, FormulationOptions, f64)> = Vec::new();
+    if options.strategy.is_staged() && options.formulation.chain == ChainMode::Free {
         let restricted = FormulationOptions {
             chain: ChainMode::Fixed,
             heading: HeadingEncoding::Adjacency,
             los: LosEncoding::Faces,
             ..options.formulation
         };
-        plan_specs.push(("fixed-chain", restricted, options.restricted_share));
+        if options.strategy == Strategy::FeasibilityFirst {
+            plan_specs.push(("feasibility", PhaseKind::Feasibility, restricted, 0.0));
+        }
+        plan_specs.push((
+            "fixed-chain",
+            PhaseKind::Restricted,
+            restricted,
+            options.restricted_share,
+        ));
     }
-    plan_specs.push(("full", options.formulation, 1.0));
+    plan_specs.push(("full", PhaseKind::Full, options.formulation, 1.0));
 
     let mut final_report: Option<SolveReport> = None;
-    for (name, fopts, share) in plan_specs {
+    // The restricted formulation, built once for the feasibility and fixed-chain phases.
+    let mut restricted_formulation: Option<(FormulationOptions, Formulation)> = None;
+    // The restriction was proved infeasible (by the feasibility phase): skip its other phase.
+    let mut restriction_infeasible = false;
+    for (name, kind, fopts, share) in plan_specs {
         if stopped {
             break;
         }
-        let is_full = name == "full";
+        let is_full = kind == PhaseKind::Full;
+        if !is_full && restriction_infeasible {
+            continue;
+        }
         let formulation = if is_full {
             full.clone()
         } else {
-            match formulate(scenario, &fopts) {
-                Ok(f) => f,
-                // A restriction the encodings reject at k = 0 is skipped; the full model still runs.
-                Err(FormulationError::InitialDataRejected(_)) => continue,
-                Err(e) => return Err(e.into()),
+            match &restricted_formulation {
+                Some((o, f)) if *o == fopts => f.clone(),
+                _ => match formulate(scenario, &fopts) {
+                    Ok(f) => {
+                        restricted_formulation = Some((fopts, f.clone()));
+                        f
+                    }
+                    // A restriction the encodings reject at k = 0 is skipped; the full model
+                    // still runs.
+                    Err(FormulationError::InitialDataRejected(_)) => continue,
+                    Err(e) => return Err(e.into()),
+                },
             }
+        };
+        // The feasibility phase solves the restriction with a zero objective: every feasible point
+        // is optimal, so it ends at its first plan, found by a search that only looks for
+        // feasibility (on the paper mission several times sooner than with the objective).
+        let solved_model = if kind == PhaseKind::Feasibility {
+            formulation.model.with_zero_objective()
+        } else {
+            formulation.model.clone()
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
-        // The fixed-chain phase may run until the full phase's reserve; its soft limit (the share)
-        // ends it early once it has an incumbent.
+        // The restricted phases may run until the full phase's reserve; the fixed-chain phase's
+        // soft limit (the share) ends it early once it has an incumbent.
         let (budget, soft_limit_s) = if is_full {
             (remaining, None)
         } else {
+            let end_share = if kind == PhaseKind::Feasibility {
+                options.feasibility_share.min(1.0 - options.full_reserve)
+            } else {
+                1.0 - options.full_reserve
+            };
             let hard = options
                 .time_limit
-                .mul_f64(1.0 - options.full_reserve)
+                .mul_f64(end_share)
                 .saturating_sub(elapsed);
             let soft = options.time_limit.mul_f64(share).saturating_sub(elapsed);
             (hard.min(remaining), Some(soft.as_secs_f64()))
         };
-        let mip_start = match (&best, is_full) {
-            (Some((plan, _)), true) => formulation.encode(plan).ok().map(MipStart::Full),
+        let mip_start = match (&best, kind) {
+            (Some((plan, _)), PhaseKind::Restricted | PhaseKind::Full) => {
+                formulation.encode(plan).ok().map(MipStart::Full)
+            }
             _ => None,
         };
         let solve_options = SolveOptions {
@@ -360,33 +591,48 @@ pub fn run_pipeline(
         };
         observer.phase_started(name, &formulation.statistics());
         let offset_s = elapsed.as_secs_f64();
+        let prior_best = best.as_ref().map(|(p, _)| p.objective);
         let mut phase_observer = PhaseObserver {
             inner: observer,
             phase: name,
             offset_s,
             incumbents: Vec::new(),
+            scenario,
+            formulation: &formulation,
+            verify: &options.verify,
+            prior_best,
+            in_flight: None,
+            first_verified_s: None,
+            feasibility: kind == PhaseKind::Feasibility,
             stopped: false,
             soft_limit_s,
             phase_start: Instant::now(),
             soft_stopped: false,
         };
         let report = if is_full {
-            backend.solve(&formulation.model, &solve_options, &mut phase_observer)?
+            backend.solve(&solved_model, &solve_options, &mut phase_observer)?
         } else {
             solve_portfolio(
                 options.backend,
-                &formulation.model,
+                &solved_model,
                 &solve_options,
                 options.restricted_portfolio,
                 &mut phase_observer,
             )?
         };
+        if kind == PhaseKind::Feasibility && report.status == SolveStatus::Infeasible {
+            restriction_infeasible = true;
+        }
         stopped = phase_observer.stopped;
-        let phase_incumbents = std::mem::take(&mut phase_observer.incumbents);
-        // The best verified objective of the earlier phases: this phase's trace points improve on it,
-        // never on what the phase itself finds later.
-        let prior_best = best.as_ref().map(|(p, _)| p.objective);
+        let mut phase_incumbents = std::mem::take(&mut phase_observer.incumbents);
+        let in_flight = phase_observer.in_flight.take();
+        let first_verified_s = phase_observer.first_verified_s;
+        // `prior_best`, the best verified objective of the earlier phases: this phase's trace points
+        // improve on it, never on what the phase itself finds later.
         let mut verified = None;
+        if let Some(t) = first_verified_s {
+            time_to_first.get_or_insert(t);
+        }
         if let Some(x) = &report.x {
             let plan = formulation.decode(scenario, x);
             let check = verify_plan(scenario, &plan, &options.verify);
@@ -401,6 +647,28 @@ pub fn run_pipeline(
                 }
             } else {
                 rejected = Some((plan, check));
+            }
+        }
+        // A feasibility phase's incumbents are recorded with their plan's objective, so one whose
+        // backend hands nothing over while solving gets its single record here, when its plan is
+        // known (and verified).
+        if kind == PhaseKind::Feasibility && phase_incumbents.is_empty() && verified == Some(true) {
+            if let Some((plan, _)) = &best {
+                phase_incumbents.push(IncumbentRecord {
+                    time_s: offset_s + report.time_s,
+                    objective: plan.objective,
+                    phase: name.to_string(),
+                });
+            }
+        }
+        // A plan verified while the phase ran stands in when the final one is missing or worse
+        // (for instance rejected by the verifier).
+        if let Some((plan, check)) = in_flight {
+            if best
+                .as_ref()
+                .is_none_or(|(b, _)| plan.objective < b.objective - 1e-12)
+            {
+                best = Some((plan, check));
             }
         }
         let best_obj = prior_best;
@@ -425,8 +693,17 @@ pub fn run_pipeline(
                 });
             }
         }
+        let first_record_s = phase_incumbents.first().map(|i| i.time_s - offset_s);
         incumbents.extend(phase_incumbents);
-        let mut stored = report.clone();
+        let mut stored = if kind == PhaseKind::Feasibility {
+            feasibility_report(
+                &report,
+                best.as_ref().map(|(p, _)| p.objective),
+                first_record_s,
+            )
+        } else {
+            report.clone()
+        };
         stored.x = None;
         phases.push(PhaseOutcome {
             name: name.to_string(),

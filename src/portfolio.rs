@@ -20,8 +20,9 @@ use std::time::Duration;
 
 /// Messages from the members to the coordinating thread.
 enum Message {
-    /// A member's event; `Finished` is never sent (the report comes with `Done`).
-    Event(usize, SolveEvent<'static>),
+    /// A member's event; `Finished` is never sent (the report comes with `Done`). An `Incumbent`'s
+    /// solution travels beside it (the event itself holds no borrow).
+    Event(usize, SolveEvent<'static>, Option<Vec<f64>>),
     Done(usize, Result<SolveReport, BackendError>),
 }
 
@@ -36,10 +37,20 @@ impl SolveObserver for MemberObserver<'_> {
     fn observe(&mut self, event: &SolveEvent<'_>) {
         // The same event without its borrow: the coordinator re-announces `Started` with the backend
         // name itself, and `Finished` is not forwarded (the report arrives with `Message::Done`).
+        let mut solution = None;
         let owned = match *event {
             SolveEvent::Started { .. } => SolveEvent::Started { backend: "" },
-            SolveEvent::Incumbent { time_s, objective } => {
-                SolveEvent::Incumbent { time_s, objective }
+            SolveEvent::Incumbent {
+                time_s,
+                objective,
+                x,
+            } => {
+                solution = x.map(<[f64]>::to_vec);
+                SolveEvent::Incumbent {
+                    time_s,
+                    objective,
+                    x: None,
+                }
             }
             SolveEvent::Bound { time_s, bound } => SolveEvent::Bound { time_s, bound },
             SolveEvent::Tick {
@@ -58,7 +69,7 @@ impl SolveObserver for MemberObserver<'_> {
             SolveEvent::Finished { .. } => return,
         };
         // The coordinator outlives every member; a failed send only means it stopped listening.
-        let _ = self.tx.send(Message::Event(self.id, owned));
+        let _ = self.tx.send(Message::Event(self.id, owned, solution));
     }
     fn stop_requested(&mut self) -> bool {
         self.stop.load(Ordering::Relaxed)
@@ -138,7 +149,7 @@ pub fn solve_portfolio(
         let mut started = false;
         while done < members {
             match rx.recv_timeout(Duration::from_millis(20)) {
-                Ok(Message::Event(id, event)) => match event {
+                Ok(Message::Event(id, event, solution)) => match event {
                     SolveEvent::Started { .. } => {
                         if !started {
                             started = true;
@@ -147,10 +158,16 @@ pub fn solve_portfolio(
                             });
                         }
                     }
-                    SolveEvent::Incumbent { time_s, objective } => {
+                    SolveEvent::Incumbent {
+                        time_s, objective, ..
+                    } => {
                         if best_incumbent.is_none_or(|b| better(sense, objective, b)) {
                             best_incumbent = Some(objective);
-                            observer.observe(&SolveEvent::Incumbent { time_s, objective });
+                            observer.observe(&SolveEvent::Incumbent {
+                                time_s,
+                                objective,
+                                x: solution.as_deref(),
+                            });
                         }
                     }
                     SolveEvent::Bound { time_s, bound } => {

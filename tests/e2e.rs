@@ -23,12 +23,21 @@ const SMALL: &[(&str, bool)] = &[
     ("unreachable_target.toml", false),
 ];
 
-/// Backends too slow for some small scenarios within the test budget, with the reason.
+/// Backends too slow for some small scenarios within the test budget.
+///
+/// Measured on the 2-core CI machine (release build, 60 s limit, plain solve):
+/// - microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
+///   open_far_target or three_relays in 60 s;
+/// - bnb proves open_far_target in 15 s (214 nodes); on one_relay_wall it finds the optimum
+///   (2.0614071) but its LP relaxation has a plateau 2.7e-6 below it that it cannot enumerate
+///   within 60 s at the 1e-6 gap, and it finds no plan of three_relays in 60 s. HiGHS closes both at
+///   the root with its cuts; bnb has none. Their comparisons live in rccs-bench.
 fn skip(kind: BackendKind, name: &str) -> bool {
-    let slow = kind.as_str() == "microlp" || kind.as_str() == "bnb";
-    // microlp and our own branch-and-bound get the two smallest models only (measured: the others
-    // take minutes on 2 cores; their comparisons live in rccs-bench).
-    slow && !matches!(name, "no_relay.toml" | "unreachable_target.toml")
+    match kind.as_str() {
+        "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
+        "bnb" => matches!(name, "one_relay_wall.toml" | "three_relays.toml"),
+        _ => false,
+    }
 }
 
 fn solve(
@@ -148,22 +157,70 @@ fn formulation_variants_keep_the_optimum() {
 }
 
 #[test]
-fn staged_pipeline_plans_verify_and_match_plain() {
+fn staged_pipelines_plan_verify_and_match_plain() {
     let kind = BackendKind::default();
     for name in ["one_relay_wall.toml", "three_relays.toml"] {
         let s = scenario(name);
         let plain = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
-        let staged = solve(&s, kind, FormulationOptions::default(), Strategy::Staged);
-        assert_eq!(staged.status, SolveStatus::Optimal, "{name}");
+        for (strategy, phases) in [
+            (Strategy::Staged, &["fixed-chain", "full"][..]),
+            (
+                Strategy::FeasibilityFirst,
+                &["feasibility", "fixed-chain", "full"][..],
+            ),
+        ] {
+            let staged = solve(&s, kind, FormulationOptions::default(), strategy);
+            check_staged(name, &plain, &staged, strategy, phases);
+        }
+    }
+}
+
+/// A staged outcome: optimal, verified, the expected phases, the plain optimum, mission objectives
+/// only, a consistent trace.
+fn check_staged(
+    name: &str,
+    plain: &rccs::pipeline::PipelineOutcome,
+    staged: &rccs::pipeline::PipelineOutcome,
+    strategy: Strategy,
+    phases: &[&str],
+) {
+    {
+        assert_eq!(staged.status, SolveStatus::Optimal, "{name} {strategy}");
         assert!(staged.verification.as_ref().is_some_and(|v| v.is_valid()));
-        assert_eq!(staged.phases.len(), 2, "{name}: fixed-chain then full");
-        assert_eq!(staged.phases[0].name, "fixed-chain");
+        let names: Vec<&str> = staged.phases.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, phases, "{name} {strategy}");
         let (a, b) = (plain.objective.unwrap(), staged.objective.unwrap());
         assert!(
             (a - b).abs() <= 1e-6 * a.abs().max(1.0),
-            "{name}: plain {a}, staged {b}"
+            "{name}: plain {a}, {strategy} {b}"
         );
         assert!(!staged.incumbents.is_empty());
+        // Every recorded incumbent is a mission objective (N steps plus effort, so at least 1):
+        // the feasibility phase's solver objective (0) never leaks into records or reports.
+        for inc in &staged.incumbents {
+            assert!(inc.objective >= 1.0, "{name} {strategy}: {inc:?}");
+        }
+        for phase in &staged.phases {
+            if let Some(o) = phase.report.objective {
+                assert!(
+                    o >= 1.0,
+                    "{name} {strategy}: phase {} objective {o}",
+                    phase.name
+                );
+            }
+        }
+        // The first verified plan comes no later than the end of the first phase that had one.
+        let first_end = staged
+            .phases
+            .iter()
+            .find(|p| p.verified == Some(true))
+            .map(|p| p.start_s + p.report.time_s)
+            .expect("a phase with a verified plan");
+        let first = staged.time_to_first_s.expect("time to first plan");
+        assert!(
+            first <= first_end + 1e-6,
+            "{name} {strategy}: {first} > {first_end}"
+        );
         // The trace's incumbent at time t is one some phase had found by t (never a later one).
         for point in &staged.trace {
             if let Some(value) = point.incumbent {
@@ -186,6 +243,7 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
     let options = PipelineOptions {
         backend: BackendKind::default(),
         time_limit: Duration::from_secs(60),
+        strategy: Strategy::Staged,
         restricted_portfolio: 2,
         ..PipelineOptions::default()
     };

@@ -567,12 +567,15 @@ impl Highs {
             SCHEDULER_THREADS.set(Some(threads));
         }
         let deadline = recorder.deadline();
+        // SAFETY: `ptr` is a live instance.
+        let num_col = usize::try_from(unsafe { Highs_getNumCol(self.ptr.as_ptr()) }).unwrap_or(0);
         let ctx = CallbackContext {
             recorder: RefCell::new(recorder),
             owner: thread::current().id(),
             deadline,
             stop: AtomicBool::new(false),
             panic: Mutex::new(None),
+            num_col,
         };
         let user_data = ptr::from_ref(&ctx).cast_mut().cast::<c_void>();
         // SAFETY: `callback` matches HiGHS's C callback signature; `user_data` points to `ctx`, which
@@ -682,6 +685,8 @@ struct CallbackContext<'r, 'o> {
     deadline: Option<Instant>,
     stop: AtomicBool,
     panic: Mutex<Option<Box<dyn Any + Send>>>,
+    /// The model's column count (an improving solution of another length is not handed on).
+    num_col: usize,
 }
 
 impl CallbackContext<'_, '_> {
@@ -694,7 +699,10 @@ impl CallbackContext<'_, '_> {
             if let Ok(mut rec) = self.recorder.try_borrow_mut() {
                 if let Some(out) = out {
                     if kind == kHighsCallbackMipImprovingSolution {
-                        rec.incumbent(out.objective_function_value);
+                        match improving_solution(out, self.num_col) {
+                            Some(x) => rec.incumbent_solution(out.objective_function_value, x),
+                            None => rec.incumbent(out.objective_function_value),
+                        }
                     }
                     if kind == kHighsCallbackMipImprovingSolution
                         || kind == kHighsCallbackMipInterrupt
@@ -713,6 +721,17 @@ impl CallbackContext<'_, '_> {
         }
         self.stop.load(Ordering::Relaxed)
     }
+}
+
+/// The improving solution HiGHS hands to its callback, when it has the model's column count.
+fn improving_solution(out: &HighsCallbackDataOut, num_col: usize) -> Option<&[f64]> {
+    let len = usize::try_from(out.mip_solution_size).ok()?;
+    if out.mip_solution.is_null() || len != num_col || len == 0 {
+        return None;
+    }
+    // SAFETY: HiGHS points `mip_solution` at `mip_solution_size` doubles, valid during the
+    // callback; the slice does not outlive it (the recorder's observers only borrow it).
+    Some(unsafe { std::slice::from_raw_parts(out.mip_solution, len) })
 }
 
 /// The C callback HiGHS calls; never unwinds (panics are caught, stored and re-raised after the run).

@@ -22,6 +22,11 @@ pub enum SolveEvent<'a> {
         time_s: f64,
         /// Its objective value.
         objective: f64,
+        /// The solution itself (in the model's variable order), where the backend hands it over
+        /// while solving (HiGHS through its improving-solution callback, `bnb`); `None` where it
+        /// does not (CBC, good_lp). It is the solver's point, not yet checked by anyone: the plan
+        /// pipeline decodes and verifies it before using it.
+        x: Option<&'a [f64]>,
     },
     /// The dual bound moved.
     Bound {
@@ -175,6 +180,16 @@ impl<'o> ProgressRecorder<'o> {
 
     /// Reports a feasible objective value; recorded only if it improves on the incumbent.
     pub fn incumbent(&mut self, objective: f64) {
+        self.record_incumbent(objective, None);
+    }
+
+    /// Reports a feasible solution and its objective value; recorded (and handed to the observer
+    /// with [`SolveEvent::Incumbent::x`]) only if it improves on the incumbent.
+    pub fn incumbent_solution(&mut self, objective: f64, x: &[f64]) {
+        self.record_incumbent(objective, Some(x));
+    }
+
+    fn record_incumbent(&mut self, objective: f64, x: Option<&[f64]>) {
         if !objective.is_finite() || self.incumbent.is_some_and(|i| !self.better(objective, i)) {
             return;
         }
@@ -185,6 +200,7 @@ impl<'o> ProgressRecorder<'o> {
         self.observer.observe(&SolveEvent::Incumbent {
             time_s: t,
             objective,
+            x,
         });
     }
 

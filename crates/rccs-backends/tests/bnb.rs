@@ -505,3 +505,10 @@ mod against_highs {
         }
     }
 }
+
+/// bnb hands its incumbents over with the `Incumbent` events; each is feasible and has the
+/// announced objective.
+#[test]
+fn incumbents_carry_their_solutions() {
+    common::solutions_in_events(&BnbBackend::default(), "flugpl.mps");
+}

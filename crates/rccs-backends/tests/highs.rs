@@ -94,3 +94,10 @@ fn version_is_reported() {
     eprintln!("HiGHS {v}");
     assert!(v.starts_with("1."), "{v}");
 }
+
+/// HiGHS hands its improving solutions over with the `Incumbent` events (the pipeline verifies
+/// them as they arrive); each is feasible and has the announced objective.
+#[test]
+fn incumbents_carry_their_solutions() {
+    common::solutions_in_events(&HighsBackend, "flugpl.mps");
+}

@@ -126,7 +126,9 @@ impl PipelineObserver for RunAdapter<'_> {
         // The pipeline minimises; bounds of restricted phases are not bounds of the full model.
         let full = phase == "full";
         match *event {
-            SolveEvent::Incumbent { time_s, objective } => {
+            SolveEvent::Incumbent {
+                time_s, objective, ..
+            } => {
                 let better = self.best.is_none_or(|b| objective < b);
                 if better {
                     self.best = Some(objective);
@@ -181,6 +183,7 @@ fn run_one(
         formulation: spec.formulation_options,
         strategy: spec.variant,
         restricted_share: e.restricted_share,
+        feasibility_share: e.feasibility_share,
         full_reserve: e.full_reserve,
         restricted_portfolio: e.restricted_portfolio,
         ..PipelineOptions::default()

@@ -12,6 +12,7 @@
 //! seed_per_repetition = false  # true: repetition r uses seed + r - 1 (default false: same seed)
 //! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
 //! restricted_share = 0.4     # staged: the fixed-chain phase stops after this share once it has a plan
+//! feasibility_share = 0.25   # feasibility_first: the feasibility phase's most share of the budget
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
@@ -22,7 +23,7 @@
 //! [[runs]]
 //! scenarios = ["../../scenarios/no_relay.toml"]   # relative to the experiment file
 //! backends = ["all"]                               # names, or "all" = every compiled-in backend
-//! variants = ["plain", "staged"]                   # default ["staged"]
+//! variants = ["plain", "staged"]                   # plain, staged, feasibility_first; default ["feasibility_first"]
 //! formulations = ["default"]                       # default ["default"]
 //! time_limit_s = 10
 //! repetitions = 1                                  # optional override
@@ -65,6 +66,9 @@ fn default_gap() -> f64 {
 fn default_share() -> f64 {
     PipelineOptions::default().restricted_share
 }
+fn default_feasibility_share() -> f64 {
+    PipelineOptions::default().feasibility_share
+}
 fn default_portfolio() -> usize {
     PipelineOptions::default().restricted_portfolio
 }
@@ -72,7 +76,7 @@ fn default_reserve() -> f64 {
     PipelineOptions::default().full_reserve
 }
 fn default_variants() -> Vec<Strategy> {
-    vec![Strategy::Staged]
+    vec![Strategy::default()]
 }
 fn default_formulation_names() -> Vec<String> {
     vec![DEFAULT_FORMULATION.to_string()]
@@ -107,6 +111,10 @@ pub struct Experiment {
     /// incumbent, in (0, 1). Default: the pipeline's (0.4).
     #[serde(default = "default_share")]
     pub restricted_share: f64,
+    /// `feasibility_first` pipeline: share of the budget the feasibility phase may use at most, in
+    /// (0, 1). Default: the pipeline's (0.25).
+    #[serde(default = "default_feasibility_share")]
+    pub feasibility_share: f64,
     /// Staged pipeline: fixed-chain solves run side by side (seeds `seed, seed + 1, …`), ≥ 1.
     /// Default: the pipeline's (1). More than 1 uses more cores than `threads` says.
     #[serde(default = "default_portfolio")]
@@ -145,7 +153,8 @@ pub struct RunGroup {
     pub scenarios: Vec<PathBuf>,
     /// Backend names (`highs`, `cbc`, `microlp`, `bnb`) or `all` (every compiled-in backend).
     pub backends: Vec<String>,
-    /// Pipeline variants. Default `["staged"]`.
+    /// Pipeline variants (`plain`, `staged`, `feasibility_first`). Default `["feasibility_first"]`
+    /// (the pipeline's default strategy).
     #[serde(default = "default_variants")]
     pub variants: Vec<Strategy>,
     /// Names of formulations (keys of the experiment's `formulations`). Default `["default"]`.
@@ -290,12 +299,9 @@ impl RunSpec {
     }
 }
 
-/// `plain` or `staged`.
+/// The variant's name (`plain`, `staged`, `feasibility_first`: [`Strategy::as_str`]).
 pub fn strategy_name(s: Strategy) -> &'static str {
-    match s {
-        Strategy::Plain => "plain",
-        Strategy::Staged => "staged",
-    }
+    s.as_str()
 }
 
 /// A scenario of an experiment, loaded and validated.
@@ -395,6 +401,12 @@ impl Experiment {
             return Err(invalid(
                 "restricted_share",
                 format!("must lie in (0, 1), got {}", self.restricted_share),
+            ));
+        }
+        if !(self.feasibility_share > 0.0 && self.feasibility_share < 1.0) {
+            return Err(invalid(
+                "feasibility_share",
+                format!("must lie in (0, 1), got {}", self.feasibility_share),
             ));
         }
         if self.restricted_portfolio == 0 {
@@ -738,7 +750,7 @@ time_limit_s = 5
             .runs
             .windows(2)
             .all(|w| w[0].repetition <= w[1].repetition));
-        assert!(plan.runs.iter().all(|r| r.variant == Strategy::Staged));
+        assert!(plan.runs.iter().all(|r| r.variant == Strategy::default()));
     }
 
     #[test]

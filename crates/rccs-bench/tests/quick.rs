@@ -1,5 +1,5 @@
 //! End-to-end test of the runner: the quick experiment (two small scenarios, every compiled-in
-//! backend, plain and staged, 10 s limits) through the executor and every output file.
+//! backend, plain, staged and feasibility_first, 10 s limits) through the executor and every output file.
 //!
 //! Checks correctness only (never wall time): the JSON against the in-memory records, the CSV
 //! against the JSON, every plan recorded as verified against the independent verifier (what
@@ -77,6 +77,9 @@ fn opt_cell<T: ToString>(v: Option<T>) -> String {
     v.map(|x| x.to_string()).unwrap_or_default()
 }
 
+/// Pipeline variants in quick.toml: plain, staged, feasibility_first.
+const VARIANTS: usize = 3;
+
 #[test]
 fn quick_experiment_writes_consistent_outputs() {
     let plan = Experiment::load(rccs_bench::QUICK_EXPERIMENT).expect("quick.toml is valid");
@@ -84,8 +87,8 @@ fn quick_experiment_writes_consistent_outputs() {
     assert_eq!(plan.scenarios.len(), 2);
     assert_eq!(
         plan.runs.len(),
-        2 * n_backends * 2,
-        "2 scenarios × backends × 2 variants"
+        2 * n_backends * VARIANTS,
+        "2 scenarios × backends × variants"
     );
     assert!(plan.runs.iter().all(|r| r.time_limit_s <= 10.0));
     let scenarios: Vec<(String, Scenario)> = plan
@@ -342,7 +345,7 @@ fn quick_experiment_writes_consistent_outputs() {
             }
         }
     }
-    assert_eq!(traces, 2 * 2, "per scenario and variant");
+    assert_eq!(traces, 2 * VARIANTS, "per scenario and variant");
     // Every backend that found an incumbent anywhere has a trace series somewhere.
     let any_incumbent: BTreeSet<String> = back
         .runs
@@ -351,7 +354,7 @@ fn quick_experiment_writes_consistent_outputs() {
         .map(|r| r.backend.clone())
         .collect();
     assert_eq!(traced, any_incumbent);
-    assert_eq!(gaps, 2 * 2);
+    assert_eq!(gaps, 2 * VARIANTS);
     assert_eq!(bars, 2);
 
     // The summary: machine and date at the top, one section per scenario, every cell a row.
@@ -366,7 +369,7 @@ fn quick_experiment_writes_consistent_outputs() {
         .count();
     assert_eq!(
         table_rows,
-        2 * 2 * n_backends,
+        2 * VARIANTS * n_backends,
         "one row per scenario × variant × backend"
     );
 }

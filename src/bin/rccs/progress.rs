@@ -274,6 +274,13 @@ impl PipelineObserver for Progress {
     fn event(&mut self, _phase: &str, _offset_s: f64, event: &SolveEvent<'_>) {
         self.on_event(event);
     }
+
+    fn plan_verified(&mut self, phase: &str, time_s: f64, objective: f64) {
+        self.note(&format!(
+            "{time_s:7.1} s  phase {phase}: plan {} verified",
+            opt_num(Some(objective), 6)
+        ));
+    }
 }
 
 impl SolveObserver for Progress {

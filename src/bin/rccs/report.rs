@@ -299,13 +299,6 @@ fn agent_label(scenario: &Scenario, i: usize) -> String {
     }
 }
 
-fn strategy_name(s: Strategy) -> &'static str {
-    match s {
-        Strategy::Plain => "plain",
-        Strategy::Staged => "staged",
-    }
-}
-
 /// `report.md` of `rccs plan`: the same facts as `report.json`, for people.
 pub fn plan_markdown(
     report: &PlanReport,
@@ -369,8 +362,8 @@ pub fn plan_markdown(
     );
     let _ = writeln!(s, "| time limit | {} s |", num(report.time_limit_s, 3));
     let _ = writeln!(s, "| relative gap | {} |", report.relative_gap);
-    let _ = writeln!(s, "| strategy | {} |", strategy_name(report.strategy));
-    if report.strategy == Strategy::Staged && report.portfolio > 1 {
+    let _ = writeln!(s, "| strategy | {} |", report.strategy.as_str());
+    if report.strategy.is_staged() && report.portfolio > 1 {
         let _ = writeln!(
             s,
             "| fixed-chain portfolio | {} solves side by side (seeds {}–{}) |",

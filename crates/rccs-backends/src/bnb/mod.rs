@@ -215,7 +215,7 @@ fn solve(
     let take = |inc: &mut Option<Solution>, s: Option<Solution>, rec: &mut ProgressRecorder<'_>| {
         if let Some(s) = s {
             if inc.as_ref().is_none_or(|i| s.0 < i.0) {
-                rec.incumbent(p.to_model(s.0));
+                rec.incumbent_solution(p.to_model(s.0), &s.1);
                 *inc = Some(s);
             }
         }

@@ -174,15 +174,29 @@ pub(crate) fn evaluate(
             };
             return res;
         }
-        // An integral LP point whose completion is not good enough: split an unfixed integer
-        // variable at its LP value (each side strictly shrinks its domain).
-        let Some(j) = p.int_vars.iter().copied().find(|&j| d.lb[j] < d.ub[j]) else {
+        // An integral LP point (within INT_TOL) whose completion is not good enough: the LP
+        // profits from residual fractions below the tolerance (a binary at 1 − 1e-7 in a big-M
+        // row buys M · 1e-7 of slack). Split the unfixed integer variable whose residual buys the
+        // most (residual × largest coefficient of its column), so that the child holding its
+        // rounded value loses that slack; each side strictly shrinks the domain.
+        let Some(j) = residual_split_var(p, &d, x) else {
             res.outcome = Outcome::Pruned(bound);
             return res;
         };
         let v = x[j].round().clamp(d.lb[j], d.ub[j]);
         let split = if v < d.ub[j] { v } else { v - 1.0 };
-        res.outcome = split_children(node, bound, j, split, x[j], r.obj, Vec::new(), None, 1);
+        let preferred = usize::from(v > split);
+        res.outcome = split_children(
+            node,
+            bound,
+            j,
+            split,
+            x[j],
+            r.obj,
+            Vec::new(),
+            None,
+            preferred,
+        );
         return res;
     }
     // Heuristics.
@@ -259,6 +273,24 @@ pub(crate) fn evaluate(
     }
     res.outcome = out;
     res
+}
+
+/// The unfixed integer variable whose residual fraction `|x_j − round(x_j)|`, weighted by the
+/// largest absolute coefficient of its column, is largest (lowest index on ties; a variable with
+/// no residual at all still qualifies, so an unfixed variable is always found when one exists).
+fn residual_split_var(p: &Problem, d: &Domain, x: &[f64]) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for &j in &p.int_vars {
+        if d.lb[j] >= d.ub[j] {
+            continue;
+        }
+        let scale = p.col(j).fold(1.0f64, |a, (_, v)| a.max(v.abs()));
+        let score = Problem::frac(x[j]) * scale;
+        if best.is_none_or(|(_, s)| score > s) {
+            best = Some((j, score));
+        }
+    }
+    best.map(|(j, _)| j)
 }
 
 /// Two children `x_j <= split` and `x_j >= split + 1`.

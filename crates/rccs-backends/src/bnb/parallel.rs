@@ -221,6 +221,16 @@ pub(crate) fn search(
         drop(job_tx);
     });
     let open_min = st.queue.best_bound();
+    if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+        eprintln!(
+            "bnb search: {} nodes, open {} (min bound {open_min}), pruned min {}, {} dropped (min {})",
+            st.nodes,
+            st.queue.len(),
+            st.queue.pruned_min,
+            st.dropped,
+            st.dropped_min
+        );
+    }
     let mut bound = open_min.min(st.queue.pruned_min).min(st.dropped_min);
     if let Some(inc) = st.inc_value() {
         bound = bound.min(inc);
@@ -250,7 +260,7 @@ fn merge(
     st.nodes += 1;
     for s in r.solutions {
         if st.inc_value().is_none_or(|i| s.0 < i) {
-            recorder.incumbent(p.to_model(s.0));
+            recorder.incumbent_solution(p.to_model(s.0), &s.1);
             st.incumbent = Some(s);
             st.queue.prune(cutoff(p, cfg.params.gap, st.inc_value()));
         }

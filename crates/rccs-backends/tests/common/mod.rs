@@ -300,13 +300,25 @@ pub struct Recorder {
     pub stop_after: Option<usize>,
     /// Polls so far.
     pub polls: usize,
+    /// The solutions handed over with `Incumbent` events: (objective, x).
+    pub solutions: Vec<(f64, Vec<f64>)>,
 }
 
 impl SolveObserver for Recorder {
     fn observe(&mut self, event: &SolveEvent<'_>) {
+        if let SolveEvent::Incumbent {
+            objective,
+            x: Some(x),
+            ..
+        } = *event
+        {
+            self.solutions.push((objective, x.to_vec()));
+        }
         self.events.push(match *event {
             SolveEvent::Started { backend } => Seen::Started(backend.to_string()),
-            SolveEvent::Incumbent { time_s, objective } => Seen::Incumbent(time_s, objective),
+            SolveEvent::Incumbent {
+                time_s, objective, ..
+            } => Seen::Incumbent(time_s, objective),
             SolveEvent::Bound { time_s, bound } => Seen::Bound(time_s, bound),
             SolveEvent::Tick { time_s, .. } => Seen::Tick(time_s),
             SolveEvent::Finished { report } => Seen::Finished(report.status),
@@ -323,6 +335,44 @@ fn event_time(e: &Seen) -> Option<f64> {
         Seen::Incumbent(t, _) | Seen::Bound(t, _) | Seen::Tick(t) => Some(t),
         _ => None,
     }
+}
+
+/// Every solution handed over with an `Incumbent` event is feasible for `model` (the IR's checker at
+/// its default tolerances) and has the objective the event announced (relative 1e-6).
+pub fn check_handed_over_solutions(model: &MilpModel, rec: &Recorder) {
+    let tol = Tolerances::default();
+    for (objective, x) in &rec.solutions {
+        assert_eq!(x.len(), model.num_vars(), "handed-over solution length");
+        let check = check_solution(model, x, &tol);
+        assert!(
+            check.is_feasible(&tol),
+            "handed-over solution infeasible: {check:?}"
+        );
+        let value = model.objective_value(x);
+        assert!(
+            (value - objective).abs() <= 1e-6 * objective.abs().max(1.0),
+            "event objective {objective}, solution's {value}"
+        );
+    }
+}
+
+/// HiGHS (improving-solution callback) and bnb hand their incumbents over while solving: on
+/// `file`, at least one `Incumbent` event carries its solution, and every one checks out.
+pub fn solutions_in_events(backend: &dyn Backend, file: &str) {
+    let model = load(file);
+    let mut rec = Recorder::default();
+    let options = SolveOptions {
+        time_limit: Some(INSTANCE_LIMIT),
+        ..SolveOptions::default()
+    };
+    let report = backend.solve(&model, &options, &mut rec).expect("solve");
+    assert!(report.objective.is_some(), "{:?}", report.status);
+    assert!(
+        !rec.solutions.is_empty(),
+        "{}: no incumbent event carried its solution on {file}",
+        backend.name()
+    );
+    check_handed_over_solutions(&model, &rec);
 }
 
 /// The observer sees `Started`, at least one `Incumbent` and `Finished`, in time order.
@@ -360,6 +410,7 @@ pub fn observer_events(backend: &dyn Backend) {
         );
     }
     assert_eq!(incumbents.last().copied(), report.objective);
+    check_handed_over_solutions(&model, &rec);
     let times: Vec<f64> = ev.iter().filter_map(event_time).collect();
     for w in times.windows(2) {
         assert!(w[0] <= w[1], "events not time-ordered: {ev:?}");

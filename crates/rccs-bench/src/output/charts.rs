@@ -43,7 +43,8 @@ pub struct ChartFile {
     pub path: String,
     /// Its title.
     pub title: String,
-    /// The backends that have a series in it.
+    /// The backends that have a series in it (trace charts: an incumbent series; a backend with
+    /// a bound but no plan has its bound line only and is not listed).
     pub backends: Vec<String>,
     /// The SVG text.
     pub svg: String,
@@ -359,7 +360,9 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
                 });
             }
         }
-        if any || any_bound {
+        // A backend is listed when it has an incumbent line; one with a bound only (no plan within
+        // its limit) still gets its bound line and legend entry.
+        if any {
             with_series.push(backend.to_string());
             legend.push((format!("{backend} incumbent"), inc_c));
             tags.push(Tag {
@@ -369,6 +372,8 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
                 kind: "incumbent",
                 backend: backend.to_string(),
             });
+        }
+        {
             if any_bound {
                 legend.push((format!("{backend} bound"), bnd_c));
                 tags.push(Tag {
@@ -395,7 +400,7 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
         g.scenario,
         strategy_name(g.variant),
         g.formulation,
-        if with_series.is_empty() {
+        if lines.is_empty() {
             " — no incumbent or bound"
         } else {
             ""

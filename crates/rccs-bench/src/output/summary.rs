@@ -141,12 +141,12 @@ fn cells_of<'a>(results: &'a Results, scenario: &str) -> Vec<(&'a str, Strategy,
             cells.push(c);
         }
     }
-    // Group by formulation, then variant (plain before staged); keep the backend order.
+    // Group by formulation, then variant (in `Strategy::ALL` order); keep the backend order.
     let backends = results.backends();
     cells.sort_by_key(|(f, v, b)| {
         (
             f.to_string(),
-            *v == Strategy::Staged,
+            Strategy::ALL.iter().position(|s| s == v),
             backends.iter().position(|x| x == b).unwrap_or(usize::MAX),
         )
     });
@@ -204,7 +204,7 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
     let max_reps = results.runs.iter().map(|r| r.repetition).max().unwrap_or(0);
     let _ = writeln!(
         md,
-        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase, {} fixed-chain solve(s) side by side; up to {} repetition(s), run one after the other, repetition-major",
+        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase, {} restricted solve(s) side by side; feasibility_first: the feasibility phase (fixed-chain model, zero objective) ends at its first plan or after {}% of the limit; up to {} repetition(s), run one after the other, repetition-major",
         results.runs.len(),
         results.experiment_origin,
         e.threads,
@@ -214,15 +214,17 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
         100.0 * e.restricted_share,
         100.0 * e.full_reserve,
         e.restricted_portfolio,
+        100.0 * e.feasibility_share,
         max_reps
     );
     let _ = writeln!(
         md,
         "\nTimes are wall-clock seconds on the machine above, from the start of a run (formulation \
          included). Figures are medians over the repetitions, with [min–max] when they differ and \
-         (k/n) when only k of n runs have the figure. *first verified plan*: plans are decoded and \
-         checked by the independent verifier when a pipeline phase ends, so for `plain` it is the \
-         end of the solve. *gap@t*: `|incumbent − bound| / |incumbent|` read off the trace at t \
+         (k/n) when only k of n runs have the figure. *first verified plan*: the first plan the independent \
+         verifier accepted; HiGHS and bnb hand their incumbents over while solving and the \
+         pipeline verifies them as they arrive, CBC and microlp only at the end of a phase (so for \
+         them, and `plain`, it is the end of the solve). *gap@t*: `|incumbent − bound| / |incumbent|` read off the trace at t \
          (bounds of the full model only; \"no plan\": no incumbent yet; \"no bound\": no bound of \
          the full model yet; \"infeasible\": proved infeasible by then; \"—\": t is beyond the run's time limit). *×{REFERENCE_BACKEND}*: ratio \
          to {REFERENCE_BACKEND} on the same scenario, formulation, variant and repetition of this \

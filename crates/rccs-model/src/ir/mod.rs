@@ -698,6 +698,27 @@ impl MilpModel {
     pub fn objective(&self) -> &Objective {
         &self.objective
     }
+    /// The same variables and rows with a zero objective (same sense, no constant): the
+    /// feasibility version of the model, for which every feasible point is optimal — a MIP solver
+    /// then ends at its first feasible point, and its search is guided by feasibility alone.
+    ///
+    /// ```
+    /// use rccs_model::ir::{ModelBuilder, Sense, VarKind};
+    /// let mut b = ModelBuilder::new("m");
+    /// let f = b.family("f");
+    /// let x = b.add_var("x", 0.0, 1.0, VarKind::Binary, f);
+    /// b.set_objective(Sense::Minimize, &[(x, 3.0)], 1.0);
+    /// let model = b.build().unwrap();
+    /// let feasibility = model.with_zero_objective();
+    /// assert_eq!(feasibility.objective_value(&[1.0]), 0.0);
+    /// assert_eq!(feasibility.num_rows(), model.num_rows());
+    /// ```
+    pub fn with_zero_objective(&self) -> MilpModel {
+        let mut m = self.clone();
+        m.objective.coefficients.iter_mut().for_each(|c| *c = 0.0);
+        m.objective.constant = 0.0;
+        m
+    }
     /// The matrix, row-major.
     pub fn csr(&self) -> &CompressedMatrix {
         &self.csr

@@ -26,10 +26,12 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub solver: SolverArgs,
     /// plain: one solve of the full model; staged: a quick fixed-chain phase first, whose plan
-    /// warm-starts the full model.
-    #[arg(long, value_name = "S", default_value = "staged")]
+    /// warm-starts the full model; feasibility_first: staged, preceded by the fixed-chain model
+    /// with a zero objective (ends at its first plan, found much sooner), whose plan warm-starts
+    /// the fixed-chain phase.
+    #[arg(long, value_name = "S", default_value = "feasibility_first")]
     pub strategy: Strategy,
-    /// Staged only: run the fixed-chain phase as N single-threaded solves side by side with seeds
+    /// Staged strategies: run the restricted phases as N single-threaded solves side by side with seeds
     /// SEED, SEED+1, … (the first plan's time varies much with the seed); 2 uses both cores of a
     /// 2-core machine.
     #[arg(long, value_name = "N", default_value_t = 1,
@@ -133,9 +135,9 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             args.solver.backend,
             num(args.solver.time_limit.as_secs_f64(), 3),
             match (args.strategy, args.portfolio) {
-                (Strategy::Staged, n) if n > 1 =>
-                    format!("staged (fixed-chain phase: {n} seeds side by side)"),
-                (s, _) => strategy_name(s).to_string(),
+                (s, n) if s.is_staged() && n > 1 =>
+                    format!("{s} (restricted phases: {n} seeds side by side)"),
+                (s, _) => s.to_string(),
             },
             describe_formulation(&formulation),
         );
@@ -160,13 +162,6 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         sampling_period: scenario.params.sampling_period,
     };
     write_outputs(&scenario, &outcome, &inputs, &out)
-}
-
-fn strategy_name(s: Strategy) -> &'static str {
-    match s {
-        Strategy::Plain => "plain",
-        Strategy::Staged => "staged",
-    }
 }
 
 /// Writes every output file, prints the summary and picks the exit code.
