@@ -13,6 +13,7 @@
 //!   (a segment that one face of an obstacle separates from it is separated by every safe or sampled
 //!   encoding too), so its plan is a valid start and the full model's bound is the one reported;
 //! - `feasibility_first` (default): `staged` preceded by phase `feasibility`, the same restriction
+//!   (with `chain = fixed`, the requested model itself, followed by the full phase directly)
 //!   with a zero objective ([`rccs_model::ir::MilpModel::with_zero_objective`]): every feasible
 //!   point is then optimal, so the solver stops at its first plan, and a search that looks for feasibility only
 //!   finds one much sooner (paper mission, HiGHS 1.16, one thread: 8.5–21.6 s over three seeds,
@@ -133,7 +134,9 @@ pub struct PipelineOptions {
     /// Plain or staged.
     pub strategy: Strategy,
     /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
-    /// only), in (0, 1).
+    /// only), in (0, 1). Default 0.15: the rest goes to the full model, whose bound is the one
+    /// reported (paper mission, HiGHS, `feasibility_first`, 300 s: gap 2.58 % with 0.15 against
+    /// 10.52 % with 0.4, one run each).
     pub restricted_share: f64,
     /// Share of the budget the feasibility phase may use at most (`feasibility_first` only), in
     /// (0, 1): without a plan by then it gives way to the fixed-chain phase.
@@ -161,7 +164,7 @@ impl Default for PipelineOptions {
             seed: 0,
             formulation: FormulationOptions::default(),
             strategy: Strategy::FeasibilityFirst,
-            restricted_share: 0.4,
+            restricted_share: 0.15,
             feasibility_share: 0.25,
             full_reserve: 0.1,
             restricted_portfolio: 1,
@@ -514,6 +517,15 @@ pub fn run_pipeline(
             restricted,
             options.restricted_share,
         ));
+    } else if options.strategy == Strategy::FeasibilityFirst {
+        // The requested model is itself the fixed-chain restriction: its feasibility version
+        // first, then the model warm-started with that plan.
+        plan_specs.push((
+            "feasibility",
+            PhaseKind::Feasibility,
+            options.formulation,
+            0.0,
+        ));
     }
     plan_specs.push(("full", PhaseKind::Full, options.formulation, 1.0));
 
@@ -530,7 +542,7 @@ pub fn run_pipeline(
         if !is_full && restriction_infeasible {
             continue;
         }
-        let formulation = if is_full {
+        let formulation = if is_full || fopts == options.formulation {
             full.clone()
         } else {
             match &restricted_formulation {

@@ -133,6 +133,8 @@ fn usage_errors_exit_2() {
         vec!["plan", wall, "--gap", "nan"],
         vec!["plan", wall, "--threads", "0"],
         vec!["plan", wall, "--strategy", "greedy"],
+        vec!["plan", wall, "--restricted-share", "1.5"],
+        vec!["plan", wall, "--restricted-share", "half"],
         vec!["plan", wall, "--los", "sampled:0"],
         vec!["plan", wall, "--chain", "loose"],
         vec!["inspect", wall, "--heading", "north"],
@@ -145,6 +147,9 @@ fn usage_errors_exit_2() {
         expect_code(&o, 2, &format!("rccs {}", args.join(" ")));
         assert!(!stderr(&o).is_empty(), "{args:?}: no message");
     }
+    let o = rccs(&["plan", wall, "--restricted-share", "0"]);
+    expect_code(&o, 2, "rccs plan --restricted-share 0");
+    assert!(stderr(&o).contains("--restricted-share must lie in (0, 1)"));
     let o = rccs(&["plan", wall, "--backend", "gurobi"]);
     let err = stderr(&o);
     assert!(

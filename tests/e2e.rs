@@ -172,6 +172,20 @@ fn staged_pipelines_plan_verify_and_match_plain() {
             let staged = solve(&s, kind, FormulationOptions::default(), strategy);
             check_staged(name, &plain, &staged, strategy, phases);
         }
+        // A fixed-chain request is its own restriction: feasibility version, then the model.
+        let fixed = FormulationOptions {
+            chain: ChainMode::Fixed,
+            ..FormulationOptions::default()
+        };
+        let plain_fixed = solve(&s, kind, fixed, Strategy::Plain);
+        let first = solve(&s, kind, fixed, Strategy::FeasibilityFirst);
+        check_staged(
+            name,
+            &plain_fixed,
+            &first,
+            Strategy::FeasibilityFirst,
+            &["feasibility", "full"],
+        );
     }
 }
 

@@ -11,7 +11,7 @@
 //! seed = 0                   # solver seed (default 0)
 //! seed_per_repetition = false  # true: repetition r uses seed + r - 1 (default false: same seed)
 //! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
-//! restricted_share = 0.4     # staged: the fixed-chain phase stops after this share once it has a plan
+//! restricted_share = 0.15    # staged: the fixed-chain phase stops after this share once it has a plan
 //! feasibility_share = 0.25   # feasibility_first: the feasibility phase's most share of the budget
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
@@ -108,7 +108,7 @@ pub struct Experiment {
     #[serde(default = "default_gap")]
     pub relative_gap: f64,
     /// Staged pipeline: share of the budget after which the fixed-chain phase stops once it has an
-    /// incumbent, in (0, 1). Default: the pipeline's (0.4).
+    /// incumbent, in (0, 1). Default: the pipeline's (0.15).
     #[serde(default = "default_share")]
     pub restricted_share: f64,
     /// `feasibility_first` pipeline: share of the budget the feasibility phase may use at most, in

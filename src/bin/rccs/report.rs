@@ -133,6 +133,8 @@ pub struct PlanInputs {
     pub strategy: Strategy,
     /// Fixed-chain solves side by side (staged).
     pub portfolio: usize,
+    /// Share of the limit after which the fixed-chain phase hands over (staged).
+    pub restricted_share: f64,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// Sampling period T [s] (for the mission duration N·T).
@@ -188,10 +190,12 @@ pub struct PlanReport {
     pub threads: usize,
     /// Seed.
     pub seed: u64,
-    /// plain | staged.
+    /// plain | staged | feasibility_first.
     pub strategy: Strategy,
-    /// Fixed-chain solves side by side with consecutive seeds (staged).
+    /// Restricted-phase solves side by side with consecutive seeds (staged strategies).
     pub portfolio: usize,
+    /// Share of the limit after which the fixed-chain phase hands over (staged strategies).
+    pub restricted_share: f64,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// The files written next to this report.
@@ -257,6 +261,7 @@ impl PlanReport {
             seed: inputs.seed,
             strategy: inputs.strategy,
             portfolio: inputs.portfolio,
+            restricted_share: inputs.restricted_share,
             formulation: inputs.formulation,
             files,
             rccs_version: env!("CARGO_PKG_VERSION"),
@@ -363,10 +368,17 @@ pub fn plan_markdown(
     let _ = writeln!(s, "| time limit | {} s |", num(report.time_limit_s, 3));
     let _ = writeln!(s, "| relative gap | {} |", report.relative_gap);
     let _ = writeln!(s, "| strategy | {} |", report.strategy.as_str());
+    if report.strategy.is_staged() {
+        let _ = writeln!(
+            s,
+            "| fixed-chain hand-over | after {} % of the limit (once it has a plan) |",
+            num(100.0 * report.restricted_share, 3)
+        );
+    }
     if report.strategy.is_staged() && report.portfolio > 1 {
         let _ = writeln!(
             s,
-            "| fixed-chain portfolio | {} solves side by side (seeds {}–{}) |",
+            "| restricted-phase portfolio | {} solves side by side (seeds {}–{}) |",
             report.portfolio,
             report.seed,
             report.seed + report.portfolio as u64 - 1

@@ -37,6 +37,11 @@ pub struct PlanArgs {
     #[arg(long, value_name = "N", default_value_t = 1,
           value_parser = clap::value_parser!(u32).range(1..=64))]
     pub portfolio: u32,
+    /// Staged strategies: the share of the time limit after which the fixed-chain phase hands its
+    /// plan to the full model (once it has one); the rest goes to the full model, whose bound is
+    /// the one reported. In (0, 1).
+    #[arg(long, value_name = "F", default_value_t = PipelineOptions::default().restricted_share)]
+    pub restricted_share: f64,
     /// Formulation choices.
     #[command(flatten)]
     pub formulation: FormulationArgs,
@@ -91,6 +96,12 @@ fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
 
 /// Runs `rccs plan`.
 pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
+    if !(args.restricted_share > 0.0 && args.restricted_share < 1.0) {
+        return Err(CliError::bad_input(format!(
+            "--restricted-share must lie in (0, 1), got {}",
+            args.restricted_share
+        )));
+    }
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options();
     formulation.validate().or_exit(Exit::BadInput)?;
@@ -103,6 +114,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         formulation,
         strategy: args.strategy,
         restricted_portfolio: args.portfolio as usize,
+        restricted_share: args.restricted_share,
         ..PipelineOptions::default()
     };
     let out = args
@@ -158,6 +170,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         seed: args.solver.seed,
         strategy: args.strategy,
         portfolio: args.portfolio as usize,
+        restricted_share: args.restricted_share,
         formulation,
         sampling_period: scenario.params.sampling_period,
     };
