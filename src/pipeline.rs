@@ -413,7 +413,10 @@ impl SolveObserver for PhaseObserver<'_> {
     fn stop_requested(&mut self) -> bool {
         self.stopped = self.stopped || self.inner.stop_requested();
         if let Some(limit) = self.soft_limit_s {
-            if !self.incumbents.is_empty() && self.phase_start.elapsed().as_secs_f64() >= limit {
+            // A plan of an earlier phase (the MIP start) counts: a backend need not report its
+            // start as an incumbent, and the phase must not then run on to its hard limit.
+            let has_plan = !self.incumbents.is_empty() || self.prior_best.is_some();
+            if has_plan && self.phase_start.elapsed().as_secs_f64() >= limit {
                 self.soft_stopped = true;
             }
         }
