@@ -44,7 +44,7 @@ use rccs_model::formulation::{
     formulate, ChainMode, Formulation, FormulationError, FormulationOptions, HeadingEncoding,
     LosEncoding,
 };
-use rccs_model::ir::ModelStatistics;
+use rccs_model::ir::{MilpModel, ModelStatistics};
 use rccs_model::plan::Plan;
 use rccs_model::scenario::Scenario;
 use rccs_model::verify::{verify_plan, VerifyOptions, VerifyReport};
@@ -131,7 +131,7 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain or staged.
+    /// Plain, staged or feasibility_first.
     pub strategy: Strategy,
     /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
     /// only), in (0, 1). Default 0.15: the rest goes to the full model, whose bound is the one
@@ -533,8 +533,20 @@ pub fn run_pipeline(
     plan_specs.push(("full", PhaseKind::Full, options.formulation, 1.0));
 
     let mut final_report: Option<SolveReport> = None;
-    // The restricted formulation, built once for the feasibility and fixed-chain phases.
-    let mut restricted_formulation: Option<(FormulationOptions, Formulation)> = None;
+    // The restricted formulation, built once for the feasibility and fixed-chain phases; `None`
+    // when the encodings reject the scenario's data at k = 0 (those phases are then skipped; the
+    // full model still runs).
+    let restricted = match plan_specs
+        .iter()
+        .find(|(_, kind, fopts, _)| *kind != PhaseKind::Full && *fopts != options.formulation)
+    {
+        Some((_, _, fopts, _)) => match formulate(scenario, fopts) {
+            Ok(f) => Some(f),
+            Err(FormulationError::InitialDataRejected(_)) => None,
+            Err(e) => return Err(e.into()),
+        },
+        None => None,
+    };
     // The restriction was proved infeasible (by the feasibility phase): skip its other phase.
     let mut restriction_infeasible = false;
     for (name, kind, fopts, share) in plan_specs {
@@ -545,30 +557,23 @@ pub fn run_pipeline(
         if !is_full && restriction_infeasible {
             continue;
         }
-        let formulation = if is_full || fopts == options.formulation {
-            full.clone()
+        let formulation: &Formulation = if is_full || fopts == options.formulation {
+            &full
         } else {
-            match &restricted_formulation {
-                Some((o, f)) if *o == fopts => f.clone(),
-                _ => match formulate(scenario, &fopts) {
-                    Ok(f) => {
-                        restricted_formulation = Some((fopts, f.clone()));
-                        f
-                    }
-                    // A restriction the encodings reject at k = 0 is skipped; the full model
-                    // still runs.
-                    Err(FormulationError::InitialDataRejected(_)) => continue,
-                    Err(e) => return Err(e.into()),
-                },
+            match &restricted {
+                Some(f) => f,
+                None => continue,
             }
         };
         // The feasibility phase solves the restriction with a zero objective: every feasible point
         // is optimal, so it ends at its first plan, found by a search that only looks for
         // feasibility (on the paper mission several times sooner than with the objective).
-        let solved_model = if kind == PhaseKind::Feasibility {
-            formulation.model.with_zero_objective()
+        let zero_objective;
+        let solved_model: &MilpModel = if kind == PhaseKind::Feasibility {
+            zero_objective = formulation.model.with_zero_objective();
+            &zero_objective
         } else {
-            formulation.model.clone()
+            &formulation.model
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
@@ -613,7 +618,7 @@ pub fn run_pipeline(
             offset_s,
             incumbents: Vec::new(),
             scenario,
-            formulation: &formulation,
+            formulation,
             verify: &options.verify,
             prior_best,
             in_flight: None,
@@ -625,11 +630,11 @@ pub fn run_pipeline(
             soft_stopped: false,
         };
         let report = if is_full {
-            backend.solve(&solved_model, &solve_options, &mut phase_observer)?
+            backend.solve(solved_model, &solve_options, &mut phase_observer)?
         } else {
             solve_portfolio(
                 options.backend,
-                &solved_model,
+                solved_model,
                 &solve_options,
                 options.restricted_portfolio,
                 &mut phase_observer,

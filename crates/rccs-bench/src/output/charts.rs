@@ -373,17 +373,15 @@ fn trace_chart(g: &Group<'_>, file: &str) -> Result<(String, Vec<String>), Chart
                 backend: backend.to_string(),
             });
         }
-        {
-            if any_bound {
-                legend.push((format!("{backend} bound"), bnd_c));
-                tags.push(Tag {
-                    element: "polyline",
-                    attribute: "stroke",
-                    colour: hex(bnd_c),
-                    kind: "bound",
-                    backend: backend.to_string(),
-                });
-            }
+        if any_bound {
+            legend.push((format!("{backend} bound"), bnd_c));
+            tags.push(Tag {
+                element: "polyline",
+                attribute: "stroke",
+                colour: hex(bnd_c),
+                kind: "bound",
+                backend: backend.to_string(),
+            });
         }
     }
     // Bounds under incumbents; the first backend (HiGHS) drawn last, on top.
