@@ -18,7 +18,15 @@
 //!   point is then optimal, so the solver stops at its first plan, and a search that looks for feasibility only
 //!   finds one much sooner (paper mission, HiGHS 1.16, one thread: 8.5–21.6 s over three seeds,
 //!   against about 62 s for the fixed-chain model with its objective). That plan warm-starts the
-//!   fixed-chain phase, whose plans warm-start the full model.
+//!   fixed-chain phase, whose plans warm-start the full model;
+//! - `probe_first` (default): phase `probe` solves the requested model first. A model the solver
+//!   can handle on its own gets it unhindered: as soon as the probe has a plan it simply runs on
+//!   as the final phase (a small scenario then costs exactly what `plain` costs). Only if it has
+//!   no plan after [`PipelineOptions::probe_share`] of the limit (at least
+//!   [`PipelineOptions::probe_at_least`]) is it stopped and `feasibility_first`'s phases follow;
+//!   its bound, valid for the full model, still counts. A backend that cannot be interrupted
+//!   (CBC, microlp: [`rccs_backends::Backend::honours_stop_requests`]) gets the probe time as its
+//!   time limit instead; if it ends that with a plan, the full model goes on from it directly.
 //!
 //! The fixed-chain phase's budget adapts: it stops once it has spent
 //! [`PipelineOptions::restricted_share`] of the time limit **and** found an incumbent (or proved its
@@ -44,7 +52,7 @@ use rccs_model::formulation::{
     formulate, ChainMode, Formulation, FormulationError, FormulationOptions, HeadingEncoding,
     LosEncoding,
 };
-use rccs_model::ir::{MilpModel, ModelStatistics};
+use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
 use rccs_model::scenario::Scenario;
 use rccs_model::verify::{verify_plan, VerifyOptions, VerifyReport};
@@ -61,25 +69,31 @@ pub enum Strategy {
     Staged,
     /// A feasibility phase (the fixed-chain restriction with a zero objective, ending at its first
     /// plan), then the fixed-chain phase and the full model, each warm-started with the best plan
-    /// so far (default).
-    #[default]
+    /// so far.
     FeasibilityFirst,
+    /// The full model first (phase `probe`); only if it has no plan after
+    /// [`PipelineOptions::probe_share`] of the limit, the phases of `feasibility_first` (default).
+    #[default]
+    ProbeFirst,
 }
 
 impl Strategy {
     /// Every strategy, in the order of [`Strategy::as_str`]'s list.
-    pub const ALL: [Strategy; 3] = [
+    pub const ALL: [Strategy; 4] = [
         Strategy::Plain,
         Strategy::Staged,
         Strategy::FeasibilityFirst,
+        Strategy::ProbeFirst,
     ];
 
-    /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`).
+    /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`,
+    /// `probe_first`).
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Plain => "plain",
             Strategy::Staged => "staged",
             Strategy::FeasibilityFirst => "feasibility_first",
+            Strategy::ProbeFirst => "probe_first",
         }
     }
 
@@ -97,20 +111,23 @@ impl std::fmt::Display for Strategy {
 
 impl std::str::FromStr for Strategy {
     type Err = String;
-    /// Parses a strategy name; `feasibility-first` is accepted for `feasibility_first`.
+    /// Parses a strategy name; `-` may stand for `_` (`feasibility-first`, `probe-first`).
     ///
     /// ```
     /// use rccs::pipeline::Strategy;
     /// assert_eq!("feasibility-first".parse::<Strategy>(), Ok(Strategy::FeasibilityFirst));
-    /// assert!("fast".parse::<Strategy>().unwrap_err().contains("plain, staged or feasibility_first"));
+    /// assert_eq!("probe_first".parse::<Strategy>(), Ok(Strategy::ProbeFirst));
+    /// let err = "fast".parse::<Strategy>().unwrap_err();
+    /// assert!(err.contains("plain, staged, feasibility_first or probe_first"));
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "plain" => Ok(Strategy::Plain),
             "staged" => Ok(Strategy::Staged),
             "feasibility_first" | "feasibility-first" => Ok(Strategy::FeasibilityFirst),
+            "probe_first" | "probe-first" => Ok(Strategy::ProbeFirst),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain, staged or feasibility_first)"
+                "unknown strategy '{other}' (expected plain, staged, feasibility_first or probe_first)"
             )),
         }
     }
@@ -131,8 +148,15 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain, staged or feasibility_first.
+    /// Plain, staged, feasibility_first or probe_first (default).
     pub strategy: Strategy,
+    /// Share of the budget the `probe` phase (the full model, `probe_first` only) may run without
+    /// a plan before it gives way to the restricted phases, in (0, 1); the probe gets at least
+    /// [`PipelineOptions::probe_at_least`]. Default 0.02: on a model the full solve cannot crack
+    /// this is all the probe costs, and small models finish inside it.
+    pub probe_share: f64,
+    /// The least time the probe gets (capped by the time limit). Default 1 s.
+    pub probe_at_least: Duration,
     /// Share of the budget after which the fixed-chain phase stops once it has an incumbent (staged
     /// only), in (0, 1). Default 0.15: the rest goes to the full model, whose bound is the one
     /// reported (paper mission, HiGHS, `feasibility_first`, 300 s: gap 2.58 % with 0.15 against
@@ -163,7 +187,9 @@ impl Default for PipelineOptions {
             threads: 1,
             seed: 0,
             formulation: FormulationOptions::default(),
-            strategy: Strategy::FeasibilityFirst,
+            strategy: Strategy::ProbeFirst,
+            probe_share: 0.02,
+            probe_at_least: Duration::from_secs(1),
             restricted_share: 0.15,
             feasibility_share: 0.25,
             full_reserve: 0.1,
@@ -294,6 +320,8 @@ pub enum PipelineError {
 /// What a phase solves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum PhaseKind {
+    /// The requested formulation, given up without a plan after the probe time.
+    Probe,
     /// The restriction with a zero objective (ends at its first plan).
     Feasibility,
     /// The restriction with the objective.
@@ -348,6 +376,10 @@ struct PhaseObserver<'a> {
     phase_start: Instant,
     /// The phase ended early by its soft limit (not a user stop).
     soft_stopped: bool,
+    /// Phase-local time (s) after which the phase ends if it has no incumbent (the probe).
+    no_plan_limit_s: Option<f64>,
+    /// The phase ended by `no_plan_limit_s`.
+    gave_up: bool,
 }
 
 impl SolveObserver for PhaseObserver<'_> {
@@ -420,7 +452,12 @@ impl SolveObserver for PhaseObserver<'_> {
                 self.soft_stopped = true;
             }
         }
-        self.stopped || self.soft_stopped
+        if let Some(limit) = self.no_plan_limit_s {
+            if self.incumbents.is_empty() && self.phase_start.elapsed().as_secs_f64() >= limit {
+                self.gave_up = true;
+            }
+        }
+        self.stopped || self.soft_stopped || self.gave_up
     }
 }
 
@@ -454,6 +491,29 @@ impl PhaseObserver<'_> {
     }
 }
 
+/// Whether the phase of this name solves the requested model with its objective (`probe`,
+/// `full`), so that its bounds are bounds of the mission; the restricted phases' are not.
+///
+/// ```
+/// use rccs::pipeline::is_full_model_phase;
+/// assert!(is_full_model_phase("probe") && is_full_model_phase("full"));
+/// assert!(!is_full_model_phase("fixed-chain") && !is_full_model_phase("feasibility"));
+/// ```
+pub fn is_full_model_phase(phase: &str) -> bool {
+    matches!(phase, "probe" | "full")
+}
+
+/// The tighter of two dual bounds of the same model (`None` only if both are).
+fn tighter_bound(a: Option<f64>, b: Option<f64>, sense: Sense) -> Option<f64> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(match sense {
+            Sense::Minimize => a.max(b),
+            Sense::Maximize => a.min(b),
+        }),
+        (a, b) => a.or(b),
+    }
+}
+
 /// Plans `scenario`: formulate, solve (by phases), decode and verify.
 pub fn run_pipeline(
     scenario: &Scenario,
@@ -464,6 +524,12 @@ pub fn run_pipeline(
         return Err(PipelineError::Options(format!(
             "restricted_share must lie in (0, 1), got {}",
             options.restricted_share
+        )));
+    }
+    if !(options.probe_share > 0.0 && options.probe_share < 1.0) {
+        return Err(PipelineError::Options(format!(
+            "probe_share must lie in (0, 1), got {}",
+            options.probe_share
         )));
     }
     if !(options.feasibility_share > 0.0 && options.feasibility_share < 1.0) {
@@ -504,6 +570,13 @@ pub fn run_pipeline(
 
     // Phases: (name, kind, formulation options, soft share of the budget).
     let mut plan_specs: Vec<(&str, PhaseKind, FormulationOptions, f64)> = Vec::new();
+    if options.strategy == Strategy::ProbeFirst {
+        plan_specs.push(("probe", PhaseKind::Probe, options.formulation, 0.0));
+    }
+    let feasibility_first = matches!(
+        options.strategy,
+        Strategy::FeasibilityFirst | Strategy::ProbeFirst
+    );
     if options.strategy.is_staged() && options.formulation.chain == ChainMode::Free {
         let restricted = FormulationOptions {
             chain: ChainMode::Fixed,
@@ -511,7 +584,7 @@ pub fn run_pipeline(
             los: LosEncoding::Faces,
             ..options.formulation
         };
-        if options.strategy == Strategy::FeasibilityFirst {
+        if feasibility_first {
             plan_specs.push(("feasibility", PhaseKind::Feasibility, restricted, 0.0));
         }
         plan_specs.push((
@@ -520,7 +593,7 @@ pub fn run_pipeline(
             restricted,
             options.restricted_share,
         ));
-    } else if options.strategy == Strategy::FeasibilityFirst {
+    } else if feasibility_first {
         // The requested model is itself the fixed-chain restriction: its feasibility version
         // first, then the model warm-started with that plan.
         plan_specs.push((
@@ -532,37 +605,42 @@ pub fn run_pipeline(
     }
     plan_specs.push(("full", PhaseKind::Full, options.formulation, 1.0));
 
-    let mut final_report: Option<SolveReport> = None;
-    // The restricted formulation, built once for the feasibility and fixed-chain phases; `None`
-    // when the encodings reject the scenario's data at k = 0 (those phases are then skipped; the
-    // full model still runs).
-    let restricted = match plan_specs
-        .iter()
-        .find(|(_, kind, fopts, _)| *kind != PhaseKind::Full && *fopts != options.formulation)
-    {
-        Some((_, _, fopts, _)) => match formulate(scenario, fopts) {
-            Ok(f) => Some(f),
-            Err(FormulationError::InitialDataRejected(_)) => None,
-            Err(e) => return Err(e.into()),
-        },
-        None => None,
-    };
-    // The restriction was proved infeasible (by the feasibility phase): skip its other phase.
-    let mut restriction_infeasible = false;
+    // The last solve of the full model (the probe's or the full phase's) and whether its plan
+    // passed the verifier.
+    let mut final_report: Option<(SolveReport, Option<bool>)> = None;
+    let sense = full.model.objective().sense;
+    // The tightest bound of the full model so far (probe and full phase solve the same model).
+    let mut full_bound: Option<f64> = None;
+    // The restricted formulation, built when a restricted phase first needs it (a probe that
+    // finishes needs none); the inner `None` when the encodings reject the scenario's data at
+    // k = 0 (those phases are then skipped; the full model still runs).
+    let mut restricted: Option<Option<Formulation>> = None;
+    // The restriction was proved infeasible (by the feasibility phase), or a probe that could not
+    // be interrupted ended with a plan: skip the restricted phases.
+    let mut skip_restricted = false;
+    let honours_stop = backend.honours_stop_requests();
     for (name, kind, fopts, share) in plan_specs {
         if stopped {
             break;
         }
         let is_full = kind == PhaseKind::Full;
-        if !is_full && restriction_infeasible {
+        let solves_full = matches!(kind, PhaseKind::Full | PhaseKind::Probe);
+        if !solves_full && skip_restricted {
             continue;
         }
-        let formulation: &Formulation = if is_full || fopts == options.formulation {
+        if !solves_full && fopts != options.formulation && restricted.is_none() {
+            restricted = Some(match formulate(scenario, &fopts) {
+                Ok(f) => Some(f),
+                Err(FormulationError::InitialDataRejected(_)) => None,
+                Err(e) => return Err(e.into()),
+            });
+        }
+        let formulation: &Formulation = if solves_full || fopts == options.formulation {
             &full
         } else {
             match &restricted {
-                Some(f) => f,
-                None => continue,
+                Some(Some(f)) => f,
+                _ => continue,
             }
         };
         // The feasibility phase solves the restriction with a zero objective: every feasible point
@@ -577,10 +655,24 @@ pub fn run_pipeline(
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
+        // The probe may run on for the whole budget once it has a plan; without one it ends at the
+        // probe time (by its observer, or by its time limit if the backend cannot be stopped).
+        let probe_s = options
+            .time_limit
+            .mul_f64(options.probe_share)
+            .max(options.probe_at_least)
+            .min(options.time_limit)
+            .saturating_sub(elapsed);
         // The restricted phases may run until the full phase's reserve; the fixed-chain phase's
         // soft limit (the share) ends it early once it has an incumbent.
         let (budget, soft_limit_s) = if is_full {
             (remaining, None)
+        } else if kind == PhaseKind::Probe {
+            if honours_stop {
+                (remaining, None)
+            } else {
+                (probe_s.min(remaining), None)
+            }
         } else {
             let end_share = if kind == PhaseKind::Feasibility {
                 options.feasibility_share.min(1.0 - options.full_reserve)
@@ -628,8 +720,11 @@ pub fn run_pipeline(
             soft_limit_s,
             phase_start: Instant::now(),
             soft_stopped: false,
+            no_plan_limit_s: (kind == PhaseKind::Probe && honours_stop)
+                .then_some(probe_s.as_secs_f64()),
+            gave_up: false,
         };
-        let report = if is_full {
+        let report = if solves_full {
             backend.solve(solved_model, &solve_options, &mut phase_observer)?
         } else {
             solve_portfolio(
@@ -641,9 +736,10 @@ pub fn run_pipeline(
             )?
         };
         if kind == PhaseKind::Feasibility && report.status == SolveStatus::Infeasible {
-            restriction_infeasible = true;
+            skip_restricted = true;
         }
         stopped = phase_observer.stopped;
+        let gave_up = phase_observer.gave_up;
         let mut phase_incumbents = std::mem::take(&mut phase_observer.incumbents);
         let in_flight = phase_observer.in_flight.take();
         let first_verified_s = phase_observer.first_verified_s;
@@ -700,7 +796,9 @@ pub fn run_pipeline(
                 phase: name.to_string(),
             });
         }
-        if is_full {
+        if solves_full {
+            // The probe's bound holds for the full phase too: the trace shows the tighter one.
+            let earlier_bound = full_bound;
             for t in &report.trace {
                 trace.push(PipelineTracePoint {
                     time_s: offset_s + t.time_s,
@@ -708,10 +806,11 @@ pub fn run_pipeline(
                         (Some(a), Some(b)) => Some(a.min(b)),
                         (a, b) => a.or(b),
                     },
-                    bound: t.bound,
+                    bound: tighter_bound(t.bound, earlier_bound, sense),
                     phase: name.to_string(),
                 });
             }
+            full_bound = tighter_bound(report.bound, full_bound, sense);
         }
         let first_record_s = phase_incumbents.first().map(|i| i.time_s - offset_s);
         incumbents.extend(phase_incumbents);
@@ -734,26 +833,42 @@ pub fn run_pipeline(
             verified,
             statistics: formulation.statistics(),
         });
-        if is_full {
-            final_report = Some(report);
+        if solves_full {
+            final_report = Some((report, verified));
+        }
+        if kind == PhaseKind::Probe {
+            // Stopped at the probe time by a backend that cannot be interrupted: with a plan the
+            // full model goes on from it, without one the restricted phases look for one.
+            let cut_short = !honours_stop
+                && matches!(
+                    final_report.as_ref().map(|(r, _)| r.status),
+                    Some(SolveStatus::Feasible | SolveStatus::NoSolution)
+                )
+                && start.elapsed() < options.time_limit;
+            let settled = matches!(
+                final_report.as_ref().map(|(r, _)| r.status),
+                Some(SolveStatus::Optimal | SolveStatus::Infeasible | SolveStatus::Unbounded)
+            );
+            if settled {
+                break;
+            }
+            if cut_short && best.is_some() {
+                skip_restricted = true;
+            } else if !(gave_up || cut_short) {
+                // The probe ran to the end of the budget or solved the model: it was the final phase.
+                break;
+            }
         }
     }
     trace.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
 
     let objective = best.as_ref().map(|(p, _)| p.objective);
-    let full_report = final_report.as_ref();
-    let bound = full_report.and_then(|r| r.bound);
-    let status = match full_report.map(|r| r.status) {
+    let bound = full_bound;
+    let status = match final_report.as_ref().map(|(r, v)| (r.status, *v)) {
         // Optimal only when the full model's own optimum passed the verifier.
-        Some(SolveStatus::Optimal)
-            if phases
-                .last()
-                .is_some_and(|p| p.name == "full" && p.verified == Some(true)) =>
-        {
-            SolveStatus::Optimal
-        }
-        Some(SolveStatus::Infeasible) => SolveStatus::Infeasible,
-        Some(SolveStatus::Unbounded) => SolveStatus::Unbounded,
+        Some((SolveStatus::Optimal, Some(true))) => SolveStatus::Optimal,
+        Some((SolveStatus::Infeasible, _)) => SolveStatus::Infeasible,
+        Some((SolveStatus::Unbounded, _)) => SolveStatus::Unbounded,
         _ if best.is_some() => SolveStatus::Feasible,
         _ => SolveStatus::NoSolution,
     };

@@ -147,6 +147,9 @@ fn usage_errors_exit_2() {
         expect_code(&o, 2, &format!("rccs {}", args.join(" ")));
         assert!(!stderr(&o).is_empty(), "{args:?}: no message");
     }
+    let o = rccs(&["plan", wall, "--probe-share", "1"]);
+    expect_code(&o, 2, "rccs plan --probe-share 1");
+    assert!(stderr(&o).contains("--probe-share must lie in (0, 1)"));
     let o = rccs(&["plan", wall, "--restricted-share", "0"]);
     expect_code(&o, 2, "rccs plan --restricted-share 0");
     assert!(stderr(&o).contains("--restricted-share must lie in (0, 1)"));
@@ -289,7 +292,8 @@ fn plan_writes_every_file_and_verify_judges_it() {
     expect_code(&o, 0, "plan of one_relay_wall");
     let text = stdout(&o);
     // Not a terminal: plain progress lines, then the summary naming the figures.
-    assert!(text.contains("phase full"), "{text}");
+    // The default strategy (probe_first) solves this small model in its first phase, the probe.
+    assert!(text.contains("phase probe"), "{text}");
     assert!(text.contains("incumbent"), "{text}");
     assert!(text.contains("verified"), "{text}");
     assert!(text.contains("trajectories.svg"), "{text}");
@@ -331,7 +335,9 @@ fn plan_writes_every_file_and_verify_judges_it() {
         );
     }
     let phases = report["phases"].as_array().expect("phases");
-    assert!(phases.iter().any(|p| p["name"] == "full"));
+    assert!(phases
+        .iter()
+        .any(|p| p["name"] == "probe" || p["name"] == "full"));
     let incumbents = report["incumbents"].as_array().expect("incumbents");
     assert!(!incumbents.is_empty());
     assert!(incumbents.iter().all(|i| i["phase"].is_string()));

@@ -168,6 +168,8 @@ fn staged_pipelines_plan_verify_and_match_plain() {
                 Strategy::FeasibilityFirst,
                 &["feasibility", "fixed-chain", "full"][..],
             ),
+            // The full model finds a plan within the probe and runs on to its optimum.
+            (Strategy::ProbeFirst, &["probe"][..]),
         ] {
             let staged = solve(&s, kind, FormulationOptions::default(), strategy);
             check_staged(name, &plain, &staged, strategy, phases);
@@ -247,6 +249,78 @@ fn check_staged(
                 );
             }
         }
+    }
+}
+
+/// A probe stopped without a plan hands over to feasibility_first's phases, which reach the same
+/// verified optimum; the probe's bound, valid for the full model, never loosens the reported one.
+#[test]
+fn probe_without_a_plan_hands_over_to_the_restricted_phases() {
+    let kind = BackendKind::default();
+    let s = scenario("three_relays.toml");
+    let plain = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
+    let options = PipelineOptions {
+        backend: kind,
+        time_limit: Duration::from_secs(60),
+        strategy: Strategy::ProbeFirst,
+        // Give up at the first poll: no backend finds this model's first plan that soon.
+        probe_share: 1e-9,
+        probe_at_least: Duration::ZERO,
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).expect("probe pipeline");
+    check_staged(
+        "three_relays.toml",
+        &plain,
+        &out,
+        Strategy::ProbeFirst,
+        &["probe", "feasibility", "fixed-chain", "full"],
+    );
+    let probe = &out.phases[0].report;
+    assert_eq!(probe.status, SolveStatus::NoSolution, "{probe:?}");
+    assert_eq!(out.phases[0].verified, None);
+    if let (Some(pb), Some(b)) = (probe.bound, out.bound) {
+        assert!(b >= pb, "reported bound {b} looser than the probe's {pb}");
+    }
+}
+
+/// CBC cannot be interrupted, so its probe gets the probe time as its time limit; whatever it
+/// ends with, the pipeline reaches plain's verified optimum.
+#[cfg(feature = "cbc")]
+#[test]
+fn cbc_probe_is_cut_short_by_its_time_limit() {
+    let s = scenario("one_relay_wall.toml");
+    let plain = solve(
+        &s,
+        BackendKind::Cbc,
+        FormulationOptions::default(),
+        Strategy::Plain,
+    );
+    let options = PipelineOptions {
+        backend: BackendKind::Cbc,
+        time_limit: Duration::from_secs(60),
+        strategy: Strategy::ProbeFirst,
+        probe_share: 1e-9,
+        probe_at_least: Duration::from_millis(300),
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).expect("CBC probe pipeline");
+    assert_eq!(out.status, SolveStatus::Optimal);
+    assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
+    let (a, b) = (
+        plain.objective.expect("plain"),
+        out.objective.expect("probe"),
+    );
+    assert!(
+        (a - b).abs() <= 1e-6 * a.abs().max(1.0),
+        "plain {a}, probe_first {b}"
+    );
+    assert_eq!(out.phases[0].name, "probe");
+    // CBC checks the time limit between its own steps: allow it some slack past 0.3 s.
+    let probe_time = out.phases[0].report.time_s;
+    assert!(probe_time < 2.0, "probe ran {probe_time} s");
+    if out.phases.len() > 1 {
+        assert_eq!(out.phases.last().map(|p| p.name.as_str()), Some("full"));
     }
 }
 

@@ -79,6 +79,10 @@ impl Backend for HighsBackend {
         NAME
     }
 
+    fn honours_stop_requests(&self) -> bool {
+        true
+    }
+
     fn solver_version(&self) -> Option<String> {
         Some(Self::version())
     }

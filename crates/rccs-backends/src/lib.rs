@@ -109,6 +109,15 @@ pub trait Backend {
     /// Version of the underlying solver, where it can be queried.
     fn solver_version(&self) -> Option<String>;
 
+    /// Whether the backend polls [`ProgressRecorder::should_stop`] *while* it solves, so that an
+    /// observer's [`SolveObserver::stop_requested`] ends a running solve (HiGHS through its
+    /// callback, bnb between nodes). `false` (the default) means stop requests are honoured only
+    /// before the solver starts and a solve ends at its time limit or its own criteria; callers
+    /// that need to cut a solve short must then give it a shorter time limit.
+    fn honours_stop_requests(&self) -> bool {
+        false
+    }
+
     /// Runs the solver. Implementations report progress through `recorder` and must honour its
     /// deadline and [`ProgressRecorder::should_stop`]. Called by [`Backend::solve`], which validates
     /// the options first; call that instead.

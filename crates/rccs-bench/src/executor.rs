@@ -124,7 +124,7 @@ impl PipelineObserver for RunAdapter<'_> {
 
     fn event(&mut self, phase: &str, offset_s: f64, event: &SolveEvent<'_>) {
         // The pipeline minimises; bounds of restricted phases are not bounds of the full model.
-        let full = phase == "full";
+        let full = rccs::pipeline::is_full_model_phase(phase);
         match *event {
             SolveEvent::Incumbent {
                 time_s, objective, ..
@@ -184,6 +184,7 @@ fn run_one(
         strategy: spec.variant,
         restricted_share: e.restricted_share,
         feasibility_share: e.feasibility_share,
+        probe_share: e.probe_share,
         full_reserve: e.full_reserve,
         restricted_portfolio: e.restricted_portfolio,
         ..PipelineOptions::default()

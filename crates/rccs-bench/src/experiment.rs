@@ -13,6 +13,7 @@
 //! relative_gap = 1e-6        # gap at which a run stops (default 1e-6)
 //! restricted_share = 0.15    # staged: the fixed-chain phase stops after this share once it has a plan
 //! feasibility_share = 0.25   # feasibility_first: the feasibility phase's most share of the budget
+//! probe_share = 0.02         # probe_first: the full model's share without a plan before the phases
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
@@ -23,7 +24,7 @@
 //! [[runs]]
 //! scenarios = ["../../scenarios/no_relay.toml"]   # relative to the experiment file
 //! backends = ["all"]                               # names, or "all" = every compiled-in backend
-//! variants = ["plain", "staged"]                   # plain, staged, feasibility_first; default ["feasibility_first"]
+//! variants = ["plain", "staged"]                   # plain, staged, feasibility_first, probe_first; default ["probe_first"]
 //! formulations = ["default"]                       # default ["default"]
 //! time_limit_s = 10
 //! repetitions = 1                                  # optional override
@@ -68,6 +69,9 @@ fn default_share() -> f64 {
 }
 fn default_feasibility_share() -> f64 {
     PipelineOptions::default().feasibility_share
+}
+fn default_probe_share() -> f64 {
+    PipelineOptions::default().probe_share
 }
 fn default_portfolio() -> usize {
     PipelineOptions::default().restricted_portfolio
@@ -115,6 +119,11 @@ pub struct Experiment {
     /// (0, 1). Default: the pipeline's (0.25).
     #[serde(default = "default_feasibility_share")]
     pub feasibility_share: f64,
+    /// `probe_first` pipeline: share of the budget the full model may run without a plan before
+    /// the restricted phases take over, in (0, 1) (at least the pipeline's `probe_at_least`, 1 s).
+    /// Default: the pipeline's (0.02).
+    #[serde(default = "default_probe_share")]
+    pub probe_share: f64,
     /// Staged pipeline: fixed-chain solves run side by side (seeds `seed, seed + 1, …`), ≥ 1.
     /// Default: the pipeline's (1). More than 1 uses more cores than `threads` says.
     #[serde(default = "default_portfolio")]
@@ -153,7 +162,7 @@ pub struct RunGroup {
     pub scenarios: Vec<PathBuf>,
     /// Backend names (`highs`, `cbc`, `microlp`, `bnb`) or `all` (every compiled-in backend).
     pub backends: Vec<String>,
-    /// Pipeline variants (`plain`, `staged`, `feasibility_first`). Default `["feasibility_first"]`
+    /// Pipeline variants (`plain`, `staged`, `feasibility_first`, `probe_first`). Default `["probe_first"]`
     /// (the pipeline's default strategy).
     #[serde(default = "default_variants")]
     pub variants: Vec<Strategy>,
@@ -299,7 +308,7 @@ impl RunSpec {
     }
 }
 
-/// The variant's name (`plain`, `staged`, `feasibility_first`: [`Strategy::as_str`]).
+/// The variant's name (`plain`, `staged`, `feasibility_first`, `probe_first`: [`Strategy::as_str`]).
 pub fn strategy_name(s: Strategy) -> &'static str {
     s.as_str()
 }
@@ -407,6 +416,12 @@ impl Experiment {
             return Err(invalid(
                 "feasibility_share",
                 format!("must lie in (0, 1), got {}", self.feasibility_share),
+            ));
+        }
+        if !(self.probe_share > 0.0 && self.probe_share < 1.0) {
+            return Err(invalid(
+                "probe_share",
+                format!("must lie in (0, 1), got {}", self.probe_share),
             ));
         }
         if self.restricted_portfolio == 0 {

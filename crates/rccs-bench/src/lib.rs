@@ -2,7 +2,7 @@
 //! results as JSON, CSV, a Markdown summary and SVG charts.
 //!
 //! An [`Experiment`] (a TOML file, see [`experiment`]) is scenarios × backends × formulation
-//! options × pipeline variants (`plain`, `staged`, `feasibility_first`) × repetitions, each run with a time limit.
+//! options × pipeline variants (`plain`, `staged`, `feasibility_first`, `probe_first`) × repetitions, each run with a time limit.
 //! [`Experiment::load`] validates it (errors name the field) and expands it into an
 //! [`ExperimentPlan`]; the [`Executor`] runs every run through [`rccs::pipeline::run_pipeline`]
 //! (so every plan is verified) and reports to its [`observers`]; [`output::write_outputs`] writes

@@ -1,5 +1,5 @@
 //! End-to-end test of the runner: the quick experiment (two small scenarios, every compiled-in
-//! backend, plain, staged and feasibility_first, 10 s limits) through the executor and every output file.
+//! backend, plain, staged, feasibility_first and probe_first, 10 s limits) through the executor and every output file.
 //!
 //! Checks correctness only (never wall time): the JSON against the in-memory records, the CSV
 //! against the JSON, every plan recorded as verified against the independent verifier (what
@@ -77,8 +77,8 @@ fn opt_cell<T: ToString>(v: Option<T>) -> String {
     v.map(|x| x.to_string()).unwrap_or_default()
 }
 
-/// Pipeline variants in quick.toml: plain, staged, feasibility_first.
-const VARIANTS: usize = 3;
+/// Pipeline variants in quick.toml: plain, staged, feasibility_first, probe_first.
+const VARIANTS: usize = 4;
 
 #[test]
 fn quick_experiment_writes_consistent_outputs() {
@@ -177,12 +177,20 @@ fn quick_experiment_writes_consistent_outputs() {
     // The records against the solver reports of their phases.
     for r in &results.runs {
         let full = r.phases.last().expect("a full phase");
-        assert_eq!(full.name, "full");
-        assert_eq!(
-            r.bound, full.report.bound,
-            "run {}: bound of the full model",
-            r.id
+        assert!(
+            rccs::pipeline::is_full_model_phase(&full.name),
+            "run {}: last phase {}",
+            r.id,
+            full.name
         );
+        // The tightest bound of the phases that solved the full model (probe and full).
+        let tightest = r
+            .phases
+            .iter()
+            .filter(|p| rccs::pipeline::is_full_model_phase(&p.name))
+            .filter_map(|p| p.report.bound)
+            .reduce(f64::max);
+        assert_eq!(r.bound, tightest, "run {}: bound of the full model", r.id);
         assert_eq!(
             r.nodes,
             r.phases.iter().map(|p| p.report.nodes).sum::<Option<u64>>(),

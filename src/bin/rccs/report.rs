@@ -8,7 +8,9 @@ use crate::args::{describe_formulation, num, opt_num, opt_pct};
 use rccs::backends::{SolveReport, SolveStatus};
 use rccs::formulation::FormulationOptions;
 use rccs::ir::{FamilyStatistics, ModelStatistics};
-use rccs::pipeline::{IncumbentRecord, PipelineOutcome, PipelineTracePoint, Strategy};
+use rccs::pipeline::{
+    IncumbentRecord, PipelineOptions, PipelineOutcome, PipelineTracePoint, Strategy,
+};
 use rccs::plan::Plan;
 use rccs::scenario::Scenario;
 use rccs::verify::VerifyReport;
@@ -135,6 +137,8 @@ pub struct PlanInputs {
     pub portfolio: usize,
     /// Share of the limit after which the fixed-chain phase hands over (staged).
     pub restricted_share: f64,
+    /// Share of the limit the probe may run without a plan (probe_first).
+    pub probe_share: f64,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// Sampling period T [s] (for the mission duration N·T).
@@ -190,12 +194,14 @@ pub struct PlanReport {
     pub threads: usize,
     /// Seed.
     pub seed: u64,
-    /// plain | staged | feasibility_first.
+    /// plain | staged | feasibility_first | probe_first.
     pub strategy: Strategy,
     /// Restricted-phase solves side by side with consecutive seeds (staged strategies).
     pub portfolio: usize,
     /// Share of the limit after which the fixed-chain phase hands over (staged strategies).
     pub restricted_share: f64,
+    /// Share of the limit the probe (the full model) may run without a plan (probe_first).
+    pub probe_share: f64,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
     /// The files written next to this report.
@@ -262,6 +268,7 @@ impl PlanReport {
             strategy: inputs.strategy,
             portfolio: inputs.portfolio,
             restricted_share: inputs.restricted_share,
+            probe_share: inputs.probe_share,
             formulation: inputs.formulation,
             files,
             rccs_version: env!("CARGO_PKG_VERSION"),
@@ -368,6 +375,14 @@ pub fn plan_markdown(
     let _ = writeln!(s, "| time limit | {} s |", num(report.time_limit_s, 3));
     let _ = writeln!(s, "| relative gap | {} |", report.relative_gap);
     let _ = writeln!(s, "| strategy | {} |", report.strategy.as_str());
+    if report.strategy == Strategy::ProbeFirst {
+        let _ = writeln!(
+            s,
+            "| probe | the full model first; the restricted phases only if it has no plan after {} % of the limit (at least {} s) |",
+            num(100.0 * report.probe_share, 3),
+            num(PipelineOptions::default().probe_at_least.as_secs_f64(), 3)
+        );
+    }
     if report.strategy.is_staged() {
         let _ = writeln!(
             s,

@@ -135,6 +135,10 @@ impl Backend for BnbBackend {
         "bnb"
     }
 
+    fn honours_stop_requests(&self) -> bool {
+        true
+    }
+
     fn solver_version(&self) -> Option<String> {
         Some(format!(
             "rccs bnb {} (clarabel 0.11)",

@@ -447,6 +447,18 @@ pub fn observer_stop(backend: &dyn Backend) {
     check_report(&model, &report);
 }
 
+/// [`Backend::honours_stop_requests`] says what `observer_can_stop` measures: a backend claims it
+/// exactly when that test is not on its skip list (whose reason says why it cannot stop).
+pub fn stop_capability(backend: &dyn Backend, skip: &[(&str, &str)]) {
+    let skips_stop = skip.iter().any(|(name, _)| *name == "observer_can_stop");
+    assert_eq!(
+        backend.honours_stop_requests(),
+        !skips_stop,
+        "{}: honours_stop_requests() disagrees with the skip list of observer_can_stop",
+        backend.name()
+    );
+}
+
 /// Re-solving with the optimum as a MIP start gives the same optimum, with the first incumbent at once
 /// (when the backend reports progress during the solve).
 ///
@@ -661,6 +673,7 @@ macro_rules! backend_tests {
             time_limit_holds => |b| common::time_limit(b),
             observer_sees_events => |b| common::observer_events(b),
             observer_can_stop => |b| common::observer_stop(b),
+            stop_capability_is_declared => |b| common::stop_capability(b, SKIP),
             mip_start_is_accepted => |b| common::mip_start(b, $progress),
             partial_mip_start => |b| common::partial_mip_start(b),
             maximisation => |b| common::maximisation(b),

@@ -12,7 +12,7 @@ use crate::output::charts::ChartFile;
 use crate::output::csv::GAP_TIMES_S;
 use crate::record::{median_min_max, GapAt, Results, RunRecord};
 use rccs::backends::SolveStatus;
-use rccs::pipeline::Strategy;
+use rccs::pipeline::{PipelineOptions, Strategy};
 use std::fmt::Write as _;
 
 /// The reference backend of the ratio columns.
@@ -204,7 +204,7 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
     let max_reps = results.runs.iter().map(|r| r.repetition).max().unwrap_or(0);
     let _ = writeln!(
         md,
-        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase, {} restricted solve(s) side by side; feasibility_first: the feasibility phase (fixed-chain model, zero objective) ends at its first plan or after {}% of the limit; up to {} repetition(s), run one after the other, repetition-major",
+        "- **Runs:** {} from `{}`; {} thread(s) per run, relative gap {}, seed {}{}; staged: fixed-chain phase stops after {}% of the limit once it has a plan, {}% always left to the full phase, {} restricted solve(s) side by side; feasibility_first: the feasibility phase (fixed-chain model, zero objective) ends at its first plan or after {}% of the limit; probe_first: the full model first, stopped without a plan after {}% of the limit (at least {} s), then feasibility_first's phases; up to {} repetition(s), run one after the other, repetition-major",
         results.runs.len(),
         results.experiment_origin,
         e.threads,
@@ -215,6 +215,8 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
         100.0 * e.full_reserve,
         e.restricted_portfolio,
         100.0 * e.feasibility_share,
+        100.0 * e.probe_share,
+        PipelineOptions::default().probe_at_least.as_secs_f64(),
         max_reps
     );
     let _ = writeln!(

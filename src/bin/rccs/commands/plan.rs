@@ -28,9 +28,14 @@ pub struct PlanArgs {
     /// plain: one solve of the full model; staged: a quick fixed-chain phase first, whose plan
     /// warm-starts the full model; feasibility_first: staged, preceded by the fixed-chain model
     /// with a zero objective (ends at its first plan, found much sooner), whose plan warm-starts
-    /// the fixed-chain phase.
-    #[arg(long, value_name = "S", default_value = "feasibility_first")]
+    /// the fixed-chain phase; probe_first: the full model first, and feasibility_first's phases
+    /// only if it has no plan after the probe share of the limit.
+    #[arg(long, value_name = "S", default_value = "probe_first")]
     pub strategy: Strategy,
+    /// probe_first: the share of the time limit (at least 1 s) the full model may run without a
+    /// plan before the restricted phases take over. In (0, 1).
+    #[arg(long, value_name = "F", default_value_t = PipelineOptions::default().probe_share)]
+    pub probe_share: f64,
     /// Staged strategies: run the restricted phases as N single-threaded solves side by side with seeds
     /// SEED, SEED+1, … (the first plan's time varies much with the seed); 2 uses both cores of a
     /// 2-core machine.
@@ -102,6 +107,12 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             args.restricted_share
         )));
     }
+    if !(args.probe_share > 0.0 && args.probe_share < 1.0) {
+        return Err(CliError::bad_input(format!(
+            "--probe-share must lie in (0, 1), got {}",
+            args.probe_share
+        )));
+    }
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options();
     formulation.validate().or_exit(Exit::BadInput)?;
@@ -115,6 +126,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         strategy: args.strategy,
         restricted_portfolio: args.portfolio as usize,
         restricted_share: args.restricted_share,
+        probe_share: args.probe_share,
         ..PipelineOptions::default()
     };
     let out = args
@@ -171,6 +183,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         strategy: args.strategy,
         portfolio: args.portfolio as usize,
         restricted_share: args.restricted_share,
+        probe_share: args.probe_share,
         formulation,
         sampling_period: scenario.params.sampling_period,
     };
