@@ -18,15 +18,20 @@
 //!   point is then optimal, so the solver stops at its first plan, and a search that looks for feasibility only
 //!   finds one much sooner (paper mission, HiGHS 1.16, one thread: 8.5–21.6 s over three seeds,
 //!   against about 62 s for the fixed-chain model with its objective). That plan warm-starts the
-//!   fixed-chain phase, whose plans warm-start the full model;
+//!   fixed-chain phase, whose plans warm-start the full model. The feasibility phase runs only on
+//!   backends where a zero objective does find plans sooner
+//!   ([`rccs_backends::Backend::zero_objective_speeds_feasibility`]: HiGHS); on the others
+//!   `feasibility_first` is `staged`;
 //! - `probe_first` (default): phase `probe` solves the requested model first. A model the solver
 //!   can handle on its own gets it unhindered: as soon as the probe has a plan it simply runs on
 //!   as the final phase (a small scenario then costs exactly what `plain` costs). Only if it has
 //!   no plan after [`PipelineOptions::probe_share`] of the limit (at least
 //!   [`PipelineOptions::probe_at_least`]) is it stopped and `feasibility_first`'s phases follow;
-//!   its bound, valid for the full model, still counts. A backend that cannot be interrupted
-//!   (CBC, microlp: [`rccs_backends::Backend::honours_stop_requests`]) gets the probe time as its
-//!   time limit instead; if it ends that with a plan, the full model goes on from it directly.
+//!   its bound, valid for the full model, still counts. The probe needs a backend that can be
+//!   stopped while it solves ([`rccs_backends::Backend::honours_stop_requests`]: HiGHS, bnb); a
+//!   backend that cannot (CBC, microlp) would lose its whole probe, so there `probe_first` is
+//!   `feasibility_first` (measured, CBC, 10 s limits: its restricted phases beat its plain solve
+//!   on every small scenario, and a 1 s probe cut short cost one_relay_wall 2.6 s).
 //!
 //! The fixed-chain phase's budget adapts: it stops once it has spent
 //! [`PipelineOptions::restricted_share`] of the time limit **and** found an incumbent (or proved its
@@ -69,10 +74,13 @@ pub enum Strategy {
     Staged,
     /// A feasibility phase (the fixed-chain restriction with a zero objective, ending at its first
     /// plan), then the fixed-chain phase and the full model, each warm-started with the best plan
-    /// so far.
+    /// so far. Without the feasibility phase (so `staged`) on backends where a zero objective does
+    /// not help ([`rccs_backends::Backend::zero_objective_speeds_feasibility`]).
     FeasibilityFirst,
     /// The full model first (phase `probe`); only if it has no plan after
     /// [`PipelineOptions::probe_share`] of the limit, the phases of `feasibility_first` (default).
+    /// On backends that cannot be stopped while solving
+    /// ([`rccs_backends::Backend::honours_stop_requests`]) it is `feasibility_first`.
     #[default]
     ProbeFirst,
 }
@@ -570,13 +578,15 @@ pub fn run_pipeline(
 
     // Phases: (name, kind, formulation options, soft share of the budget).
     let mut plan_specs: Vec<(&str, PhaseKind, FormulationOptions, f64)> = Vec::new();
-    if options.strategy == Strategy::ProbeFirst {
+    if options.strategy == Strategy::ProbeFirst && backend.honours_stop_requests() {
         plan_specs.push(("probe", PhaseKind::Probe, options.formulation, 0.0));
     }
+    // The feasibility phase only where a zero objective speeds the first plan up; elsewhere
+    // feasibility_first is staged (and a fixed-chain request is solved as it is).
     let feasibility_first = matches!(
         options.strategy,
         Strategy::FeasibilityFirst | Strategy::ProbeFirst
-    );
+    ) && backend.zero_objective_speeds_feasibility();
     if options.strategy.is_staged() && options.formulation.chain == ChainMode::Free {
         let restricted = FormulationOptions {
             chain: ChainMode::Fixed,
@@ -615,15 +625,12 @@ pub fn run_pipeline(
     // finishes needs none); the inner `None` when the encodings reject the scenario's data at
     // k = 0 (those phases are then skipped; the full model still runs).
     let mut restricted: Option<Option<Formulation>> = None;
-    // The restriction was proved infeasible (by the feasibility phase), or a probe that could not
-    // be interrupted ended with a plan: skip the restricted phases.
+    // The restriction was proved infeasible (by the feasibility phase): skip the restricted phases.
     let mut skip_restricted = false;
-    let honours_stop = backend.honours_stop_requests();
     for (name, kind, fopts, share) in plan_specs {
         if stopped {
             break;
         }
-        let is_full = kind == PhaseKind::Full;
         let solves_full = matches!(kind, PhaseKind::Full | PhaseKind::Probe);
         if !solves_full && skip_restricted {
             continue;
@@ -655,8 +662,8 @@ pub fn run_pipeline(
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
-        // The probe may run on for the whole budget once it has a plan; without one it ends at the
-        // probe time (by its observer, or by its time limit if the backend cannot be stopped).
+        // The probe may run on for the whole budget once it has a plan; without one its observer
+        // ends it at the probe time.
         let probe_s = options
             .time_limit
             .mul_f64(options.probe_share)
@@ -665,14 +672,8 @@ pub fn run_pipeline(
             .saturating_sub(elapsed);
         // The restricted phases may run until the full phase's reserve; the fixed-chain phase's
         // soft limit (the share) ends it early once it has an incumbent.
-        let (budget, soft_limit_s) = if is_full {
+        let (budget, soft_limit_s) = if solves_full {
             (remaining, None)
-        } else if kind == PhaseKind::Probe {
-            if honours_stop {
-                (remaining, None)
-            } else {
-                (probe_s.min(remaining), None)
-            }
         } else {
             let end_share = if kind == PhaseKind::Feasibility {
                 options.feasibility_share.min(1.0 - options.full_reserve)
@@ -720,8 +721,7 @@ pub fn run_pipeline(
             soft_limit_s,
             phase_start: Instant::now(),
             soft_stopped: false,
-            no_plan_limit_s: (kind == PhaseKind::Probe && honours_stop)
-                .then_some(probe_s.as_secs_f64()),
+            no_plan_limit_s: (kind == PhaseKind::Probe).then_some(probe_s.as_secs_f64()),
             gave_up: false,
         };
         let report = if solves_full {
@@ -836,26 +836,14 @@ pub fn run_pipeline(
         if solves_full {
             final_report = Some((report, verified));
         }
+        // A probe that did not give up without a plan ran to the end of the budget or settled the
+        // model: it was the final phase. One that gave up but proved something also ends it.
         if kind == PhaseKind::Probe {
-            // Stopped at the probe time by a backend that cannot be interrupted: with a plan the
-            // full model goes on from it, without one the restricted phases look for one.
-            let cut_short = !honours_stop
-                && matches!(
-                    final_report.as_ref().map(|(r, _)| r.status),
-                    Some(SolveStatus::Feasible | SolveStatus::NoSolution)
-                )
-                && start.elapsed() < options.time_limit;
             let settled = matches!(
                 final_report.as_ref().map(|(r, _)| r.status),
                 Some(SolveStatus::Optimal | SolveStatus::Infeasible | SolveStatus::Unbounded)
             );
-            if settled {
-                break;
-            }
-            if cut_short && best.is_some() {
-                skip_restricted = true;
-            } else if !(gave_up || cut_short) {
-                // The probe ran to the end of the budget or solved the model: it was the final phase.
+            if settled || !gave_up {
                 break;
             }
         }

@@ -1,4 +1,6 @@
 //! End-to-end tests: scenario file → formulate → solve (every compiled-in backend) → decode → verify.
+// Without HiGHS only the cross-backend test runs; the helpers of the others are then unused.
+#![cfg_attr(not(feature = "highs"), allow(unused_imports, dead_code))]
 
 use rccs::backends::{BackendKind, SolveStatus};
 use rccs::formulation::{
@@ -8,6 +10,11 @@ use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
 use rccs::scenario::Scenario;
 use std::collections::BTreeMap;
 use std::time::Duration;
+
+// The tests of formulation variants and pipeline mechanics run on HiGHS (`#[cfg(feature =
+// "highs")]`): they need a solver that proves every small scenario within seconds, which bnb and
+// microlp do not (see `skip`). A pure-Rust build (`--no-default-features --features bnb`) runs the
+// cross-backend test on its own backends.
 
 fn scenario(name: &str) -> Scenario {
     let path = format!("{}/scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -94,9 +101,10 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
     }
 }
 
+#[cfg(feature = "highs")]
 #[test]
 fn formulation_variants_keep_the_optimum() {
-    let kind = BackendKind::default();
+    let kind = BackendKind::Highs;
     let variants = [
         FormulationOptions {
             heading: HeadingEncoding::Adjacency,
@@ -156,9 +164,10 @@ fn formulation_variants_keep_the_optimum() {
     }
 }
 
+#[cfg(feature = "highs")]
 #[test]
 fn staged_pipelines_plan_verify_and_match_plain() {
-    let kind = BackendKind::default();
+    let kind = BackendKind::Highs;
     for name in ["one_relay_wall.toml", "three_relays.toml"] {
         let s = scenario(name);
         let plain = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
@@ -254,9 +263,10 @@ fn check_staged(
 
 /// A probe stopped without a plan hands over to feasibility_first's phases, which reach the same
 /// verified optimum; the probe's bound, valid for the full model, never loosens the reported one.
+#[cfg(feature = "highs")]
 #[test]
 fn probe_without_a_plan_hands_over_to_the_restricted_phases() {
-    let kind = BackendKind::default();
+    let kind = BackendKind::Highs;
     let s = scenario("three_relays.toml");
     let plain = solve(&s, kind, FormulationOptions::default(), Strategy::Plain);
     let options = PipelineOptions {
@@ -284,11 +294,12 @@ fn probe_without_a_plan_hands_over_to_the_restricted_phases() {
     }
 }
 
-/// CBC cannot be interrupted, so its probe gets the probe time as its time limit; whatever it
-/// ends with, the pipeline reaches plain's verified optimum.
+/// The probe needs a backend that can be stopped while it solves, and the feasibility phase one
+/// that a zero objective helps: CBC is neither, so probe_first is staged there, with plain's
+/// verified optimum.
 #[cfg(feature = "cbc")]
 #[test]
-fn cbc_probe_is_cut_short_by_its_time_limit() {
+fn cbc_probe_first_runs_the_staged_phases() {
     let s = scenario("one_relay_wall.toml");
     let plain = solve(
         &s,
@@ -296,40 +307,57 @@ fn cbc_probe_is_cut_short_by_its_time_limit() {
         FormulationOptions::default(),
         Strategy::Plain,
     );
+    let out = solve(
+        &s,
+        BackendKind::Cbc,
+        FormulationOptions::default(),
+        Strategy::ProbeFirst,
+    );
+    check_staged(
+        "one_relay_wall.toml",
+        &plain,
+        &out,
+        Strategy::ProbeFirst,
+        &["fixed-chain", "full"],
+    );
+}
+
+/// bnb honours the probe's stop request even in its root dive (before the search polls): the probe
+/// gives up on time, and the staged phases follow (a zero objective does not help bnb, so no
+/// feasibility phase).
+#[cfg(feature = "bnb")]
+#[test]
+fn bnb_probe_gives_up_on_time() {
+    let s = scenario("three_relays.toml");
     let options = PipelineOptions {
-        backend: BackendKind::Cbc,
-        time_limit: Duration::from_secs(60),
+        backend: BackendKind::Bnb,
+        time_limit: Duration::from_secs(8),
         strategy: Strategy::ProbeFirst,
         probe_share: 1e-9,
-        probe_at_least: Duration::from_millis(300),
+        probe_at_least: Duration::from_millis(500),
         ..PipelineOptions::default()
     };
-    let out = run_pipeline(&s, &options, &mut ()).expect("CBC probe pipeline");
-    assert_eq!(out.status, SolveStatus::Optimal);
-    assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
-    let (a, b) = (
-        plain.objective.expect("plain"),
-        out.objective.expect("probe"),
-    );
-    assert!(
-        (a - b).abs() <= 1e-6 * a.abs().max(1.0),
-        "plain {a}, probe_first {b}"
-    );
-    assert_eq!(out.phases[0].name, "probe");
-    // CBC checks the time limit between its own steps: allow it some slack past 0.3 s.
-    let probe_time = out.phases[0].report.time_s;
-    assert!(probe_time < 2.0, "probe ran {probe_time} s");
-    if out.phases.len() > 1 {
-        assert_eq!(out.phases.last().map(|p| p.name.as_str()), Some("full"));
+    let out = run_pipeline(&s, &options, &mut ()).expect("bnb probe pipeline");
+    let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names[0], "probe");
+    let probe = &out.phases[0].report;
+    // bnb finds no plan of three_relays' full model in 60 s (see `skip`), let alone in 0.5 s.
+    assert_eq!(probe.status, SolveStatus::NoSolution);
+    // Measured: 1.0 s for a 1 s probe; before the root dive polled, 9.6 s.
+    assert!(probe.time_s < 2.5, "probe ran {} s", probe.time_s);
+    assert_eq!(&names[1..], &["fixed-chain", "full"]);
+    if let Some(check) = &out.verification {
+        assert!(check.is_valid());
     }
 }
 
+#[cfg(feature = "highs")]
 #[test]
 fn fixed_chain_portfolio_keeps_the_optimum() {
     // Two seeds side by side in the fixed-chain phase: same verified optimum as one solve.
     let s = scenario("one_relay_wall.toml");
     let options = PipelineOptions {
-        backend: BackendKind::default(),
+        backend: BackendKind::Highs,
         time_limit: Duration::from_secs(60),
         strategy: Strategy::Staged,
         restricted_portfolio: 2,
@@ -338,7 +366,7 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
     let two = run_pipeline(&s, &options, &mut ()).expect("portfolio pipeline");
     let one = solve(
         &s,
-        BackendKind::default(),
+        BackendKind::Highs,
         FormulationOptions::default(),
         Strategy::Staged,
     );

@@ -83,6 +83,10 @@ impl Backend for HighsBackend {
         true
     }
 
+    fn zero_objective_speeds_feasibility(&self) -> bool {
+        true
+    }
+
     fn solver_version(&self) -> Option<String> {
         Some(Self::version())
     }

@@ -118,6 +118,18 @@ pub trait Backend {
         false
     }
 
+    /// Whether the backend finds a first feasible point markedly sooner when the objective is
+    /// replaced by zero (so that every feasible point is optimal and the search looks for
+    /// feasibility only). The plan pipeline's `feasibility` phase runs only on such backends.
+    /// Measured on the plan models (see the README): HiGHS yes (paper mission's fixed-chain model:
+    /// first plan after 8.5–21.6 s over three seeds, against about 60 s with the objective); CBC
+    /// no (open_far_target: nothing in 2.5 s with a zero objective, the optimum proven in 0.39 s
+    /// with it); bnb no (an interior-point relaxation with a zero objective returns the centre of
+    /// the feasible region, which gives rounding and diving no direction). Default `false`.
+    fn zero_objective_speeds_feasibility(&self) -> bool {
+        false
+    }
+
     /// Runs the solver. Implementations report progress through `recorder` and must honour its
     /// deadline and [`ProgressRecorder::should_stop`]. Called by [`Backend::solve`], which validates
     /// the options first; call that instead.

@@ -1,6 +1,7 @@
 //! The generic backend tests (`tests/common`) instantiated for CBC, plus CBC-specific tests: concurrent
 //! solves through the process-wide CBC lock, a time limit spent waiting for that lock, a MIP start that
-//! CBC demonstrably uses, pure LPs (sent through CBC's MIP path), maximisation with a start, node counts.
+//! CBC demonstrably uses, pure LPs (sent through CBC's MIP path), maximisation with a start. Node counts and bounds at
+//! a time limit are in `tests/cbc_alone.rs`.
 #![cfg(feature = "cbc")]
 
 mod common;
@@ -302,38 +303,6 @@ fn infeasible_mip_and_empty_model() {
     let report = solve(&b.build().expect("valid"), &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Optimal);
     assert_eq!(report.objective, Some(4.5));
-}
-
-#[test]
-fn nodes_and_bound_are_reported() {
-    let model = load("gt2.mps");
-    let report = solve(&model, &SolveOptions::default());
-    assert_eq!(report.status, SolveStatus::Optimal);
-    assert!(report.nodes.is_some(), "Cbc_getNodeCount is read");
-    assert!(report.bound.is_some());
-    assert!(report.gap.expect("gap") <= 1e-6);
-
-    // At a time limit the bound is CBC's tree bound, below the incumbent.
-    let hard = market_split(5, 7);
-    let report = solve(
-        &hard,
-        &SolveOptions {
-            time_limit: Some(Duration::from_millis(700)),
-            ..SolveOptions::default()
-        },
-    );
-    eprintln!(
-        "market split at 0.7 s: {} obj {:?} bound {:?} nodes {:?}",
-        report.status, report.objective, report.bound, report.nodes
-    );
-    assert!(matches!(
-        report.status,
-        SolveStatus::Feasible | SolveStatus::NoSolution
-    ));
-    assert!(report.nodes.is_some());
-    if report.status == SolveStatus::Feasible {
-        assert!(report.gap.expect("gap") > 1e-6);
-    }
 }
 
 #[test]

@@ -112,17 +112,22 @@ impl Context<'_> {
 
     /// Fractional diving from the LP solution `x` of domain `d`: bound the least fractional
     /// variable towards its nearest integer, propagate, re-solve; at most `max_lps` LP solves.
+    /// `keep_going` is asked before every LP; `false` abandons the dive (a stop request).
     pub fn dive(
         &self,
         lp: &mut LpWorker<'_>,
         d: &Domain,
         x: &[f64],
         max_lps: usize,
+        keep_going: &mut dyn FnMut() -> bool,
     ) -> Option<Solution> {
         let p = self.problem;
         let mut dom = d.clone();
         let mut x = x.to_vec();
         for _ in 0..max_lps {
+            if !keep_going() {
+                return None;
+            }
             let cands: Vec<usize> = p
                 .int_vars
                 .iter()
@@ -231,7 +236,7 @@ impl Context<'_> {
         let r = lp.solve(&dom);
         let x = r.x?;
         self.round(lp, &dom, &x)
-            .or_else(|| self.dive(lp, &dom, &x, 2 * p.int_vars.len() + 10))
+            .or_else(|| self.dive(lp, &dom, &x, 2 * p.int_vars.len() + 10, &mut || true))
     }
 }
 

@@ -266,7 +266,9 @@ fn solve(
                     let s = ctx.round(&mut lp, &root, x);
                     take(&mut incumbent, s, recorder);
                     let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
-                    let s = ctx.dive(&mut lp, &root, x, dive_lps);
+                    // The root dive runs before the search polls the recorder: it polls itself,
+                    // so that a stop request (a pipeline's probe giving up) ends it.
+                    let s = ctx.dive(&mut lp, &root, x, dive_lps, &mut || !recorder.should_stop());
                     take(&mut incumbent, s, recorder);
                 }
             }

@@ -207,7 +207,7 @@ pub(crate) fn evaluate(
         }
     }
     if every(params.dive_every) {
-        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps) {
+        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, &mut || true) {
             found(&mut res, s, &mut incumbent);
         }
     }
