@@ -47,6 +47,14 @@ fn skip(kind: BackendKind, name: &str) -> bool {
     }
 }
 
+/// The proven optimum `scenarios/expected.toml` records for the scenario file `name`, if any.
+fn expected_optimum(name: &str) -> Option<f64> {
+    let path = format!("{}/scenarios/expected.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let table: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    table.get(name)?.get("optimal_objective")?.as_float()
+}
+
 fn solve(
     s: &Scenario,
     kind: BackendKind,
@@ -87,6 +95,11 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
             let check = out.verification.expect("verified plan has a report");
             assert!(check.is_valid(), "{kind} on {name}: {check}");
             let obj = out.objective.expect("objective");
+            let expected = expected_optimum(name).expect("expected.toml records the optimum");
+            assert!(
+                (obj - expected).abs() <= 1e-6 * expected.abs(),
+                "{kind} on {name}: {obj}, expected.toml {expected}"
+            );
             match optimum.get(name) {
                 Some((first, o)) => assert!(
                     (obj - o).abs() <= 1e-6 * o.abs().max(1.0),
@@ -97,6 +110,54 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
                 }
             }
             assert_eq!(plan.horizon, *plan.target_visits.iter().max().unwrap_or(&0));
+        }
+    }
+}
+
+/// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
+/// either within its 10 s below. Measured: bnb on one_relay_wall gets a plan from its fixed-chain
+/// phase (4.111408 after 3 s: N = 4, the feasibility pump's first rounding) but its full phase does
+/// not improve it in the rest of 10 s or 30 s (39 nodes; the optimum 2.0614071 has N = 2).
+fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
+    kind.as_str() == "bnb" && name == "one_relay_wall.toml"
+}
+
+/// The pairs `skip` leaves out of the plain solve, through the default pipeline (`probe_first`;
+/// on microlp that is `staged`) with a 10 s limit: verified plans with the proven optimum of
+/// `expected.toml`, also where the backend cannot prove it (microlp reports no bound; bnb's
+/// bound stays below the optimum), so their status is `optimal` or `feasible`.
+#[test]
+fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
+    for &kind in BackendKind::ALL {
+        for &(name, feasible) in SMALL {
+            if !feasible || !skip(kind, name) || pipeline_skip(kind, name) {
+                continue;
+            }
+            let s = scenario(name);
+            let options = PipelineOptions {
+                backend: kind,
+                time_limit: Duration::from_secs(10),
+                ..PipelineOptions::default()
+            };
+            let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(
+                matches!(out.status, SolveStatus::Optimal | SolveStatus::Feasible),
+                "{kind} on {name}: {}",
+                out.status
+            );
+            assert!(
+                out.rejected.is_none(),
+                "{kind} on {name}: a plan failed verification"
+            );
+            let check = out.verification.as_ref().expect("a verified plan");
+            assert!(check.is_valid(), "{kind} on {name}: {check}");
+            let obj = out.objective.expect("objective");
+            let expected = expected_optimum(name).expect("expected.toml records the optimum");
+            assert!(
+                (obj - expected).abs() <= 1e-6 * expected.abs(),
+                "{kind} on {name}: {obj}, expected.toml {expected} (gap {:?})",
+                out.gap
+            );
         }
     }
 }

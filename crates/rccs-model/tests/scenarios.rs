@@ -88,7 +88,7 @@ fn expected_list_matches_the_folder() {
             continue;
         };
         for key in entry.keys() {
-            if !["valid", "feasible", "basis"].contains(&key.as_str()) {
+            if !["valid", "feasible", "basis", "optimal_objective"].contains(&key.as_str()) {
                 failures.push(format!("{name}: unknown key `{key}`"));
             }
         }
@@ -99,6 +99,15 @@ fn expected_list_matches_the_folder() {
             failures.push(format!("{name}: `feasible` must be a boolean"));
             continue;
         };
+        if let Some(v) = entry.get("optimal_objective") {
+            // N ≥ 1 step plus a non-negative effort; only a feasible scenario has an optimum.
+            match v.as_float() {
+                Some(o) if o.is_finite() && o >= 1.0 && feasible => {}
+                _ => failures.push(format!(
+                    "{name}: `optimal_objective` must be a number >= 1 of a feasible scenario, got {v}"
+                )),
+            }
+        }
         let basis = entry.get("basis").and_then(|v| v.as_str()).unwrap_or("");
         match (feasible, basis) {
             (true, "witness" | "paper") => {}

@@ -1,5 +1,5 @@
 //! Primal heuristics: completion of integer assignments, rounding with propagation, fractional
-//! diving, and the MIP start.
+//! diving, the feasibility pump, and the MIP start.
 //!
 //! Every solution they return has passed the IR's exact checker at the default tolerances, so an
 //! incumbent is never a point that only looks feasible to the interior-point solver: integer values
@@ -186,6 +186,120 @@ impl Context<'_> {
             if let Some(s) = self.round_no_lp(&dom, &x) {
                 return Some(s);
             }
+        }
+        None
+    }
+
+    /// The (objective) feasibility pump of Fischetti, Glover and Lodi, with the objective scheme of
+    /// Achterberg and Berthold: from the LP point `x`, round the integers to `x̃`; try to fix
+    /// them to `x̃` one at a time with propagation (the other value where one fails, as
+    /// [`Context::round`]) and complete the continuous part (one LP); otherwise solve the LP
+    /// whose objective is the L1 distance to `x̃` over the integers at a bound of their domain
+    /// (blended with the problem's objective at a weight `α = 0.9^round`), and
+    /// round its point again. A rounding seen before (a cycle) flips the integers whose LP values
+    /// lie farthest from it. At most `max_rounds` rounds; `keep_going` is asked before each.
+    ///
+    /// The interior-point relaxations give no vertices, so a distance LP's point is often the
+    /// centre of an optimal face; the flips and the completion attempts of every round are what
+    /// make the pump converge here, not integrality of the LP points.
+    pub fn feasibility_pump(
+        &self,
+        lp: &mut LpWorker<'_>,
+        d: &Domain,
+        x: &[f64],
+        max_rounds: usize,
+        keep_going: &mut dyn FnMut() -> bool,
+    ) -> Option<Solution> {
+        let p = self.problem;
+        let free: Vec<usize> = p
+            .int_vars
+            .iter()
+            .copied()
+            .filter(|&j| d.lb[j] < d.ub[j])
+            .collect();
+        if free.is_empty() {
+            return None;
+        }
+        let c_norm = p.c.iter().map(|v| v * v).sum::<f64>().sqrt();
+        // The distance objective has norm about √|free|; scale c to it.
+        let c_scale = if c_norm > 0.0 {
+            (free.len() as f64).sqrt() / c_norm
+        } else {
+            0.0
+        };
+        let mut alpha = 1.0_f64;
+        let mut x = x.to_vec();
+        let mut seen: Vec<Vec<f64>> = Vec::new();
+        // A small deterministic generator for the number of flips.
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..max_rounds {
+            if !keep_going() {
+                return None;
+            }
+            let mut target: Vec<f64> = free
+                .iter()
+                .map(|&j| x[j].round().clamp(d.lb[j], d.ub[j]))
+                .collect();
+            if seen.contains(&target) {
+                // Cycle: flip the integers farthest from their rounding (at least 10, up to 30).
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let flips = 10 + (state % 21) as usize;
+                let mut by_distance: Vec<usize> = (0..free.len()).collect();
+                by_distance.sort_by(|&a, &b| {
+                    let da = (x[free[a]] - target[a]).abs();
+                    let db = (x[free[b]] - target[b]).abs();
+                    db.total_cmp(&da).then(a.cmp(&b))
+                });
+                for &k in by_distance.iter().take(flips) {
+                    let j = free[k];
+                    let t = target[k];
+                    target[k] = if t + 1.0 <= d.ub[j] && (x[j] >= t || t - 1.0 < d.lb[j]) {
+                        t + 1.0
+                    } else if t - 1.0 >= d.lb[j] {
+                        t - 1.0
+                    } else {
+                        t
+                    };
+                }
+            }
+            // Completion attempt: the rounding fixed one variable at a time with propagation
+            // (the other value where a fixing fails), the continuous part by one LP.
+            let mut y = x.clone();
+            for (k, &j) in free.iter().enumerate() {
+                y[j] = target[k];
+            }
+            let found = self.round(lp, d, &y);
+            if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+                let dist: f64 = free
+                    .iter()
+                    .zip(&target)
+                    .map(|(&j, t)| (x[j] - t).abs())
+                    .sum();
+                eprintln!(
+                    "bnb pump: distance {dist:.3}, rounding completes: {}",
+                    found.is_some()
+                );
+            }
+            if found.is_some() {
+                return found;
+            }
+            // The distance LP.
+            alpha *= 0.9;
+            let mut q: Vec<f64> = p.c.iter().map(|v| alpha * c_scale * v).collect();
+            for (k, &j) in free.iter().enumerate() {
+                if target[k] <= d.lb[j] {
+                    q[j] += 1.0 - alpha;
+                } else if target[k] >= d.ub[j] {
+                    q[j] -= 1.0 - alpha;
+                }
+            }
+            seen.push(target);
+            if seen.len() > 50 {
+                seen.remove(0);
+            }
+            x = lp.solve_point(d, &q)?;
         }
         None
     }

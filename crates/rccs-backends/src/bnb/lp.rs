@@ -342,9 +342,10 @@ impl<'p> LpWorker<'p> {
     }
 
     /// Solves the LP relaxation over the box `d`.
-    pub fn solve(&mut self, d: &Domain) -> LpResult {
+    /// Finds (or builds) the solver of `d`'s bound pattern and loads `d`'s bounds into it.
+    fn prepare(&mut self, d: &Domain) -> Result<usize, LpStatus> {
         if self.stop.load(Ordering::Relaxed) || self.deadline.is_some_and(|t| Instant::now() >= t) {
-            return LpResult::nothing(LpStatus::Aborted);
+            return Err(LpStatus::Aborted);
         }
         let pattern = self.pattern_of(d);
         self.clock += 1;
@@ -353,7 +354,7 @@ impl<'p> LpWorker<'p> {
             None => {
                 let b = self.b_for(&bound_rows_of(self.problem.n, &pattern), d);
                 let Some(entry) = self.build(&pattern, &b) else {
-                    return LpResult::nothing(LpStatus::Failed);
+                    return Err(LpStatus::Failed);
                 };
                 if self.cache.len() >= CACHE_SIZE {
                     if let Some((oldest, _)) = self
@@ -373,8 +374,46 @@ impl<'p> LpWorker<'p> {
         let entry = &mut self.cache[idx];
         entry.last_used = self.clock;
         if entry.solver.update_b(&b).is_err() {
-            return LpResult::nothing(LpStatus::Failed);
+            return Err(LpStatus::Failed);
         }
+        Ok(idx)
+    }
+
+    /// Solves the relaxation of `d` with the objective `q` (internal form, one entry per variable)
+    /// instead of the problem's, and returns its point if clarabel solved it (no bound: `q` is not
+    /// the objective). Used by the feasibility pump; the problem's objective is restored after.
+    pub fn solve_point(&mut self, d: &Domain, q: &[f64]) -> Option<Vec<f64>> {
+        let idx = self.prepare(d).ok()?;
+        let c = self.problem.c.clone();
+        let entry = &mut self.cache[idx];
+        entry.solver.update_q(&q.to_vec()).ok()?;
+        let t0 = Instant::now();
+        entry.solver.solve();
+        self.seconds += t0.elapsed().as_secs_f64();
+        self.solves += 1;
+        let sol = &entry.solver.solution;
+        let status = sol.status;
+        self.iterations += u64::from(sol.iterations);
+        self.statuses[(status as usize).min(11)] += 1;
+        let x = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved)
+            .then(|| sol.x.clone())
+            .filter(|x| x.iter().all(|v| v.is_finite()));
+        if !matches!(status, SolverStatus::Solved) {
+            self.failures += 1;
+        }
+        // Restore the objective; if that fails the solver must not be used again.
+        if entry.solver.update_q(&c).is_err() {
+            self.cache.swap_remove(idx);
+        }
+        x
+    }
+
+    pub fn solve(&mut self, d: &Domain) -> LpResult {
+        let idx = match self.prepare(d) {
+            Ok(idx) => idx,
+            Err(status) => return LpResult::nothing(status),
+        };
+        let entry = &mut self.cache[idx];
         let t0 = Instant::now();
         entry.solver.solve();
         self.seconds += t0.elapsed().as_secs_f64();

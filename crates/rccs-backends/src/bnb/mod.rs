@@ -9,7 +9,7 @@
 //! | `domain`       | per-node bounds, activity-based bound propagation, reduced-cost fixing |
 //! | `queue`        | best-bound queue with depth-first plunging; node, gap and time limits |
 //! | `branching`    | most-fractional or reliability pseudocost branching ([`Branching`]) |
-//! | `heuristics`   | rounding with propagation, fractional diving, the MIP start |
+//! | `heuristics`   | rounding with propagation, fractional diving, feasibility pump, the MIP start |
 //! | `node`         | evaluation of one node |
 //! | `parallel`     | worker threads, deterministic batches or asynchronous |
 //!
@@ -70,6 +70,9 @@ use queue::{Limits, Node};
 use rccs_model::ir::MilpModel;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
+
+/// Rounds of the root feasibility pump (each at most two LPs) when rounding and diving found nothing.
+const PUMP_ROUNDS: usize = 20;
 
 /// Settings of the branch-and-bound (the shared [`SolveOptions`] give time limit, gap, threads,
 /// MIP start).
@@ -270,6 +273,14 @@ fn solve(
                     // so that a stop request (a pipeline's probe giving up) ends it.
                     let s = ctx.dive(&mut lp, &root, x, dive_lps, &mut || !recorder.should_stop());
                     take(&mut incumbent, s, recorder);
+                    if incumbent.is_none() {
+                        // No plan from rounding and diving: the feasibility pump. Its length is a
+                        // round count, not a time, so that deterministic mode stays deterministic.
+                        let s = ctx.feasibility_pump(&mut lp, &root, x, PUMP_ROUNDS, &mut || {
+                            !recorder.should_stop()
+                        });
+                        take(&mut incumbent, s, recorder);
+                    }
                 }
             }
         }
