@@ -3,6 +3,7 @@
 //! ```text
 //! rccs-bench run [EXPERIMENT.toml] [--out DIR]   # default: benches/experiments/default.toml → bench-out/<name>/
 //! rccs-bench list [EXPERIMENT.toml]              # validate and print the runs, no solving
+//! rccs-bench report RESULTS.json [--out DIR]      # re-write summary.md, results.csv and charts from results.json
 //! ```
 
 use anyhow::{Context, Result};
@@ -48,6 +49,16 @@ enum Command {
         #[arg(value_name = "EXPERIMENT.toml")]
         experiment: Option<PathBuf>,
     },
+    /// Re-write summary.md, results.csv, results.json and charts/ from a results.json (for
+    /// instance after a change of the summary's layout), without solving; plans/ is kept.
+    Report {
+        /// The results.json of an earlier run.
+        #[arg(value_name = "RESULTS.json")]
+        results: PathBuf,
+        /// Output directory (default: the directory of RESULTS.json).
+        #[arg(long, short = 'o', value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
 }
 
 fn load(path: Option<PathBuf>) -> Result<ExperimentPlan> {
@@ -61,6 +72,43 @@ fn load(path: Option<PathBuf>) -> Result<ExperimentPlan> {
 fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        Command::Report { results, out } => {
+            let text = std::fs::read_to_string(&results)
+                .with_context(|| format!("cannot read {}", results.display()))?;
+            let mut parsed = rccs_bench::Results::from_json(&text).with_context(|| {
+                format!("{} is not an rccs-bench results.json", results.display())
+            })?;
+            let source = results
+                .parent()
+                .map(PathBuf::from)
+                .unwrap_or_else(|| PathBuf::from("."));
+            // The plans are not part of results.json: read them back from the files it lists
+            // (writing the outputs replaces plans/).
+            parsed.plans = parsed
+                .runs
+                .iter()
+                .map(|r| {
+                    r.plan_file
+                        .as_ref()
+                        .map(|rel| {
+                            let path = source.join(rel);
+                            rccs::plan::Plan::from_file(&path)
+                                .with_context(|| format!("cannot read the plan {}", path.display()))
+                        })
+                        .transpose()
+                })
+                .collect::<Result<_>>()?;
+            let dir = out.unwrap_or(source);
+            let written = output::write_outputs(&mut parsed, &dir)
+                .with_context(|| format!("cannot write the results into {}", dir.display()))?;
+            println!(
+                "wrote {} files into {}: results.json, results.csv, summary.md, {} charts ({} runs)",
+                written.files.len(),
+                dir.display(),
+                written.charts.len(),
+                parsed.runs.len()
+            );
+        }
         Command::List { experiment } => {
             let plan = load(experiment)?;
             for r in &plan.runs {

@@ -380,6 +380,26 @@ fn quick_experiment_writes_consistent_outputs() {
         2 * VARIANTS * n_backends,
         "one row per scenario × variant × backend"
     );
+
+    // `rccs-bench report` re-renders the same outputs from results.json (and the plans it lists).
+    let again = out_dir("quick-report");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_rccs-bench"))
+        .arg("report")
+        .arg(dir.join("results.json"))
+        .arg("--out")
+        .arg(&again)
+        .output()
+        .expect("rccs-bench runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["summary.md", "results.csv", "results.json"] {
+        let a = std::fs::read_to_string(dir.join(f)).unwrap();
+        let b = std::fs::read_to_string(again.join(f)).unwrap();
+        assert!(a == b, "{f} differs after `rccs-bench report`");
+    }
+    for r in back.runs.iter().filter(|r| r.verified) {
+        let file = r.plan_file.as_ref().expect("plan file");
+        assert!(again.join(file).is_file(), "{file} not re-written");
+    }
 }
 
 #[test]

@@ -230,7 +230,10 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
          (bounds of the full model only; \"no plan\": no incumbent yet; \"no bound\": no bound of \
          the full model yet; \"infeasible\": proved infeasible by then; \"—\": t is beyond the run's time limit). *×{REFERENCE_BACKEND}*: ratio \
          to {REFERENCE_BACKEND} on the same scenario, formulation, variant and repetition of this \
-         experiment (paired), median [min–max]."
+         experiment (paired), median [min–max]. *×plain*: ratio to the same backend's `plain` run \
+         on the same scenario, formulation, time limit and repetition (paired; the slowdown or \
+         speed-up of a pipeline variant), of the first verified plan's time and of the run's \
+         wall-clock *time* (which ends at the proof of optimality, or at the limit)."
     );
     if !results.skipped_backends.is_empty() {
         let _ = writeln!(
@@ -268,11 +271,11 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
         }
         let _ = writeln!(
             md,
-            "| backend | variant | formulation | limit [s] | runs | verified | first incumbent [s] | first verified plan [s] | ×{REFERENCE_BACKEND} | gap@10s | gap@60s | gap@120s | gap@300s | final status | objective | objective ×{REFERENCE_BACKEND} | nodes |"
+            "| backend | variant | formulation | limit [s] | runs | verified | first incumbent [s] | first verified plan [s] | ×{REFERENCE_BACKEND} | ×plain | gap@10s | gap@60s | gap@120s | gap@300s | final status | time [s] | time ×plain | objective | objective ×{REFERENCE_BACKEND} | nodes |"
         );
         let _ = writeln!(
             md,
-            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|"
+            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|"
         );
         for (f, v, b) in cells_of(results, scenario) {
             let runs: Vec<&RunRecord> = runs_of
@@ -298,11 +301,34 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
                     paired_ratio(&runs, &reference, |r| r.objective),
                 )
             };
+            // The same backend's plain runs at the same limit: the baseline of a pipeline variant.
+            let plain: Vec<&RunRecord> = runs_of
+                .iter()
+                .copied()
+                .filter(|r| {
+                    r.formulation == f
+                        && r.variant == Strategy::Plain
+                        && r.backend == b
+                        && runs
+                            .first()
+                            .is_some_and(|x| x.time_limit_s == r.time_limit_s)
+                })
+                .collect();
+            let (ttf_plain, time_plain) = if v == Strategy::Plain {
+                ("ref".to_string(), "ref".to_string())
+            } else if plain.is_empty() {
+                ("—".to_string(), "—".to_string())
+            } else {
+                (
+                    paired_ratio(&runs, &plain, |r| r.time_to_first_verified_s),
+                    paired_ratio(&runs, &plain, |r| Some(r.time_s)),
+                )
+            };
             let gaps: Vec<String> = GAP_TIMES_S.iter().map(|&t| gap_cell(&runs, t)).collect();
             let nodes: Vec<Option<f64>> = runs.iter().map(|r| r.nodes.map(|n| n as f64)).collect();
             let _ = writeln!(
                 md,
-                "| {b} | {} | {f} | {limit} | {} | {verified}/{} | {} | {} | {ttf_ratio} | {} | {} | {} | {} | {} | {} | {obj_ratio} | {} |",
+                "| {b} | {} | {f} | {limit} | {} | {verified}/{} | {} | {} | {ttf_ratio} | {ttf_plain} | {} | {} | {} | {} | {} | {} | {time_plain} | {} | {obj_ratio} | {} |",
                 strategy_name(v),
                 runs.len(),
                 runs.len(),
@@ -321,6 +347,11 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
                 gaps[2],
                 gaps[3],
                 status_cell(&runs),
+                spread(
+                    &runs.iter().map(|r| Some(r.time_s)).collect::<Vec<_>>(),
+                    secs,
+                    "—"
+                ),
                 spread(
                     &runs.iter().map(|r| r.objective).collect::<Vec<_>>(),
                     |x| format!("{x:.4}"),
