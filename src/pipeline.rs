@@ -260,7 +260,7 @@ pub struct PipelineTracePoint {
 /// What one phase did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PhaseOutcome {
-    /// Phase name (`fixed-chain`, `full`).
+    /// Phase name (`probe`, `feasibility`, `fixed-chain`, `full`).
     pub name: String,
     /// The formulation it solved.
     pub formulation: FormulationOptions,
