@@ -116,8 +116,8 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 
 /// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
 /// either within its 10 s below. Measured: bnb on one_relay_wall gets a plan from its fixed-chain
-/// phase (4.111408 after 3 s: N = 4, the feasibility pump's first rounding) but its full phase does
-/// not improve it in the rest of 10 s or 30 s (39 nodes; the optimum 2.0614071 has N = 2).
+/// phase (4.111408 after 3 s: N = 4, the feasibility pump's first rounding) and its full phase
+/// improves it to 2.115453 after 9.2 s of a 30 s run, then no further (the optimum is 2.0614071).
 fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
     kind.as_str() == "bnb" && name == "one_relay_wall.toml"
 }

@@ -71,7 +71,7 @@ use rccs_model::ir::MilpModel;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
-/// Rounds of the root feasibility pump (each at most two LPs) when rounding and diving found nothing.
+/// Rounds of the root feasibility pump (each at most two LPs).
 const PUMP_ROUNDS: usize = 20;
 
 /// Settings of the branch-and-bound (the shared [`SolveOptions`] give time limit, gap, threads,
@@ -273,14 +273,15 @@ fn solve(
                     // so that a stop request (a pipeline's probe giving up) ends it.
                     let s = ctx.dive(&mut lp, &root, x, dive_lps, &mut || !recorder.should_stop());
                     take(&mut incumbent, s, recorder);
-                    if incumbent.is_none() {
-                        // No plan from rounding and diving: the feasibility pump. Its length is a
-                        // round count, not a time, so that deterministic mode stays deterministic.
-                        let s = ctx.feasibility_pump(&mut lp, &root, x, PUMP_ROUNDS, &mut || {
-                            !recorder.should_stop()
-                        });
-                        take(&mut incumbent, s, recorder);
-                    }
+                    // The feasibility pump, also with an incumbent (a MIP start or the dive's):
+                    // its first completion alone often beats a start from a restricted model
+                    // (one_relay_wall: 2.115453 against the fixed-chain plan 4.111408). Its
+                    // length is a round count, not a time, so that deterministic mode stays
+                    // deterministic.
+                    let s = ctx.feasibility_pump(&mut lp, &root, x, PUMP_ROUNDS, &mut || {
+                        !recorder.should_stop()
+                    });
+                    take(&mut incumbent, s, recorder);
                 }
             }
         }

@@ -15,6 +15,10 @@ use super::lp::{LpStatus, LpWorker};
 use super::problem::Problem;
 use super::queue::{BranchInfo, Node};
 
+/// Relative distance between a node's bound and the incumbent above which the node is rounded as
+/// if there were no incumbent.
+const POOR_INCUMBENT_GAP: f64 = 0.1;
+
 /// The global state a node evaluation sees (fixed for one batch).
 #[derive(Debug, Clone)]
 pub(crate) struct Snapshot {
@@ -201,7 +205,11 @@ pub(crate) fn evaluate(
     }
     // Heuristics.
     let every = |k: u64| k > 0 && node.id.is_multiple_of(k);
-    if incumbent.is_none() || every(params.round_every) {
+    // Rounding at every node while there is no incumbent, or only a poor one (a MIP start from a
+    // restricted model: one_relay_wall's fixed-chain plan is 51 % above the root bound), else
+    // every `round_every` nodes.
+    let poor = |inc: f64| inc - bound > POOR_INCUMBENT_GAP * inc.abs().max(1.0);
+    if incumbent.is_none_or(poor) || every(params.round_every) {
         if let Some(s) = ctx.round(lp, &d, x) {
             found(&mut res, s, &mut incumbent);
         }
