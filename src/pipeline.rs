@@ -522,30 +522,26 @@ fn tighter_bound(a: Option<f64>, b: Option<f64>, sense: Sense) -> Option<f64> {
     }
 }
 
+/// A share of the time limit must lie in the open interval (0, 1); the error names the option.
+fn check_share(name: &str, value: f64) -> Result<(), PipelineError> {
+    if value > 0.0 && value < 1.0 {
+        Ok(())
+    } else {
+        Err(PipelineError::Options(format!(
+            "{name} must lie in (0, 1), got {value}"
+        )))
+    }
+}
+
 /// Plans `scenario`: formulate, solve (by phases), decode and verify.
 pub fn run_pipeline(
     scenario: &Scenario,
     options: &PipelineOptions,
     observer: &mut dyn PipelineObserver,
 ) -> Result<PipelineOutcome, PipelineError> {
-    if !(options.restricted_share > 0.0 && options.restricted_share < 1.0) {
-        return Err(PipelineError::Options(format!(
-            "restricted_share must lie in (0, 1), got {}",
-            options.restricted_share
-        )));
-    }
-    if !(options.probe_share > 0.0 && options.probe_share < 1.0) {
-        return Err(PipelineError::Options(format!(
-            "probe_share must lie in (0, 1), got {}",
-            options.probe_share
-        )));
-    }
-    if !(options.feasibility_share > 0.0 && options.feasibility_share < 1.0) {
-        return Err(PipelineError::Options(format!(
-            "feasibility_share must lie in (0, 1), got {}",
-            options.feasibility_share
-        )));
-    }
+    check_share("restricted_share", options.restricted_share)?;
+    check_share("probe_share", options.probe_share)?;
+    check_share("feasibility_share", options.feasibility_share)?;
     if options.restricted_portfolio == 0 {
         return Err(PipelineError::Options(
             "restricted_portfolio must be at least 1".to_string(),
@@ -662,14 +658,6 @@ pub fn run_pipeline(
         };
         let elapsed = start.elapsed();
         let remaining = options.time_limit.saturating_sub(elapsed);
-        // The probe may run on for the whole budget once it has a plan; without one its observer
-        // ends it at the probe time.
-        let probe_s = options
-            .time_limit
-            .mul_f64(options.probe_share)
-            .max(options.probe_at_least)
-            .min(options.time_limit)
-            .saturating_sub(elapsed);
         // The restricted phases may run until the full phase's reserve; the fixed-chain phase's
         // soft limit (the share) ends it early once it has an incumbent.
         let (budget, soft_limit_s) = if solves_full {
@@ -721,7 +709,17 @@ pub fn run_pipeline(
             soft_limit_s,
             phase_start: Instant::now(),
             soft_stopped: false,
-            no_plan_limit_s: (kind == PhaseKind::Probe).then_some(probe_s.as_secs_f64()),
+            // The probe may run on for the whole budget once it has a plan; without one its
+            // observer ends it at the probe time.
+            no_plan_limit_s: (kind == PhaseKind::Probe).then(|| {
+                options
+                    .time_limit
+                    .mul_f64(options.probe_share)
+                    .max(options.probe_at_least)
+                    .min(options.time_limit)
+                    .saturating_sub(elapsed)
+                    .as_secs_f64()
+            }),
             gave_up: false,
         };
         let report = if solves_full {

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{check_report, load, market_split, small_knapsack, Rng, MIPLIB};
+use common::{load, market_split, small_knapsack, Rng, MIPLIB};
 use rccs_backends::cbc_backend::CbcBackend;
 use rccs_backends::{Backend, MipStart, SolveOptions, SolveStatus, Verbosity};
 use rccs_model::ir::{MilpModel, ModelBuilder, Sense, VarId, VarKind};
@@ -60,11 +60,7 @@ fn planted_market_split(m: usize, seed: u64) -> (MilpModel, Vec<f64>) {
 }
 
 fn solve(model: &MilpModel, options: &SolveOptions) -> rccs_backends::SolveReport {
-    let report = CbcBackend
-        .solve(model, options, &mut ())
-        .unwrap_or_else(|e| panic!("{}: {e}", model.name()));
-    check_report(model, &report);
-    report
+    common::solve_checked(&CbcBackend, model, options)
 }
 
 #[test]

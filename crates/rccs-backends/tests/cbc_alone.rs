@@ -7,18 +7,14 @@
 
 mod common;
 
-use common::{check_report, load, market_split};
+use common::{load, market_split};
 use rccs_backends::cbc_backend::CbcBackend;
-use rccs_backends::{Backend, SolveOptions, SolveStatus};
+use rccs_backends::{SolveOptions, SolveStatus};
 use rccs_model::ir::MilpModel;
 use std::time::Duration;
 
 fn solve(model: &MilpModel, options: &SolveOptions) -> rccs_backends::SolveReport {
-    let report = CbcBackend
-        .solve(model, options, &mut ())
-        .unwrap_or_else(|e| panic!("{}: {e}", model.name()));
-    check_report(model, &report);
-    report
+    common::solve_checked(&CbcBackend, model, options)
 }
 
 #[test]

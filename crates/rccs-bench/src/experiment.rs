@@ -406,23 +406,14 @@ impl Experiment {
                 format!("must be a finite number >= 0, got {}", self.relative_gap),
             ));
         }
-        if !(self.restricted_share > 0.0 && self.restricted_share < 1.0) {
-            return Err(invalid(
-                "restricted_share",
-                format!("must lie in (0, 1), got {}", self.restricted_share),
-            ));
-        }
-        if !(self.feasibility_share > 0.0 && self.feasibility_share < 1.0) {
-            return Err(invalid(
-                "feasibility_share",
-                format!("must lie in (0, 1), got {}", self.feasibility_share),
-            ));
-        }
-        if !(self.probe_share > 0.0 && self.probe_share < 1.0) {
-            return Err(invalid(
-                "probe_share",
-                format!("must lie in (0, 1), got {}", self.probe_share),
-            ));
+        for (name, value) in [
+            ("restricted_share", self.restricted_share),
+            ("feasibility_share", self.feasibility_share),
+            ("probe_share", self.probe_share),
+        ] {
+            if !(value > 0.0 && value < 1.0) {
+                return Err(invalid(name, format!("must lie in (0, 1), got {value}")));
+            }
         }
         if self.restricted_portfolio == 0 {
             return Err(invalid("restricted_portfolio", "must be at least 1".into()));

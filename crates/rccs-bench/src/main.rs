@@ -14,7 +14,7 @@ use rccs_bench::{
     output, CheckpointObserver, Executor, Experiment, ExperimentPlan, ObserverMode, ProgressMode,
     ProgressObserver,
 };
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// Solver comparisons for rccs: experiments of scenarios × backends × formulations × pipeline
@@ -69,6 +69,20 @@ fn load(path: Option<PathBuf>) -> Result<ExperimentPlan> {
     Experiment::load(&path).with_context(|| format!("cannot use experiment {}", path.display()))
 }
 
+/// Writes every output of `results` into `dir` and says what it wrote.
+fn write(results: &mut rccs_bench::Results, dir: &Path) -> Result<()> {
+    let written = output::write_outputs(results, dir)
+        .with_context(|| format!("cannot write the results into {}", dir.display()))?;
+    println!(
+        "wrote {} files into {}: results.json, results.csv, summary.md, {} charts, {} plans",
+        written.files.len(),
+        dir.display(),
+        written.charts.len(),
+        results.plans.iter().flatten().count()
+    );
+    Ok(())
+}
+
 fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
@@ -98,16 +112,7 @@ fn main() -> Result<()> {
                         .transpose()
                 })
                 .collect::<Result<_>>()?;
-            let dir = out.unwrap_or(source);
-            let written = output::write_outputs(&mut parsed, &dir)
-                .with_context(|| format!("cannot write the results into {}", dir.display()))?;
-            println!(
-                "wrote {} files into {}: results.json, results.csv, summary.md, {} charts ({} runs)",
-                written.files.len(),
-                dir.display(),
-                written.charts.len(),
-                parsed.runs.len()
-            );
+            write(&mut parsed, &out.unwrap_or(source))?;
         }
         Command::List { experiment } => {
             let plan = load(experiment)?;
@@ -162,15 +167,7 @@ fn main() -> Result<()> {
                 );
             }
             let mut results = executor.run();
-            let written = output::write_outputs(&mut results, &dir)
-                .with_context(|| format!("cannot write the results into {}", dir.display()))?;
-            println!(
-                "wrote {} files into {}: results.json, results.csv, summary.md, {} charts, {} plans",
-                written.files.len(),
-                dir.display(),
-                written.charts.len(),
-                results.plans.iter().flatten().count()
-            );
+            write(&mut results, &dir)?;
             let failed = results.runs.iter().filter(|r| r.error.is_some()).count();
             if failed > 0 {
                 anyhow::bail!("{failed} run(s) failed; see summary.md");

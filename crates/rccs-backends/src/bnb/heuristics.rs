@@ -299,7 +299,7 @@ impl Context<'_> {
             if seen.len() > 50 {
                 seen.remove(0);
             }
-            x = lp.solve_point(d, &q)?;
+            x = lp.solve_point(d, q)?;
         }
         None
     }

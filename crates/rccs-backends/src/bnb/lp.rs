@@ -382,30 +382,36 @@ impl<'p> LpWorker<'p> {
     /// Solves the relaxation of `d` with the objective `q` (internal form, one entry per variable)
     /// instead of the problem's, and returns its point if clarabel solved it (no bound: `q` is not
     /// the objective). Used by the feasibility pump; the problem's objective is restored after.
-    pub fn solve_point(&mut self, d: &Domain, q: &[f64]) -> Option<Vec<f64>> {
+    pub fn solve_point(&mut self, d: &Domain, q: Vec<f64>) -> Option<Vec<f64>> {
         let idx = self.prepare(d).ok()?;
-        let c = self.problem.c.clone();
+        self.cache[idx].solver.update_q(&q).ok()?;
+        let status = self.run(idx);
         let entry = &mut self.cache[idx];
-        entry.solver.update_q(&q.to_vec()).ok()?;
-        let t0 = Instant::now();
-        entry.solver.solve();
-        self.seconds += t0.elapsed().as_secs_f64();
-        self.solves += 1;
-        let sol = &entry.solver.solution;
-        let status = sol.status;
-        self.iterations += u64::from(sol.iterations);
-        self.statuses[(status as usize).min(11)] += 1;
         let x = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved)
-            .then(|| sol.x.clone())
+            .then(|| entry.solver.solution.x.clone())
             .filter(|x| x.iter().all(|v| v.is_finite()));
-        if !matches!(status, SolverStatus::Solved) {
-            self.failures += 1;
-        }
         // Restore the objective; if that fails the solver must not be used again.
-        if entry.solver.update_q(&c).is_err() {
+        let problem = self.problem;
+        if entry.solver.update_q(&problem.c).is_err() {
             self.cache.swap_remove(idx);
         }
         x
+    }
+
+    /// Runs the prepared solver `idx` and books its time, iterations and status.
+    fn run(&mut self, idx: usize) -> SolverStatus {
+        let t0 = Instant::now();
+        self.cache[idx].solver.solve();
+        self.seconds += t0.elapsed().as_secs_f64();
+        self.solves += 1;
+        let sol = &self.cache[idx].solver.solution;
+        let status = sol.status;
+        self.iterations += u64::from(sol.iterations);
+        if !matches!(status, SolverStatus::Solved) {
+            self.failures += 1;
+        }
+        self.statuses[(status as usize).min(11)] += 1;
+        status
     }
 
     pub fn solve(&mut self, d: &Domain) -> LpResult {
@@ -413,19 +419,9 @@ impl<'p> LpWorker<'p> {
             Ok(idx) => idx,
             Err(status) => return LpResult::nothing(status),
         };
-        let entry = &mut self.cache[idx];
-        let t0 = Instant::now();
-        entry.solver.solve();
-        self.seconds += t0.elapsed().as_secs_f64();
-        self.solves += 1;
-        let sol = &entry.solver.solution;
+        let status = self.run(idx);
+        let sol = &self.cache[idx].solver.solution;
         let iterations = sol.iterations;
-        let status = sol.status;
-        self.iterations += u64::from(iterations);
-        if !matches!(status, SolverStatus::Solved) {
-            self.failures += 1;
-        }
-        self.statuses[(status as usize).min(11)] += 1;
         let (obj, obj_dual) = (sol.obj_val, sol.obj_val_dual);
         let x = sol.x.clone();
         let z = sol.z.clone();

@@ -86,6 +86,20 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * a.abs().max(b.abs()).max(1.0)
 }
 
+/// Solves `model` with `backend` (no observer), panicking on a backend error, and checks the
+/// report's invariants ([`check_report`]).
+pub fn solve_checked(
+    backend: &dyn Backend,
+    model: &MilpModel,
+    options: &SolveOptions,
+) -> SolveReport {
+    let report = backend
+        .solve(model, options, &mut ())
+        .unwrap_or_else(|e| panic!("{}: {e}", model.name()));
+    check_report(model, &report);
+    report
+}
+
 /// Checks the invariants every report must satisfy, whatever the status.
 pub fn check_report(model: &MilpModel, report: &SolveReport) {
     assert_eq!(

@@ -99,20 +99,21 @@ fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
     })
 }
 
+/// A share of the time limit must lie in the open interval (0, 1); the error names the flag.
+fn check_share(flag: &str, value: f64) -> Result<(), CliError> {
+    if value > 0.0 && value < 1.0 {
+        Ok(())
+    } else {
+        Err(CliError::bad_input(format!(
+            "{flag} must lie in (0, 1), got {value}"
+        )))
+    }
+}
+
 /// Runs `rccs plan`.
 pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
-    if !(args.restricted_share > 0.0 && args.restricted_share < 1.0) {
-        return Err(CliError::bad_input(format!(
-            "--restricted-share must lie in (0, 1), got {}",
-            args.restricted_share
-        )));
-    }
-    if !(args.probe_share > 0.0 && args.probe_share < 1.0) {
-        return Err(CliError::bad_input(format!(
-            "--probe-share must lie in (0, 1), got {}",
-            args.probe_share
-        )));
-    }
+    check_share("--restricted-share", args.restricted_share)?;
+    check_share("--probe-share", args.probe_share)?;
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options();
     formulation.validate().or_exit(Exit::BadInput)?;
