@@ -2,17 +2,20 @@
 //!
 //! # Standard form
 //!
-//! clarabel solves `min q·x` s.t. `A x + s = b`, `s ∈ K`. The IR's rows become, in this order:
-//! equality rows `a·x + s = rhs`, `s ∈ {0}` (one [`ZeroConeT`] block); then, for every other row,
-//! `a·x + s = upper` and `-a·x + s = -lower` for its finite sides; then the variable bounds
+//! clarabel solves `min q·x` s.t. `A x + s = b`, `s ∈ K`. Each solve builds the LP of one node's
+//! box afresh, reduced to what can still matter there: a variable fixed by the box (`lb == ub`,
+//! by branching, propagation or reduced-cost fixing) is a constant, not a column; a row side that
+//! no point of the box can violate (its activity range over the box lies within it — the typical
+//! big-M row once its binary is fixed the relaxing way) gets no row, nor does a row without free
+//! variables (checked once against its sides). The remaining rows become, in this order: equality
+//! rows `a·x + s = rhs`, `s ∈ {0}` (one [`ZeroConeT`] block); `a·x + s = upper` and
+//! `-a·x + s = -lower` for the finite sides that can bind; then the free variables' bounds
 //! `x_j + s = u_j` and `-x_j + s = -l_j` for finite sides (all in one [`NonnegativeConeT`] block).
-//! Free sides get no row. The matrix and the cones are built once per *bound pattern* (which bound
-//! sides are finite); a node changes only bound values through [`DefaultSolver::update_b`], which
-//! needs `presolve_enable = false` (presolve may remove rows and then refuses data updates) and keeps
-//! the symbolic factorisation and equilibration of the setup. Continuous variables keep the bound
-//! pattern of the root; an integer variable whose infinite bound becomes finite at a node (general
-//! integers branched on) switches to another pattern, and [`LpWorker`] keeps a small cache of solvers
-//! per pattern.
+//!
+//! Building per node costs a symbolic factorisation each time, but deep in the tree the LP is a
+//! fraction of the model, and a fixed variable kept as the pair of rows `x_j ≤ v`, `-x_j ≤ -v` is
+//! a slab without interior: interior-point iterations there end `AlmostSolved` or stall. The
+//! one_relay_wall model measured both ways in the README.
 //!
 //! # Safe bounds
 //!
@@ -37,12 +40,10 @@ use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, SolverStatus,
     SupportedConeT::{NonnegativeConeT, ZeroConeT},
 };
+use std::cmp::Ordering as Cmp;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
-
-/// How many bound patterns (solver instances) one worker keeps.
-const CACHE_SIZE: usize = 4;
 
 /// What an LP solve proved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -92,174 +93,103 @@ impl LpResult {
     }
 }
 
-/// Where each model row sits in clarabel's constraint block (built once per solve).
-#[derive(Debug, Clone)]
-pub(crate) struct LpLayout {
-    /// Equality rows (model row indices).
-    eq: Vec<usize>,
-    /// Rows with a finite upper side (not equalities).
-    up: Vec<usize>,
-    /// Rows with a finite lower side (not equalities).
-    lo: Vec<usize>,
-    /// The constant part of `b` (constraint rows).
-    b_rows: Vec<f64>,
-    /// Per model row: (eq position, up position, lo position), `usize::MAX` if absent.
-    pos: Vec<[usize; 3]>,
+/// Which side of a model row an LP constraint row stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    /// `a·x = rhs` (zero cone).
+    Eq,
+    /// `a·x <= upper`.
+    Up,
+    /// `a·x >= lower`, written `-a·x <= -lower`.
+    Lo,
 }
 
-impl LpLayout {
-    /// The layout of `problem`'s rows.
-    pub fn new(p: &Problem) -> Self {
-        let mut eq = Vec::new();
-        let mut up = Vec::new();
-        let mut lo = Vec::new();
-        for i in 0..p.m {
-            let (l, u) = (p.row_lo[i], p.row_up[i]);
-            if l == u {
-                eq.push(i);
-            } else {
-                if u.is_finite() {
-                    up.push(i);
-                }
-                if l.is_finite() {
-                    lo.push(i);
-                }
-            }
-        }
-        let mut pos = vec![[usize::MAX; 3]; p.m];
-        let mut b_rows = Vec::with_capacity(eq.len() + up.len() + lo.len());
-        for &i in &eq {
-            pos[i][0] = b_rows.len();
-            b_rows.push(p.row_up[i]);
-        }
-        for &i in &up {
-            pos[i][1] = b_rows.len();
-            b_rows.push(p.row_up[i]);
-        }
-        for &i in &lo {
-            pos[i][2] = b_rows.len();
-            b_rows.push(-p.row_lo[i]);
-        }
-        LpLayout {
-            eq,
-            up,
-            lo,
-            b_rows,
-            pos,
-        }
-    }
-
-    fn n_rows(&self) -> usize {
-        self.b_rows.len()
-    }
-}
-
-/// Which bound sides get a row: `pattern[2j]` lower, `pattern[2j + 1]` upper.
-pub(crate) type Pattern = Vec<bool>;
-
-struct Entry {
-    pattern: Pattern,
-    /// Bound rows in order: (variable, is upper).
-    bound_rows: Vec<(usize, bool)>,
+/// One node's LP in clarabel's form: the free columns and the rows that can still bind.
+struct Reduced {
+    /// Model variable of each LP column.
+    cols: Vec<usize>,
+    /// Model row and side of each constraint row, equalities first.
+    rows: Vec<(usize, Side)>,
     solver: DefaultSolver<f64>,
-    last_used: u64,
 }
 
-/// One thread's LP machinery: clarabel solvers per bound pattern, reused from node to node.
+/// One thread's LP machinery: builds and solves the reduced relaxation of a node's box.
 pub(crate) struct LpWorker<'p> {
     problem: &'p Problem,
-    layout: &'p LpLayout,
-    /// Finite sides of the root domain for continuous variables (they keep them at every node).
-    root_pattern: &'p [bool],
-    cache: Vec<Entry>,
     stop: Arc<AtomicBool>,
     deadline: Option<Instant>,
-    clock: u64,
     max_iter: u32,
     /// LP solves so far.
     pub solves: u64,
     /// Interior-point iterations so far.
     pub iterations: u64,
-    /// Seconds spent in clarabel so far.
+    /// Seconds spent in clarabel so far (setup included).
     pub seconds: f64,
+    /// Seconds spent building the reduced LPs and setting up clarabel.
+    setup_seconds: f64,
     /// Solves that did not end `Solved`.
     pub failures: u64,
     /// Solves per clarabel status (debug statistics).
     statuses: [u64; 12],
     /// Infeasibility certificates that did not re-check.
     unverified: u64,
+    /// LP columns and constraint rows summed over all solves (debug statistics).
+    size: (u64, u64),
 }
 
 impl Drop for LpWorker<'_> {
     fn drop(&mut self) {
         if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+            let per = self.solves.max(1);
             eprintln!(
-                "bnb lp worker: {} solves, {} iterations, {:.3} s, {} not solved, {} patterns, \
-                 statuses {:?}, {} unverified certificates",
+                "bnb lp worker: {} solves, {} iterations, {:.3} s ({:.3} s setup), {} not solved, \
+                 statuses {:?}, {} unverified certificates, mean size {} columns x {} rows",
                 self.solves,
                 self.iterations,
                 self.seconds,
+                self.setup_seconds,
                 self.failures,
-                self.cache.len(),
                 self.statuses,
-                self.unverified
+                self.unverified,
+                self.size.0 / per,
+                self.size.1 / per,
             );
         }
     }
 }
 
-/// The bound pattern of the continuous variables, taken from a (root) domain.
-pub(crate) fn root_pattern(p: &Problem, d: &Domain) -> Pattern {
-    let mut pat = vec![false; 2 * p.n];
-    for j in 0..p.n {
-        pat[2 * j] = d.lb[j].is_finite();
-        pat[2 * j + 1] = d.ub[j].is_finite();
-    }
-    pat
+/// What [`LpWorker::build`] made of a box.
+enum Built {
+    /// An LP to solve.
+    Lp(Box<Reduced>),
+    /// Every variable is fixed: the box is this single point, which satisfies every row.
+    Point,
+    /// The box is empty, or a row is violated by every point of it.
+    Empty,
 }
 
 impl<'p> LpWorker<'p> {
-    /// A worker without solvers yet; they are built on first use.
+    /// A worker for `problem`; LPs stop when `stop` is set or at `deadline`.
     pub fn new(
         problem: &'p Problem,
-        layout: &'p LpLayout,
-        root_pattern: &'p [bool],
         stop: Arc<AtomicBool>,
         deadline: Option<Instant>,
         max_iter: u32,
     ) -> Self {
         LpWorker {
             problem,
-            layout,
-            root_pattern,
-            cache: Vec::new(),
             stop,
             deadline,
-            clock: 0,
             max_iter,
             solves: 0,
             iterations: 0,
             seconds: 0.0,
+            setup_seconds: 0.0,
             failures: 0,
             statuses: [0; 12],
             unverified: 0,
+            size: (0, 0),
         }
-    }
-
-    fn pattern_of(&self, d: &Domain) -> Pattern {
-        let p = self.problem;
-        let mut pat = self.root_pattern.to_vec();
-        for &j in &p.int_vars {
-            pat[2 * j] = d.lb[j].is_finite();
-            pat[2 * j + 1] = d.ub[j].is_finite();
-        }
-        for j in 0..p.n {
-            // A continuous side kept from the root but infinite here cannot happen (bounds only
-            // tighten); guard anyway.
-            pat[2 * j] &= d.lb[j].is_finite();
-            pat[2 * j + 1] &= d.ub[j].is_finite();
-        }
-        pat
     }
 
     fn settings(&self) -> DefaultSettings<f64> {
@@ -273,25 +203,117 @@ impl<'p> LpWorker<'p> {
         }
     }
 
-    fn build(&self, pattern: &Pattern, b: &[f64]) -> Option<Entry> {
+    fn interrupted(&self) -> bool {
+        self.stop.load(Ordering::Relaxed) || self.deadline.is_some_and(|t| Instant::now() >= t)
+    }
+
+    /// Builds the relaxation of the box `d` with objective `q` (internal form, one entry per model
+    /// variable): fixed variables (`lb == ub`) become constants, a row side that no point of the
+    /// box can violate (by its activity range over the box) is left out, and so is a row without
+    /// free variables. Leaving rows out never weakens what is proven: every point of the box
+    /// satisfies them, so the LP's optimum is the same, and the bounds and certificates are
+    /// re-derived over the full rows (with multiplier zero on the rows left out).
+    fn build(&mut self, d: &Domain, q: &[f64]) -> Result<Built, LpStatus> {
         let p = self.problem;
-        let lay = self.layout;
-        let nr = lay.n_rows();
-        let bound_rows = bound_rows_of(p.n, pattern);
-        let m = nr + bound_rows.len();
-        let mut bound_pos = vec![[usize::MAX; 2]; p.n];
-        for (k, &(j, upper)) in bound_rows.iter().enumerate() {
-            bound_pos[j][usize::from(upper)] = nr + k;
+        if (0..p.n).any(|j| d.lb[j] > d.ub[j]) {
+            return Ok(Built::Empty);
         }
-        let mut colptr = Vec::with_capacity(p.n + 1);
+        let mut col_of = vec![usize::MAX; p.n];
+        let mut cols = Vec::new();
+        for (j, slot) in col_of.iter_mut().enumerate() {
+            if d.lb[j] < d.ub[j] {
+                *slot = cols.len();
+                cols.push(j);
+            }
+        }
+        // Per row: the fixed part of the activity, and whether each side can bind.
+        let mut eq_rows = Vec::new();
+        let mut up_rows = Vec::new();
+        let mut lo_rows = Vec::new();
+        let mut fixed_act = vec![0.0; p.m];
+        for (i, fixed_i) in fixed_act.iter_mut().enumerate() {
+            let (mut fixed, mut lo_act, mut up_act, mut free) = (0.0, 0.0, 0.0, 0usize);
+            let mut scale = 0.0f64;
+            for (j, v) in p.row(i) {
+                if col_of[j] == usize::MAX {
+                    fixed += v * d.lb[j];
+                    scale += (v * d.lb[j]).abs();
+                } else {
+                    free += 1;
+                    let (a, b) = (v * d.lb[j], v * d.ub[j]);
+                    lo_act += a.min(b);
+                    up_act += a.max(b);
+                }
+            }
+            *fixed_i = fixed;
+            let (lo, up) = (p.row_lo[i], p.row_up[i]);
+            if free == 0 {
+                // A constant row: the box is empty if it is violated beyond rounding noise.
+                let t = 1e-9 * (1.0 + scale + lo.abs().min(up.abs()));
+                if (up.is_finite() && fixed > up + t) || (lo.is_finite() && fixed < lo - t) {
+                    return Ok(Built::Empty);
+                }
+                continue;
+            }
+            if lo == up {
+                eq_rows.push(i);
+                continue;
+            }
+            if up.is_finite() && !within(fixed + up_act, up, Cmp::Less) {
+                up_rows.push(i);
+            }
+            if lo.is_finite() && !within(fixed + lo_act, lo, Cmp::Greater) {
+                lo_rows.push(i);
+            }
+        }
+        if cols.is_empty() {
+            return Ok(Built::Point);
+        }
+        let mut rows: Vec<(usize, Side)> =
+            Vec::with_capacity(eq_rows.len() + up_rows.len() + lo_rows.len());
+        rows.extend(eq_rows.iter().map(|&i| (i, Side::Eq)));
+        rows.extend(up_rows.iter().map(|&i| (i, Side::Up)));
+        rows.extend(lo_rows.iter().map(|&i| (i, Side::Lo)));
+        let mut pos = vec![[usize::MAX; 3]; p.m];
+        let mut b = Vec::with_capacity(rows.len() + 2 * cols.len());
+        for (k, &(i, side)) in rows.iter().enumerate() {
+            match side {
+                Side::Eq => {
+                    pos[i][0] = k;
+                    b.push(p.row_up[i] - fixed_act[i]);
+                }
+                Side::Up => {
+                    pos[i][1] = k;
+                    b.push(p.row_up[i] - fixed_act[i]);
+                }
+                Side::Lo => {
+                    pos[i][2] = k;
+                    b.push(fixed_act[i] - p.row_lo[i]);
+                }
+            }
+        }
+        // Bound rows after the constraint rows: upper then lower side per free column.
+        let mut bound_pos = vec![[usize::MAX; 2]; cols.len()];
+        for (k, &j) in cols.iter().enumerate() {
+            if d.ub[j].is_finite() {
+                bound_pos[k][1] = b.len();
+                b.push(d.ub[j]);
+            }
+            if d.lb[j].is_finite() {
+                bound_pos[k][0] = b.len();
+                b.push(-d.lb[j]);
+            }
+        }
+        let m = b.len();
+        let mut colptr = Vec::with_capacity(cols.len() + 1);
         let mut rowval = Vec::new();
         let mut nzval = Vec::new();
         let mut col: Vec<(usize, f64)> = Vec::new();
         colptr.push(0);
-        for (j, bpos) in bound_pos.iter().enumerate() {
+        for (k, &j) in cols.iter().enumerate() {
             col.clear();
             for (i, v) in p.col(j) {
-                let [e, u, l] = lay.pos[i];
+                let [e, u, l] = pos[i];
                 if e != usize::MAX {
                     col.push((e, v));
                 }
@@ -302,11 +324,11 @@ impl<'p> LpWorker<'p> {
                     col.push((l, -v));
                 }
             }
-            if bpos[1] != usize::MAX {
-                col.push((bpos[1], 1.0));
+            if bound_pos[k][1] != usize::MAX {
+                col.push((bound_pos[k][1], 1.0));
             }
-            if bpos[0] != usize::MAX {
-                col.push((bpos[0], -1.0));
+            if bound_pos[k][0] != usize::MAX {
+                col.push((bound_pos[k][0], -1.0));
             }
             col.sort_unstable_by_key(|e| e.0);
             for &(r, v) in &col {
@@ -315,96 +337,77 @@ impl<'p> LpWorker<'p> {
             }
             colptr.push(rowval.len());
         }
-        let a = CscMatrix::new(m, p.n, colptr, rowval, nzval);
-        let pm = CscMatrix::<f64>::zeros((p.n, p.n));
+        let nc = cols.len();
+        let a = CscMatrix::new(m, nc, colptr, rowval, nzval);
+        let pm = CscMatrix::<f64>::zeros((nc, nc));
+        let qr: Vec<f64> = cols.iter().map(|&j| q[j]).collect();
         let mut cones = Vec::new();
-        if !lay.eq.is_empty() {
-            cones.push(ZeroConeT(lay.eq.len()));
+        if !eq_rows.is_empty() {
+            cones.push(ZeroConeT(eq_rows.len()));
         }
-        if m > lay.eq.len() {
-            cones.push(NonnegativeConeT(m - lay.eq.len()));
+        if m > eq_rows.len() {
+            cones.push(NonnegativeConeT(m - eq_rows.len()));
         }
-        let mut full_b = lay.b_rows.clone();
-        full_b.extend_from_slice(&b[nr..]);
-        let mut solver =
-            DefaultSolver::new(&pm, &p.c, &a, &full_b, &cones, self.settings()).ok()?;
+        let Ok(mut solver) = DefaultSolver::new(&pm, &qr, &a, &b, &cones, self.settings()) else {
+            return Err(LpStatus::Failed);
+        };
         let stop = Arc::clone(&self.stop);
         let deadline = self.deadline;
         solver.set_termination_callback(move |_info: &clarabel::solver::DefaultInfo<f64>| {
             stop.load(Ordering::Relaxed) || deadline.is_some_and(|d| Instant::now() >= d)
         });
-        Some(Entry {
-            pattern: pattern.clone(),
-            bound_rows,
-            solver,
-            last_used: 0,
-        })
+        self.size.0 += nc as u64;
+        self.size.1 += rows.len() as u64;
+        Ok(Built::Lp(Box::new(Reduced { cols, rows, solver })))
     }
 
-    /// Solves the LP relaxation over the box `d`.
-    /// Finds (or builds) the solver of `d`'s bound pattern and loads `d`'s bounds into it.
-    fn prepare(&mut self, d: &Domain) -> Result<usize, LpStatus> {
-        if self.stop.load(Ordering::Relaxed) || self.deadline.is_some_and(|t| Instant::now() >= t) {
+    /// Builds the relaxation of `d` with objective `q`, timing the setup; `Err` for an interrupted
+    /// or failed setup.
+    fn prepare(&mut self, d: &Domain, q: &[f64]) -> Result<Built, LpStatus> {
+        if self.interrupted() {
             return Err(LpStatus::Aborted);
         }
-        let pattern = self.pattern_of(d);
-        self.clock += 1;
-        let idx = match self.cache.iter().position(|e| e.pattern == pattern) {
-            Some(i) => i,
-            None => {
-                let b = self.b_for(&bound_rows_of(self.problem.n, &pattern), d);
-                let Some(entry) = self.build(&pattern, &b) else {
-                    return Err(LpStatus::Failed);
-                };
-                if self.cache.len() >= CACHE_SIZE {
-                    if let Some((oldest, _)) = self
-                        .cache
-                        .iter()
-                        .enumerate()
-                        .min_by_key(|(_, e)| e.last_used)
-                    {
-                        self.cache.swap_remove(oldest);
-                    }
-                }
-                self.cache.push(entry);
-                self.cache.len() - 1
-            }
-        };
-        let b = self.b_for(&self.cache[idx].bound_rows, d);
-        let entry = &mut self.cache[idx];
-        entry.last_used = self.clock;
-        if entry.solver.update_b(&b).is_err() {
-            return Err(LpStatus::Failed);
-        }
-        Ok(idx)
+        let t0 = Instant::now();
+        let built = self.build(d, q);
+        let dt = t0.elapsed().as_secs_f64();
+        self.setup_seconds += dt;
+        self.seconds += dt;
+        built
     }
 
-    /// Solves the relaxation of `d` with the objective `q` (internal form, one entry per variable)
-    /// instead of the problem's, and returns its point if clarabel solved it (no bound: `q` is not
-    /// the objective). Used by the feasibility pump; the problem's objective is restored after.
-    pub fn solve_point(&mut self, d: &Domain, q: Vec<f64>) -> Option<Vec<f64>> {
-        let idx = self.prepare(d).ok()?;
-        self.cache[idx].solver.update_q(&q).ok()?;
-        let status = self.run(idx);
-        let entry = &mut self.cache[idx];
-        let x = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved)
-            .then(|| entry.solver.solution.x.clone())
-            .filter(|x| x.iter().all(|v| v.is_finite()));
-        // Restore the objective; if that fails the solver must not be used again.
-        let problem = self.problem;
-        if entry.solver.update_q(&problem.c).is_err() {
-            self.cache.swap_remove(idx);
+    /// The full vector of an LP point: the free columns' values and the fixed variables' values.
+    fn expand(&self, red: &Reduced, d: &Domain, xr: &[f64]) -> Vec<f64> {
+        let mut x = d.lb.clone();
+        for (k, &j) in red.cols.iter().enumerate() {
+            x[j] = xr[k];
         }
         x
     }
 
-    /// Runs the prepared solver `idx` and books its time, iterations and status.
-    fn run(&mut self, idx: usize) -> SolverStatus {
+    /// Solves the relaxation of `d` with the objective `q` (internal form, one entry per variable)
+    /// instead of the problem's, and returns its point if clarabel solved it (no bound: `q` is not
+    /// the objective). Used by the feasibility pump.
+    pub fn solve_point(&mut self, d: &Domain, q: Vec<f64>) -> Option<Vec<f64>> {
+        match self.prepare(d, &q).ok()? {
+            Built::Empty => None,
+            Built::Point => Some(d.lb.clone()),
+            Built::Lp(mut red) => {
+                let status = self.run(&mut red);
+                let x = matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved)
+                    .then(|| self.expand(&red, d, &red.solver.solution.x))
+                    .filter(|x| x.iter().all(|v| v.is_finite()));
+                x
+            }
+        }
+    }
+
+    /// Runs a built solver and books its time, iterations and status.
+    fn run(&mut self, red: &mut Reduced) -> SolverStatus {
         let t0 = Instant::now();
-        self.cache[idx].solver.solve();
+        red.solver.solve();
         self.seconds += t0.elapsed().as_secs_f64();
         self.solves += 1;
-        let sol = &self.cache[idx].solver.solution;
+        let sol = &red.solver.solution;
         let status = sol.status;
         self.iterations += u64::from(sol.iterations);
         if !matches!(status, SolverStatus::Solved) {
@@ -414,28 +417,50 @@ impl<'p> LpWorker<'p> {
         status
     }
 
+    /// Solves the LP relaxation over the box `d`.
     pub fn solve(&mut self, d: &Domain) -> LpResult {
-        let idx = match self.prepare(d) {
-            Ok(idx) => idx,
+        let p = self.problem;
+        let mut red = match self.prepare(d, &p.c) {
+            Ok(Built::Lp(red)) => red,
+            Ok(Built::Empty) => return LpResult::nothing(LpStatus::Infeasible),
+            Ok(Built::Point) => {
+                // The single point of the box: its objective is exact, and so is the bound.
+                let x = d.lb.clone();
+                let obj = p.objective(&x);
+                return LpResult {
+                    status: LpStatus::Optimal,
+                    x: Some(x),
+                    obj,
+                    bound: obj,
+                    lagrangian: obj,
+                    reduced: Some(p.c.clone()),
+                    iterations: 0,
+                };
+            }
             Err(status) => return LpResult::nothing(status),
         };
-        let status = self.run(idx);
-        let sol = &self.cache[idx].solver.solution;
+        let status = self.run(&mut red);
+        let sol = &red.solver.solution;
         let iterations = sol.iterations;
         let (obj, obj_dual) = (sol.obj_val, sol.obj_val_dual);
-        let x = sol.x.clone();
-        let z = sol.z.clone();
+        let finite = sol.x.iter().chain(&sol.z).all(|v| v.is_finite());
         let mut res = match status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved
-                if x.iter().chain(&z).all(|v| v.is_finite()) =>
-            {
-                self.optimal(d, &x, &z, obj, obj_dual)
+            SolverStatus::Solved | SolverStatus::AlmostSolved if finite => {
+                let x = self.expand(&red, d, &red.solver.solution.x);
+                let y = self.row_multipliers(&red, &red.solver.solution.z);
+                // clarabel's objective lacks the fixed variables' part.
+                let fixed_part: f64 = (0..p.n)
+                    .filter(|&j| d.lb[j] == d.ub[j])
+                    .map(|j| p.c[j] * d.lb[j])
+                    .sum();
+                self.optimal(d, x, &y, obj + fixed_part, obj_dual + fixed_part)
             }
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
                 LpResult::nothing(LpStatus::Failed)
             }
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                if self.farkas(d, &z) {
+                let y = self.row_multipliers(&red, &red.solver.solution.z);
+                if self.farkas(d, &y) {
                     LpResult::nothing(LpStatus::Infeasible)
                 } else {
                     self.unverified += 1;
@@ -443,7 +468,11 @@ impl<'p> LpWorker<'p> {
                 }
             }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
-                if self.recession(d, &x) {
+                let mut dx = vec![0.0; p.n];
+                for (k, &j) in red.cols.iter().enumerate() {
+                    dx[j] = red.solver.solution.x[k];
+                }
+                if self.recession(d, &dx) {
                     LpResult::nothing(LpStatus::Unbounded)
                 } else {
                     LpResult::nothing(LpStatus::Failed)
@@ -461,45 +490,25 @@ impl<'p> LpWorker<'p> {
         res
     }
 
-    fn b_for(&self, bound_rows: &[(usize, bool)], d: &Domain) -> Vec<f64> {
-        let mut b = self.layout.b_rows.clone();
-        b.extend(
-            bound_rows
-                .iter()
-                .map(|&(j, upper)| if upper { d.ub[j] } else { -d.lb[j] }),
-        );
-        b
-    }
-
-    /// Multipliers `y` per model row (so that `r = c + Aᵀy`) and the constant `-b·z`.
-    fn row_multipliers(&self, z: &[f64], ray: bool) -> (Vec<f64>, f64, f64) {
+    /// Multipliers `y` per model row (so that `r = c + Aᵀy`) from the constraint-row part of a
+    /// dual vector `z` of the reduced LP (rows left out get zero), with the constant `-b·z` over
+    /// the *model's* right-hand sides and the scale of its terms.
+    fn row_multipliers(&self, red: &Reduced, z: &[f64]) -> Multipliers {
         let p = self.problem;
-        let lay = self.layout;
         let mut y = vec![0.0; p.m];
         let mut constant = 0.0;
         let mut scale = 0.0;
-        for &i in &lay.eq {
-            let k = lay.pos[i][0];
-            y[i] += z[k];
-            constant -= z[k] * lay.b_rows[k];
-            scale += (z[k] * lay.b_rows[k]).abs();
+        for (&(i, side), &zk) in red.rows.iter().zip(z) {
+            let (w, rhs) = match side {
+                Side::Eq => (zk, p.row_up[i]),
+                Side::Up => (zk.max(0.0), p.row_up[i]),
+                Side::Lo => (-zk.max(0.0), p.row_lo[i]),
+            };
+            y[i] += w;
+            constant -= w * rhs;
+            scale += (w * rhs).abs();
         }
-        for &i in &lay.up {
-            let k = lay.pos[i][1];
-            let zk = z[k].max(0.0);
-            y[i] += zk;
-            constant -= zk * lay.b_rows[k];
-            scale += (zk * lay.b_rows[k]).abs();
-        }
-        for &i in &lay.lo {
-            let k = lay.pos[i][2];
-            let zk = z[k].max(0.0);
-            y[i] -= zk;
-            constant -= zk * lay.b_rows[k];
-            scale += (zk * lay.b_rows[k]).abs();
-        }
-        let _ = ray;
-        (y, constant, scale)
+        Multipliers { y, constant, scale }
     }
 
     /// `min over the box of r·x` with `r = base + Aᵀy`; returns (value, r, scale of the terms).
@@ -530,12 +539,18 @@ impl<'p> LpWorker<'p> {
         (total, r, scale)
     }
 
-    fn optimal(&self, d: &Domain, x: &[f64], z: &[f64], obj: f64, obj_dual: f64) -> LpResult {
+    fn optimal(
+        &self,
+        d: &Domain,
+        x: Vec<f64>,
+        m: &Multipliers,
+        obj: f64,
+        obj_dual: f64,
+    ) -> LpResult {
         let p = self.problem;
-        let (y, constant, _) = self.row_multipliers(z, false);
-        let (boxmin, r, _) = self.box_min(d, &y, Some(&p.c));
-        let lag = constant + boxmin + p.offset;
-        let objective = p.objective(x);
+        let (boxmin, r, _) = self.box_min(d, &m.y, Some(&p.c));
+        let lag = m.constant + boxmin + p.offset;
+        let objective = p.objective(&x);
         let bound = if lag.is_finite() {
             lag
         } else {
@@ -549,7 +564,7 @@ impl<'p> LpWorker<'p> {
         };
         LpResult {
             status: LpStatus::Optimal,
-            x: Some(x.to_vec()),
+            x: Some(x),
             obj: objective,
             bound,
             lagrangian: if lag.is_finite() {
@@ -562,15 +577,15 @@ impl<'p> LpWorker<'p> {
         }
     }
 
-    /// Re-checks a Farkas ray `z`: `min over the box of (Aᵀz)·x - b·z > 0` proves infeasibility.
-    fn farkas(&self, d: &Domain, z: &[f64]) -> bool {
-        if z.iter().any(|v| !v.is_finite()) {
+    /// Re-checks a Farkas ray given as row multipliers: `min over the box of (Aᵀy)·x - b·z > 0`
+    /// proves infeasibility.
+    fn farkas(&self, d: &Domain, m: &Multipliers) -> bool {
+        if m.y.iter().any(|v| !v.is_finite()) || !m.constant.is_finite() {
             return false;
         }
-        let (y, constant, s1) = self.row_multipliers(z, true);
-        let (boxmin, _, s2) = self.box_min(d, &y, None);
-        let value = constant + boxmin;
-        value.is_finite() && value > 1e-9 * (1.0 + s1 + s2) && value > 0.0
+        let (boxmin, _, s2) = self.box_min(d, &m.y, None);
+        let value = m.constant + boxmin;
+        value.is_finite() && value > 1e-9 * (1.0 + m.scale + s2) && value > 0.0
     }
 
     /// Re-checks a recession direction `dx` (clarabel's dual-infeasibility certificate): `c·dx < 0`,
@@ -609,15 +624,15 @@ impl<'p> LpWorker<'p> {
     }
 }
 
-fn bound_rows_of(n: usize, pattern: &Pattern) -> Vec<(usize, bool)> {
-    let mut rows = Vec::new();
-    for j in 0..n {
-        if pattern[2 * j + 1] {
-            rows.push((j, true));
-        }
-        if pattern[2 * j] {
-            rows.push((j, false));
-        }
-    }
-    rows
+/// Row multipliers of a dual vector, with `-b·z` and the scale of its terms.
+struct Multipliers {
+    y: Vec<f64>,
+    constant: f64,
+    scale: f64,
+}
+
+/// Whether the extreme activity `act` stays on the `side` of (or at) the row side `rhs`; `false` for
+/// a NaN activity (an infinite bound times a zero), which never makes a row redundant.
+fn within(act: f64, rhs: f64, side: Cmp) -> bool {
+    matches!(act.partial_cmp(&rhs), Some(o) if o == side || o == Cmp::Equal)
 }

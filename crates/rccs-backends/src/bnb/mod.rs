@@ -62,7 +62,7 @@ pub use branching::Branching;
 use crate::{Backend, BackendError, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus};
 use branching::SelectParams;
 use heuristics::{propagated_root, Context, Solution};
-use lp::{root_pattern, LpLayout, LpStatus, LpWorker};
+use lp::{LpStatus, LpWorker};
 use node::{cutoff, EvalParams};
 use parallel::{search, SearchConfig};
 use problem::Problem;
@@ -200,8 +200,6 @@ fn solve(
     let Some(root) = propagated_root(&p, budget) else {
         return outcome(model, SolveStatus::Infeasible, None, None, 0, &p);
     };
-    let layout = LpLayout::new(&p);
-    let pattern = root_pattern(&p, &root);
     let stop = Arc::new(AtomicBool::new(false));
     let deadline = recorder.deadline();
     let ctx = Context {
@@ -210,14 +208,7 @@ fn solve(
         root: &root,
         prop_budget: budget,
     };
-    let mut lp = LpWorker::new(
-        &p,
-        &layout,
-        &pattern,
-        Arc::clone(&stop),
-        deadline,
-        settings.max_lp_iterations,
-    );
+    let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
     let mut incumbent: Option<Solution> = None;
     let take = |inc: &mut Option<Solution>, s: Option<Solution>, rec: &mut ProgressRecorder<'_>| {
         if let Some(s) = s {
@@ -329,8 +320,6 @@ fn solve(
             dive_lps: (p.int_vars.len() / 2).clamp(5, 50),
             round_every: 10,
         },
-        layout: &layout,
-        pattern: &pattern,
         max_iter: settings.max_lp_iterations,
         workers,
         deterministic: settings.deterministic,

@@ -14,7 +14,7 @@
 
 use super::branching::Pseudocosts;
 use super::heuristics::{Context, Solution};
-use super::lp::{LpLayout, LpWorker};
+use super::lp::LpWorker;
 use super::node::{cutoff, evaluate, EvalParams, NodeResult, Outcome, Snapshot};
 use super::queue::{Limits, Node, NodeQueue};
 use crate::ProgressRecorder;
@@ -45,8 +45,6 @@ pub(crate) struct SearchResult {
 pub(crate) struct SearchConfig<'a> {
     pub ctx: Context<'a>,
     pub params: EvalParams,
-    pub layout: &'a LpLayout,
-    pub pattern: &'a [bool],
     pub max_iter: u32,
     pub workers: usize,
     pub deterministic: bool,
@@ -108,14 +106,7 @@ pub(crate) fn search(
             let job_rx = &job_rx;
             let stop = Arc::clone(stop);
             scope.spawn(move || {
-                let mut lp = LpWorker::new(
-                    p,
-                    cfg.layout,
-                    cfg.pattern,
-                    stop,
-                    cfg.limits.deadline,
-                    cfg.max_iter,
-                );
+                let mut lp = LpWorker::new(p, stop, cfg.limits.deadline, cfg.max_iter);
                 loop {
                     let job = match job_rx.lock() {
                         Ok(rx) => rx.recv(),
