@@ -36,9 +36,10 @@ const SMALL: &[(&str, bool)] = &[
 /// - microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
 ///   open_far_target or three_relays in 60 s;
 /// - bnb proves open_far_target in 15 s (214 nodes); on one_relay_wall it finds the optimum
-///   (2.0614071) but its LP relaxation has a plateau 2.7e-6 below it that it cannot enumerate
-///   within 60 s at the 1e-6 gap, and it finds no plan of three_relays in 60 s. HiGHS closes both at
-///   the root with its cuts; bnb has none. Their comparisons live in rccs-bench.
+///   (2.0614071, after about 1950 nodes: `bnb_plans_the_one_relay_wall_optimum_within_a_node_limit`)
+///   but its LP relaxation has a plateau 2.7e-6 below it that it cannot enumerate within 60 s at the
+///   1e-6 gap, and it finds no plan of three_relays in 60 s. HiGHS closes both at the root with its
+///   presolve and cuts; bnb has neither. Their comparisons live in rccs-bench.
 fn skip(kind: BackendKind, name: &str) -> bool {
     match kind.as_str() {
         "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
@@ -115,9 +116,9 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 }
 
 /// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
-/// either within its 10 s below. Measured: bnb on one_relay_wall gets a plan from its fixed-chain
-/// phase (4.111408 after 3 s: N = 4, the feasibility pump's first rounding) and its full phase
-/// improves it to 2.115453 after 9.2 s of a 30 s run, then no further (the optimum is 2.0614071).
+/// either within its 10 s below. Measured (2026-12-17, release CLI, default `probe_first`): bnb on
+/// one_relay_wall ends at 2.063199 after 10 s and at 2.061614 after 30 s (the optimum is
+/// 2.0614071, which its plain solve reaches within a node limit: see the bnb test at the end).
 fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
     kind.as_str() == "bnb" && name == "one_relay_wall.toml"
 }
@@ -448,4 +449,68 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
         run_pipeline(&s, &zero, &mut ()),
         Err(rccs::pipeline::PipelineError::Options(_))
     ));
+}
+
+/// bnb plans one_relay_wall's optimum with the plain solve, deterministically: one worker and a
+/// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
+/// machine. Measured (2026-12-17): incumbents 2.219137, 2.115168, 2.063172, 2.061614 and the
+/// optimum 2.0614071 after about 1950 nodes (24 s on the 2-core CI machine); the limit leaves
+/// 20 % to spare. bnb cannot prove it (see `skip`: the bound stops 2.7e-6 below the optimum), so
+/// the status is `feasible` with the honest gap, or `optimal` should a later change close it. The
+/// plan is decoded and verified here as the pipeline does.
+#[cfg(feature = "bnb")]
+#[test]
+fn bnb_plans_the_one_relay_wall_optimum_within_a_node_limit() {
+    use rccs::backends::bnb::{BnbBackend, BnbSettings};
+    use rccs::backends::{relative_gap, Backend, SolveOptions};
+    use rccs::formulation::formulate;
+    use rccs::verify::{verify_plan, VerifyOptions};
+
+    let name = "one_relay_wall.toml";
+    let s = scenario(name);
+    let f = formulate(&s, &FormulationOptions::default()).expect("one_relay_wall formulates");
+    let backend = BnbBackend::new(BnbSettings {
+        node_limit: Some(2400),
+        threads: Some(1),
+        ..BnbSettings::default()
+    });
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(600)),
+        ..SolveOptions::default()
+    };
+    let report = backend
+        .solve(&f.model, &options, &mut ())
+        .expect("bnb solves");
+    assert!(
+        matches!(report.status, SolveStatus::Optimal | SolveStatus::Feasible),
+        "{}",
+        report.status
+    );
+    assert!(
+        report.time_s < 600.0,
+        "the node limit, not the time limit, must end the run"
+    );
+    let x = report.x.as_deref().expect("a solution");
+    let plan = f.decode(&s, x);
+    let check = verify_plan(&s, &plan, &VerifyOptions::default());
+    assert!(check.is_valid(), "{check}");
+    let obj = report.objective.expect("objective");
+    let expected = expected_optimum(name).expect("expected.toml records the optimum");
+    assert!(
+        (obj - expected).abs() <= 1e-6 * expected.abs(),
+        "bnb on {name}: {obj}, expected.toml {expected}"
+    );
+    let bound = report.bound.expect("bnb reports its bound");
+    assert!(bound <= obj, "bound {bound} above objective {obj}");
+    // Valid: no plan is better than the proven optimum, up to the verifier's tolerance.
+    assert!(
+        bound <= expected * (1.0 + 1e-9),
+        "bound {bound} above the optimum {expected}"
+    );
+    let gap = report.gap.expect("gap");
+    let convention = relative_gap(Some(obj), Some(bound)).expect("finite");
+    assert!(
+        (gap - convention).abs() <= 1e-12,
+        "gap {gap}, |obj - bound| / |obj| = {convention}"
+    );
 }

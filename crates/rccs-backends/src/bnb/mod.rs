@@ -5,11 +5,12 @@
 //! | module         | concern |
 //! |----------------|---------|
 //! | `problem`      | the model in internal form (minimisation, integral integer bounds, CSR + CSC) |
-//! | `lp`           | clarabel standard form built once, bounds changed per node through `update_b`; safe Lagrangian bounds, re-checked certificates |
+//! | `lp`           | each node's LP reduced to its box (fixed variables as constants, rows the box cannot violate left out); safe Lagrangian bounds and re-checked certificates over the full rows |
 //! | `domain`       | per-node bounds, activity-based bound propagation, reduced-cost fixing |
 //! | `queue`        | best-bound queue with depth-first plunging; node, gap and time limits |
 //! | `branching`    | most-fractional or reliability pseudocost branching ([`Branching`]) |
 //! | `heuristics`   | rounding with propagation, fractional diving, feasibility pump, the MIP start |
+//! | `submip`       | RENS and RINS: small searches of a neighbourhood of the LP point / incumbent |
 //! | `node`         | evaluation of one node |
 //! | `parallel`     | worker threads, deterministic batches or asynchronous |
 //!
@@ -56,11 +57,12 @@ mod node;
 mod parallel;
 mod problem;
 mod queue;
+mod submip;
 
 pub use branching::Branching;
 
 use crate::{Backend, BackendError, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus};
-use branching::SelectParams;
+use branching::{Pseudocosts, SelectParams};
 use heuristics::{propagated_root, Context, Solution};
 use lp::{LpStatus, LpWorker};
 use node::{cutoff, EvalParams};
@@ -70,9 +72,16 @@ use queue::{Limits, Node};
 use rccs_model::ir::MilpModel;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
+use submip::{neighbourhood, search_neighbourhood, NeighbourhoodShares, SubMipLimits};
 
 /// Rounds of the root feasibility pump (each at most two LPs).
 const PUMP_ROUNDS: usize = 20;
+
+/// How much of the free integer variables a RENS/RINS neighbourhood fixes.
+const SUB_MIP_SHARES: NeighbourhoodShares = NeighbourhoodShares {
+    fix: 0.5,
+    min_fixed: 0.3,
+};
 
 /// Settings of the branch-and-bound (the shared [`SolveOptions`] give time limit, gap, threads,
 /// MIP start).
@@ -100,6 +109,13 @@ pub struct BnbSettings {
     pub dive_every: u64,
     /// Interior-point iterations per LP. Default 100.
     pub max_lp_iterations: u32,
+    /// Run RINS around the incumbent at most every this many nodes of the tree (0: never; see
+    /// [`BnbSettings::sub_mip_nodes`]), so that the sub-MIPs take a bounded share of the search.
+    /// RENS (no incumbent yet) or RINS also runs once at the root unless
+    /// [`BnbSettings::sub_mip_nodes`] is 0. Default 1000.
+    pub sub_mip_every: u64,
+    /// Nodes of each RENS/RINS search (0 switches them off). Default 200.
+    pub sub_mip_nodes: u64,
 }
 
 impl Default for BnbSettings {
@@ -115,6 +131,8 @@ impl Default for BnbSettings {
             node_limit: None,
             dive_every: 50,
             max_lp_iterations: 100,
+            sub_mip_every: 1000,
+            sub_mip_nodes: 200,
         }
     }
 }
@@ -209,6 +227,28 @@ fn solve(
         prop_budget: budget,
     };
     let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
+    let gap = options.relative_gap;
+    let params = EvalParams {
+        select: SelectParams {
+            rule: settings.branching,
+            reliability: settings.reliability,
+            strong_candidates: settings.strong_candidates,
+            strong_max_depth: settings.strong_max_depth,
+        },
+        gap,
+        dive_every: settings.dive_every,
+        dive_lps: (p.int_vars.len() / 2).clamp(5, 50),
+        round_every: 10,
+        sub_mip_every: if settings.sub_mip_nodes == 0 {
+            0
+        } else {
+            settings.sub_mip_every
+        },
+        sub_mip: SubMipLimits {
+            nodes: settings.sub_mip_nodes,
+            shares: SUB_MIP_SHARES,
+        },
+    };
     let mut incumbent: Option<Solution> = None;
     let take = |inc: &mut Option<Solution>, s: Option<Solution>, rec: &mut ProgressRecorder<'_>| {
         if let Some(s) = s {
@@ -273,11 +313,27 @@ fn solve(
                         !recorder.should_stop()
                     });
                     take(&mut incumbent, s, recorder);
+                    // RENS without an incumbent, RINS with one.
+                    if settings.sub_mip_nodes > 0 {
+                        let centre = incumbent.as_ref().map(|s| s.1.as_slice());
+                        let sub = neighbourhood(&ctx, &root, x, centre, SUB_MIP_SHARES);
+                        if let Some(sub) = sub {
+                            let s = search_neighbourhood(
+                                &ctx,
+                                &params,
+                                &mut lp,
+                                &sub,
+                                incumbent.as_ref().map(|s| s.0),
+                                &Pseudocosts::new(p.n),
+                                &mut || !recorder.should_stop(),
+                            );
+                            take(&mut incumbent, s, recorder);
+                        }
+                    }
                 }
             }
         }
     }
-    let gap = options.relative_gap;
     let limits = Limits {
         nodes: settings.node_limit,
         gap,
@@ -308,18 +364,7 @@ fn solve(
     let workers = settings.threads.unwrap_or(options.threads).max(1);
     let cfg = SearchConfig {
         ctx,
-        params: EvalParams {
-            select: SelectParams {
-                rule: settings.branching,
-                reliability: settings.reliability,
-                strong_candidates: settings.strong_candidates,
-                strong_max_depth: settings.strong_max_depth,
-            },
-            gap,
-            dive_every: settings.dive_every,
-            dive_lps: (p.int_vars.len() / 2).clamp(5, 50),
-            round_every: 10,
-        },
+        params,
         max_iter: settings.max_lp_iterations,
         workers,
         deterministic: settings.deterministic,

@@ -14,6 +14,8 @@ use super::heuristics::{Context, Solution};
 use super::lp::{LpStatus, LpWorker};
 use super::problem::Problem;
 use super::queue::{BranchInfo, Node};
+use super::submip::{neighbourhood, search_neighbourhood, SubMipLimits};
+use std::sync::Arc;
 
 /// Relative distance between a node's bound and the incumbent above which the node is rounded as
 /// if there were no incumbent.
@@ -24,6 +26,10 @@ const POOR_INCUMBENT_GAP: f64 = 0.1;
 pub(crate) struct Snapshot {
     /// Internal incumbent objective, if any.
     pub incumbent: Option<f64>,
+    /// The incumbent itself (for RINS), if any.
+    pub incumbent_x: Option<Arc<Vec<f64>>>,
+    /// The node of the batch that runs RINS around the incumbent, if any (chosen by the search).
+    pub sub_mip_node: Option<u64>,
     /// Pseudocosts at the start of the batch.
     pub pseudocosts: Pseudocosts,
 }
@@ -41,6 +47,11 @@ pub(crate) struct EvalParams {
     pub dive_lps: usize,
     /// Run rounding at every node while there is no incumbent, else every this many nodes.
     pub round_every: u64,
+    /// Run RINS (see [`super::submip`]) at most every this many nodes once there is an incumbent
+    /// (0: never).
+    pub sub_mip_every: u64,
+    /// Limits of each RINS search.
+    pub sub_mip: SubMipLimits,
 }
 
 /// A child to be created by the merge (which assigns ids).
@@ -217,6 +228,25 @@ pub(crate) fn evaluate(
     if every(params.dive_every) {
         if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, &mut || true) {
             found(&mut res, s, &mut incumbent);
+        }
+    }
+    if snap.sub_mip_node == Some(node.id) {
+        // RINS around the best solution this node knows: its own if rounding or diving found a
+        // better one, else the batch's incumbent.
+        let own = res.solutions.iter().min_by(|a, b| a.0.total_cmp(&b.0));
+        let centre = match (own, snap.incumbent_x.as_deref()) {
+            (Some(s), _) if incumbent == Some(s.0) => Some(s.1.as_slice()),
+            (_, Some(x)) => Some(x.as_slice()),
+            _ => None,
+        };
+        let shares = params.sub_mip.shares;
+        // The neighbourhood lies in the root box, not this node's: it must contain its centre.
+        if let Some(sub) = centre.and_then(|c| neighbourhood(ctx, ctx.root, x, Some(c), shares)) {
+            let pc = &snap.pseudocosts;
+            let s = search_neighbourhood(ctx, params, lp, &sub, incumbent, pc, &mut || true);
+            if let Some(s) = s {
+                found(&mut res, s, &mut incumbent);
+            }
         }
     }
     cut = cutoff(p, params.gap, incumbent);

@@ -67,6 +67,8 @@ struct State {
     dropped: u64,
     dropped_min: f64,
     unbounded: bool,
+    /// The node count when the last RINS was dispatched.
+    last_sub_mip: Option<u64>,
 }
 
 impl State {
@@ -93,6 +95,7 @@ pub(crate) fn search(
         dropped: 0,
         dropped_min: f64::INFINITY,
         unbounded: false,
+        last_sub_mip: None,
     };
     st.queue.push(root);
     let workers = cfg.workers.max(1);
@@ -166,11 +169,17 @@ pub(crate) fn search(
                     workers.saturating_sub(in_flight.len())
                 };
                 if want > 0 {
+                    let nodes = st.queue.take(want);
+                    let sub_mip_node = sub_mip_due(cfg, &mut st)
+                        .then(|| nodes.first().map(|n| n.id))
+                        .flatten();
                     let snap = Arc::new(Snapshot {
                         incumbent: st.inc_value(),
+                        incumbent_x: st.incumbent.as_ref().map(|s| Arc::new(s.1.clone())),
+                        sub_mip_node,
                         pseudocosts: st.pc.clone(),
                     });
-                    for node in st.queue.take(want) {
+                    for node in nodes {
                         in_flight.insert(next_slot, node.bound);
                         let job = Job {
                             slot: next_slot,
@@ -234,6 +243,22 @@ pub(crate) fn search(
         dropped: st.dropped,
         unbounded: st.unbounded,
     }
+}
+
+/// Whether the next dispatch runs RINS: once there is an incumbent, then at most every
+/// [`EvalParams::sub_mip_every`] nodes, so that the sub-MIPs take a bounded share of the search
+/// (each searches [`SubMipLimits::nodes`](super::submip::SubMipLimits) nodes at most). Books the
+/// decision.
+fn sub_mip_due(cfg: &SearchConfig<'_>, st: &mut State) -> bool {
+    let every = cfg.params.sub_mip_every;
+    if every == 0 || st.incumbent.is_none() {
+        return false;
+    }
+    let due = st.last_sub_mip.is_none_or(|at| st.nodes >= at + every);
+    if due {
+        st.last_sub_mip = Some(st.nodes);
+    }
+    due
 }
 
 fn merge(
