@@ -216,7 +216,8 @@ fn node_limit_gives_feasible() {
         r.status,
         SolveStatus::Feasible | SolveStatus::NoSolution | SolveStatus::Optimal
     ));
-    assert!(r.nodes.expect("nodes") <= 5 + 4);
+    // The limit is exact: a deterministic batch is cut to what the limit leaves.
+    assert!(r.nodes.expect("nodes") <= 5, "{:?} nodes", r.nodes);
     common::check_report(&model, &r);
 }
 

@@ -168,6 +168,14 @@ pub(crate) fn search(
                 } else {
                     workers.saturating_sub(in_flight.len())
                 };
+                // Never more nodes than the node limit leaves (a batch would overshoot it).
+                let want = match cfg.limits.nodes {
+                    Some(limit) => {
+                        let left = limit.saturating_sub(st.nodes + in_flight.len() as u64);
+                        want.min(usize::try_from(left).unwrap_or(usize::MAX))
+                    }
+                    None => want,
+                };
                 if want > 0 {
                     let nodes = st.queue.take(want);
                     let sub_mip_node = sub_mip_due(cfg, &mut st)
