@@ -15,7 +15,11 @@
 //! - **Lines.** A line whose first character is `*` is a comment, blank lines are skipped. A line
 //!   starting in column 1 is a section header (`NAME`, `OBJSENSE`, `ROWS`, `COLUMNS`, `RHS`,
 //!   `RANGES`, `BOUNDS`, `ENDATA`); data lines start with white space and are split on white
-//!   space (free MPS: names contain no spaces). Anything after `ENDATA` is ignored.
+//!   space (free MPS: names contain no spaces). A field that starts with `$` or `*` begins a
+//!   trailing comment (`C0 R1 -1.0 $ note`, as in HiGHS's test files) unless it is the line's
+//!   first field, the row name a ROWS line declares, or an already declared row or column name:
+//!   models whose names start with these characters read as before. Anything after `ENDATA` is
+//!   ignored.
 //! - **Sections.** `NAME` must come first (its rest of line, trimmed, is the model name, possibly
 //!   empty); `OBJSENSE` (either `OBJSENSE MAX` on one line or `OBJSENSE` followed by a data line
 //!   `MAX`/`MIN`/`MAXIMIZE`/`MINIMIZE`) may appear anywhere after it; `ROWS` then `COLUMNS` are
@@ -25,7 +29,8 @@
 //!   dropped together with their COLUMNS/RHS/RANGES entries. Row names must be unique.
 //! - **COLUMNS.** `column row value [row value]`; a column's entries must be contiguous; a
 //!   repeated `(row, column)` entry is an error; zero values declare the column but store nothing.
-//!   `'MARKER' 'INTORG'` / `'MARKER' 'INTEND'` delimit integer columns.
+//!   `'MARKER' 'INTORG'` / `'MARKER' 'INTEND'` delimit integer columns; the end of COLUMNS
+//!   closes a block without `INTEND` (as HiGHS does).
 //! - **Integer columns without bounds.** Following HiGHS's free-MPS reader (`src/io/HMpsFF.cpp`,
 //!   ERGO-Code/HiGHS): a column created inside `INTORG`/`INTEND` is flagged binary
 //!   (`col_binary.push_back(integral_cols && kintegerVarsInColumnsAreBinary);` with
@@ -45,7 +50,7 @@
 //!   bound is still the default 0 sets the lower bound to `-inf` (the usual MPS convention of CPLEX
 //!   and SCIP; HiGHS's reader has no such rule). Setting the same side of a column twice is an
 //!   error. Numbers are Rust `f64` literals (`inf`/`infinity` allowed where a bound may be
-//!   infinite, NaN never); `1e30` stays `1e30`.
+//!   infinite, NaN never) or Fortran-style exponents (`1.0D3`); `1e30` stays `1e30`.
 //! - Every variable and row goes into one family, `"mps"`.
 //!
 //! # Writer
@@ -361,10 +366,12 @@ impl<'a> Reader<'a> {
                     n += 1;
                 }
                 if n <= buf.len() {
+                    let n = self.comment_start(&buf[..n]);
                     self.data(&buf[..n])?;
                 } else {
                     let fields: Vec<&'a str> = raw.split_whitespace().collect();
-                    self.data(&fields)?;
+                    let n = self.comment_start(&fields);
+                    self.data(&fields[..n])?;
                 }
             }
         }
@@ -380,6 +387,22 @@ impl<'a> Reader<'a> {
         self.finish()
     }
 
+    /// The number of fields of a data line before its trailing comment, if any: the first field
+    /// that starts with `$` or `*` and is neither the line's first field (nor, in ROWS, the name
+    /// being declared) nor a declared row or column name. Declared names always win, so a model
+    /// whose names start with these characters reads as before.
+    fn comment_start(&self, f: &[&str]) -> usize {
+        let first = if self.section == Section::Rows { 2 } else { 1 };
+        (first..f.len())
+            .find(|&k| {
+                let t = f[k];
+                (t.starts_with('$') || t.starts_with('*'))
+                    && !self.row_index.contains_key(t)
+                    && !self.col_index.contains_key(t)
+            })
+            .unwrap_or(f.len())
+    }
+
     /// Handles a section header; returns `true` at ENDATA.
     fn header(&mut self, raw: &'a str) -> Result<bool, MpsError> {
         let mut words = raw.split_whitespace();
@@ -390,14 +413,9 @@ impl<'a> Reader<'a> {
                 "expected the NAME section first, found '{keyword}'"
             ));
         }
-        // Leaving COLUMNS: an integer block must be closed.
+        // Leaving COLUMNS ends an integer block that 'INTEND' did not close (as in HiGHS).
         if self.section == Section::Columns {
-            if let Some(open) = self.int_block {
-                return self.err(format!(
-                    "the integer block opened by 'INTORG' on line {open} is not closed by \
-                     'INTEND' before {keyword}"
-                ));
-            }
+            self.int_block = None;
         }
         if self.section == Section::ObjSense && !self.objsense_data && keyword != "ENDATA" {
             // `OBJSENSE` alone followed directly by another section: allowed only if the sense
@@ -593,7 +611,13 @@ impl<'a> Reader<'a> {
 
     /// Parses a number; `what` (built only on error) says what the number is.
     fn number(&self, token: &str, what: &dyn Fn() -> String) -> Result<f64, MpsError> {
-        match token.parse::<f64>() {
+        let parsed = token
+            .parse::<f64>()
+            .or_else(|e| match fortran_exponent(token) {
+                Some(t) => t.parse::<f64>(),
+                None => Err(e),
+            });
+        match parsed {
             Ok(v) if !v.is_nan() => Ok(v),
             _ => self.err(format!(
                 "bad number '{token}' for {}: expected a number",
@@ -1015,6 +1039,24 @@ impl<'a> Reader<'a> {
 // ---------------------------------------------------------------------------------------------
 
 /// Shortest representation of `v` that parses back to the same `f64` (`1.0` is written `1`).
+/// A number written with a Fortran exponent (`1.0D3`, `2d-1`) in Rust syntax, if it is one.
+fn fortran_exponent(token: &str) -> Option<String> {
+    let k = token.find(['d', 'D'])?;
+    let (mantissa, exponent) = (&token[..k], &token[k + 1..]);
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    let exponent_ok = digits(exponent.strip_prefix(['+', '-']).unwrap_or(exponent));
+    let mantissa_ok = mantissa
+        .strip_prefix(['+', '-'])
+        .unwrap_or(mantissa)
+        .split_once('.')
+        .map_or(digits(mantissa.trim_start_matches(['+', '-'])), |(a, b)| {
+            (digits(a) || a.is_empty())
+                && (digits(b) || b.is_empty())
+                && !(a.is_empty() && b.is_empty())
+        });
+    (exponent_ok && mantissa_ok).then(|| format!("{mantissa}e{exponent}"))
+}
+
 fn num(v: f64) -> Num {
     Num(v)
 }
@@ -1362,11 +1404,6 @@ ENDATA
             "'INTEND' without",
         );
         fails_at(
-            &BASE.replace(" y c1 1 c2 1", " M 'MARKER' 'INTORG'\n y c1 1 c2 1"),
-            10,
-            "opened by 'INTORG' on line 8 is not closed",
-        );
-        fails_at(
             &BASE.replace(" y c1 1 c2 1", " M 'MARKER' 'INTXXX'"),
             8,
             "unknown marker 'INTXXX'",
@@ -1607,6 +1644,41 @@ ENDATA
         assert_eq!(m.num_vars(), 0);
         let m = read("\u{feff}NAME bom\nROWS\nCOLUMNS\nENDATA\n").unwrap();
         assert_eq!(m.name(), "bom");
+    }
+
+    #[test]
+    fn trailing_comments_and_fortran_exponents() {
+        // HiGHS's check/instances/comment.mps and dD2e.mps.
+        let text = "NAME c\nROWS\n N  COST $Comment\n G  R0\n G  R1 *Comment\nCOLUMNS\n    C0 R0 1.0 COST -1.0 $Comment\n    C0 R1 -1.0 $Comment\n    C1 R0 1.0 COST -2.0 *Comment\nRHS\n    DEMANDS R0 1.0 R1 -2.0 $Comment\nBOUNDS\n UP SERVINGS C0 1.0D3 $Comment\n UP SERVINGS C1 2.5d-1\nENDATA\n";
+        let m = read(text).unwrap();
+        assert_eq!(m.num_rows(), 2);
+        assert_eq!(m.nnz(), 3);
+        assert_eq!(m.objective().coefficients, vec![-1.0, -2.0]);
+        assert_eq!(m.vars()[0].upper, 1000.0);
+        assert_eq!(m.vars()[1].upper, 0.25);
+        assert_eq!(m.rows()[1].lower, -2.0);
+        // Declared names starting with '$' or '*' are names, not comments.
+        let text = "NAME\nROWS\n N $obj\n L *r $c\nCOLUMNS\n $x $obj 1 *r 2 * c\n *y *r 1\nRHS\n $rhs *r 4\nBOUNDS\n UP BND $x 3 $c\nENDATA\n";
+        let m = read(text).unwrap();
+        assert_eq!(m.rows()[0].name, "*r");
+        assert_eq!(m.rows()[0].upper, 4.0);
+        assert_eq!(m.nnz(), 2);
+        assert_eq!(m.objective().coefficients, vec![1.0, 0.0]);
+        assert_eq!(m.vars()[0].name, "$x");
+        assert_eq!(m.vars()[0].upper, 3.0);
+        assert_eq!(read(&write_mps(&m)).unwrap(), m);
+        for bad in ["1.0D", "D3", "1.0Dx", ".D3", "1.0D3.5"] {
+            assert!(fortran_exponent(bad).is_none(), "{bad}");
+        }
+        assert_eq!(fortran_exponent("-.5D+2").as_deref(), Some("-.5e+2"));
+    }
+
+    #[test]
+    fn an_unclosed_integer_block_ends_with_columns() {
+        // As in HiGHS (its check/instances/infeasible-mip1.mps has no INTEND).
+        let m = read(&BASE.replace(" y c1 1 c2 1", " M 'MARKER' 'INTORG'\n y c1 1 c2 1")).unwrap();
+        assert_eq!(m.vars()[1].kind, VarKind::Binary);
+        assert_eq!(m.vars()[0].kind, VarKind::Continuous);
     }
 
     fn rich_model() -> MilpModel {
