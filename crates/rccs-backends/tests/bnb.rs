@@ -513,3 +513,18 @@ mod against_highs {
 fn incumbents_carry_their_solutions() {
     common::solutions_in_events(&BnbBackend::default(), "flugpl.mps");
 }
+
+/// netlib's STANDATA (an LP, copied from HiGHS's `check/instances`; optimum 1257.6995): clarabel's
+/// point meets its own tolerances, which are relative to the data's norms, but violates a row by
+/// 1.2e-6, above the checker's 1e-6; the completion then solves again at tighter tolerances.
+/// Before that re-solve bnb reported `no_solution` after 0.04 s.
+#[test]
+fn lp_points_are_polished_until_the_checker_accepts_them() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/standata.mps");
+    let model = rccs_model::ir::mps::read_mps_file(path).expect("standata.mps reads");
+    let report = BnbBackend::default()
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    common::check_report(&model, &report);
+    assert_optimal(&report, 1257.6995);
+}

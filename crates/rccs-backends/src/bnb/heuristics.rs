@@ -7,7 +7,7 @@
 //! variable bounds, and the whole vector is checked.
 
 use super::domain::{propagate, propagate_from, Domain};
-use super::lp::{LpStatus, LpWorker};
+use super::lp::{LpResult, LpStatus, LpWorker};
 use super::problem::{Problem, INT_TOL};
 use crate::MipStart;
 use rccs_model::ir::check::{check_solution, Tolerances};
@@ -48,19 +48,25 @@ impl Context<'_> {
         if !self.has_continuous() {
             return self.accept(d.lb.clone());
         }
-        let r = lp.solve(d);
-        if r.status != LpStatus::Optimal {
-            return None;
-        }
-        let mut x = r.x?;
-        for (j, xj) in x.iter_mut().enumerate() {
-            *xj = if p.integer[j] {
-                d.lb[j]
-            } else {
-                xj.clamp(p.lb[j], p.ub[j])
-            };
-        }
+        let point = |r: LpResult| {
+            if r.status != LpStatus::Optimal {
+                return None;
+            }
+            let mut x = r.x?;
+            for (j, xj) in x.iter_mut().enumerate() {
+                *xj = if p.integer[j] {
+                    d.lb[j]
+                } else {
+                    xj.clamp(p.lb[j], p.ub[j])
+                };
+            }
+            Some(x)
+        };
+        let x = point(lp.solve(d))?;
+        // An interior-point solution meets clarabel's tolerances, which are relative to the
+        // data's norms; when that is not within the checker's, solve again more precisely.
         self.accept(x)
+            .or_else(|| point(lp.solve_precise(d)).and_then(|x| self.accept(x)))
     }
 
     /// Rounds the integer variables of `x`, most nearly integral first, propagating after each

@@ -113,12 +113,20 @@ struct Reduced {
     solver: DefaultSolver<f64>,
 }
 
+/// clarabel's feasibility and gap tolerances of [`LpWorker::solve_precise`] (default 1e-8).
+const PRECISE_TOL: f64 = 1e-11;
+
+/// The least iteration limit of [`LpWorker::solve_precise`].
+const PRECISE_MAX_ITER: u32 = 200;
+
 /// One thread's LP machinery: builds and solves the reduced relaxation of a node's box.
 pub(crate) struct LpWorker<'p> {
     problem: &'p Problem,
     stop: Arc<AtomicBool>,
     deadline: Option<Instant>,
     max_iter: u32,
+    /// Solve with [`PRECISE_TOL`] (see [`LpWorker::solve_precise`]).
+    precise: bool,
     /// LP solves so far.
     pub solves: u64,
     /// Interior-point iterations so far.
@@ -181,6 +189,7 @@ impl<'p> LpWorker<'p> {
             stop,
             deadline,
             max_iter,
+            precise: false,
             solves: 0,
             iterations: 0,
             seconds: 0.0,
@@ -193,13 +202,22 @@ impl<'p> LpWorker<'p> {
     }
 
     fn settings(&self) -> DefaultSettings<f64> {
+        let default = DefaultSettings::<f64>::default();
+        let (tol, max_iter) = if self.precise {
+            (PRECISE_TOL, self.max_iter.max(PRECISE_MAX_ITER))
+        } else {
+            (default.tol_feas, self.max_iter)
+        };
         DefaultSettings::<f64> {
             input_sparse_dropzeros: false,
             verbose: false,
             presolve_enable: false,
-            max_iter: self.max_iter,
+            max_iter,
             max_threads: 1,
-            ..DefaultSettings::default()
+            tol_feas: tol,
+            tol_gap_abs: tol.min(default.tol_gap_abs),
+            tol_gap_rel: tol.min(default.tol_gap_rel),
+            ..default
         }
     }
 
@@ -415,6 +433,18 @@ impl<'p> LpWorker<'p> {
         }
         self.statuses[(status as usize).min(11)] += 1;
         status
+    }
+
+    /// Like [`LpWorker::solve`], with clarabel's feasibility and gap tolerances at [`PRECISE_TOL`]
+    /// instead of 1e-8 (and at least [`PRECISE_MAX_ITER`] iterations). For completing a solution
+    /// whose first LP point failed the IR's checker: clarabel's tolerances are relative to the
+    /// data's norms, so on LPs with right-hand sides of 1e3..1e5 its points violate rows by
+    /// 1e-6..6e-5 (HiGHS's test LPs standata, shell, 80bau3b), above the checker's 1e-6.
+    pub fn solve_precise(&mut self, d: &Domain) -> LpResult {
+        self.precise = true;
+        let r = self.solve(d);
+        self.precise = false;
+        r
     }
 
     /// Solves the LP relaxation over the box `d`.
