@@ -80,7 +80,9 @@
 //! CBC's status is trusted only with the gap it implies (CBC has reported "optimal" after a time stop):
 //!
 //! - "linear relaxation unbounded" (secondary status 7 or `isContinuousUnbounded`) → unbounded;
-//! - proven infeasible (secondary status 1 or `isProvenInfeasible`) → infeasible;
+//! - proven infeasible (secondary status 1 or `isProvenInfeasible`) → infeasible, once the LP
+//!   relaxation solved again without scaling and presolve is not unbounded (else unbounded: Clp's
+//!   dual simplex has called an unbounded LP infeasible, see `confirm_infeasible`);
 //! - a solution → optimal if the bound-implied gap is within the requested gap (`|objective − bound| ≤
 //!   g·|objective|`, or `≤ 1e-9·max(1, |objective|)`, round-off on an objective near 0 — CBC's own
 //!   default absolute gap is `1e-10`), or if the model has no integer variable and CBC proved the LP
@@ -244,10 +246,49 @@ impl Backend for CbcBackend {
             set_start(&mut cbc, &problem, start)?;
         }
         cbc.solve();
-        let outcome = problem.outcome(&cbc, options.relative_gap);
+        let outcome = problem.outcome(&cbc, options.relative_gap)?;
         drop(cbc);
-        outcome
+        if outcome.status == SolveStatus::Infeasible {
+            return confirm_infeasible(model, options, recorder, outcome);
+        }
+        Ok(outcome)
     }
+}
+
+/// Re-checks CBC's "infeasible" on the LP relaxation, solved again without scaling and presolve:
+/// Clp's dual simplex can end an *unbounded* LP as "primal infeasible" (HiGHS's test LP gas11:
+/// objective −8e24 and "Problem is infeasible" with scaling, "Problem is unbounded" without).
+/// An unbounded relaxation makes the model unbounded or infeasible, so the outcome becomes
+/// [`SolveStatus::Unbounded`] (whose documented meaning covers "infeasible or unbounded, the
+/// solver could not tell"); an infeasible or optimal relaxation, a limit or a failed re-check keeps
+/// CBC's "infeasible" (a feasible relaxation says nothing against an infeasible MILP). Costs one
+/// LP per infeasible result; called with the CBC lock held.
+fn confirm_infeasible(
+    model: &MilpModel,
+    options: &SolveOptions,
+    recorder: &mut ProgressRecorder<'_>,
+    infeasible: RawOutcome,
+) -> Result<RawOutcome, BackendError> {
+    let seconds = recorder.remaining_s();
+    if seconds.is_some_and(|s| s < MIN_SECONDS) || recorder.should_stop() {
+        return Ok(infeasible);
+    }
+    let relaxed = Problem::relaxation(model)?;
+    let mut cbc = Model::new();
+    relaxed.load(&mut cbc);
+    configure(&mut cbc, options, seconds)?;
+    cbc.set_parameter(c"scaling", c"off");
+    cbc.set_parameter(c"presolve", c"off");
+    cbc.solve();
+    let check = relaxed.outcome(&cbc, options.relative_gap);
+    drop(cbc);
+    Ok(match check {
+        Ok(r) if r.status == SolveStatus::Unbounded => RawOutcome {
+            nodes: infeasible.nodes,
+            ..r
+        },
+        _ => infeasible,
+    })
 }
 
 /// Waits for [`CBC_LOCK`], ticking the recorder; `None` when the deadline passes or a stop is requested.
@@ -433,12 +474,21 @@ struct Problem<'m> {
 
 impl<'m> Problem<'m> {
     fn new(model: &'m MilpModel) -> Result<Self, BackendError> {
+        Self::with_integrality(model, true)
+    }
+
+    /// The LP relaxation of `model`, loaded like a pure LP (see [`confirm_infeasible`]).
+    fn relaxation(model: &'m MilpModel) -> Result<Self, BackendError> {
+        Self::with_integrality(model, false)
+    }
+
+    fn with_integrality(model: &'m MilpModel, integral: bool) -> Result<Self, BackendError> {
         let csc = model.csc();
         let sign = match model.objective().sense {
             Sense::Minimize => 1.0,
             Sense::Maximize => -1.0,
         };
-        let has_integers = model.has_integers();
+        let has_integers = integral && model.has_integers();
         let mut start = csc
             .starts
             .iter()
@@ -496,9 +546,11 @@ impl<'m> Problem<'m> {
             Some(&self.rowlb),
             Some(&self.rowub),
         );
-        for (j, v) in self.model.vars().iter().enumerate() {
-            if v.kind.is_integral() {
-                cbc.set_integer(j);
+        if self.has_integers {
+            for (j, v) in self.model.vars().iter().enumerate() {
+                if v.kind.is_integral() {
+                    cbc.set_integer(j);
+                }
             }
         }
         if !self.has_integers {

@@ -334,3 +334,22 @@ fn infeasible_full_start_is_ignored() {
     assert_eq!(report.status, SolveStatus::Optimal);
     assert!(close(report.objective.expect("objective"), 10.0, 1e-9));
 }
+
+/// HiGHS's test LP gas11 (copied from its `check/instances`) is unbounded (HiGHS and microlp say
+/// so); Clp's dual simplex ends it as "primal infeasible" with objective −8e24, so CBC's own answer
+/// is "infeasible". The backend re-checks every "infeasible" on the LP relaxation without scaling
+/// and presolve, which finds it unbounded. An infeasible MILP stays infeasible.
+#[test]
+fn an_unbounded_lp_that_clp_calls_infeasible_is_unbounded() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/gas11.mps");
+    let model = rccs_model::ir::mps::read_mps_file(path).expect("gas11.mps reads");
+    let report = CbcBackend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Unbounded, "{report:?}");
+    let infeasible = load("infeasible-mip0.mps");
+    let report = CbcBackend
+        .solve(&infeasible, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Infeasible);
+}

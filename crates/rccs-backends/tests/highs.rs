@@ -4,6 +4,7 @@
 mod common;
 
 use rccs_backends::highs_backend::HighsBackend;
+use rccs_backends::{Backend, SolveOptions, SolveStatus};
 
 backend_tests! {
     make: HighsBackend,
@@ -100,4 +101,15 @@ fn version_is_reported() {
 #[test]
 fn incumbents_carry_their_solutions() {
     common::solutions_in_events(&HighsBackend, "flugpl.mps");
+}
+
+/// The unbounded test LP gas11 (see `tests/cbc.rs`, where CBC's LP solver gets it wrong).
+#[test]
+fn gas11_is_unbounded() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/gas11.mps");
+    let model = rccs_model::ir::mps::read_mps_file(path).expect("gas11.mps reads");
+    let report = HighsBackend
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Unbounded, "{report:?}");
 }
