@@ -528,3 +528,17 @@ fn lp_points_are_polished_until_the_checker_accepts_them() {
     common::check_report(&model, &report);
     assert_optimal(&report, 1257.6995);
 }
+
+/// HiGHS's test LP ex72a is infeasible; clarabel's Farkas ray has coefficients of about 1e-11 with
+/// the wrong sign on columns without upper bound, so the exact re-check gives `-inf`. Without them
+/// the ray proves that no point within a radius of at least 1e9 satisfies the rows, which bnb
+/// accepts (see `LpWorker::farkas`); before, it reported `no_solution` after 0.03 s.
+#[test]
+fn farkas_rays_with_tiny_wrong_signs_prove_infeasibility() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/ex72a.mps");
+    let model = rccs_model::ir::mps::read_mps_file(path).expect("ex72a.mps reads");
+    let report = BnbBackend::default()
+        .solve(&model, &SolveOptions::default(), &mut ())
+        .expect("solve");
+    assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
+}

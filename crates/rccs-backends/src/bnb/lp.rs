@@ -28,7 +28,9 @@
 //! `Solved`/`AlmostSolved` LP, the bound falls back to `min(primal, dual objective)` padded by
 //! `1e-6 · (1 + |objective|)` (then [`LpResult::lagrangian`] is `-inf` and no reduced-cost fixing is
 //! done). Infeasibility is accepted only through
-//! a Farkas ray that we re-check over the node box ([`LpStatus::Infeasible`]); unboundedness only
+//! a Farkas ray that we re-check over the node box ([`LpStatus::Infeasible`]; where the ray's tiny
+//! coefficients on columns without bound have the wrong sign, as infeasibility of every point
+//! within a radius of 1e9 on those columns: see `LpWorker::farkas`); unboundedness only
 //! through a re-checked recession direction ([`LpStatus::Unbounded`]). Everything else —
 //! `MaxIterations`, `NumericalError`, `InsufficientProgress`, an unverified `Almost*Infeasible` — is
 //! [`LpStatus::Failed`], which never prunes a node.
@@ -112,6 +114,15 @@ struct Reduced {
     rows: Vec<(usize, Side)>,
     solver: DefaultSolver<f64>,
 }
+
+/// Relative size (to the largest) below which a Farkas coefficient pushing towards an infinite
+/// bound is taken as zero (see [`LpWorker::farkas`]).
+const FARKAS_DROP: f64 = 1e-8;
+
+/// The least radius (times the largest finite bound magnitude, at least 1) within which a Farkas
+/// ray with dropped coefficients must prove infeasibility (see [`LpWorker::farkas`]). A chosen
+/// figure: the inverse of the IR checker's relative tolerance 1e-9.
+const FARKAS_RADIUS: f64 = 1e9;
 
 /// clarabel's feasibility and gap tolerances of [`LpWorker::solve_precise`] (default 1e-8).
 const PRECISE_TOL: f64 = 1e-11;
@@ -609,13 +620,47 @@ impl<'p> LpWorker<'p> {
 
     /// Re-checks a Farkas ray given as row multipliers: `min over the box of (Aᵀy)·x - b·z > 0`
     /// proves infeasibility.
+    ///
+    /// An interior-point ray is approximate, so a column with an infinite bound can get a tiny
+    /// coefficient `r_j` of the wrong sign (HiGHS's test LPs box1, ex72a, klein1: `|r_j|` about
+    /// 1e-11 where `max |r| = 0.2`), which makes the minimum `-inf`. Such coefficients, at most
+    /// [`FARKAS_DROP`] · `max |r|`, are then taken as 0: with `v > 0` the minimum without them and `e`
+    /// the sum of their sizes, the ray proves that no point with `|x_j| < v / e` on those columns
+    /// satisfies the rows. That is accepted as infeasibility when `v / e` is at least
+    /// [`FARKAS_RADIUS`] (and `max(1, |finite bounds|)` times it), far beyond the magnitudes a
+    /// model's solution can have within the checker's tolerances.
     fn farkas(&self, d: &Domain, m: &Multipliers) -> bool {
         if m.y.iter().any(|v| !v.is_finite()) || !m.constant.is_finite() {
             return false;
         }
-        let (boxmin, _, s2) = self.box_min(d, &m.y, None);
+        let (boxmin, r, s2) = self.box_min(d, &m.y, None);
+        let margin = |value: f64, s2: f64| {
+            value.is_finite() && value > 1e-9 * (1.0 + m.scale + s2) && value > 0.0
+        };
         let value = m.constant + boxmin;
-        value.is_finite() && value > 1e-9 * (1.0 + m.scale + s2) && value > 0.0
+        if value.is_finite() {
+            return margin(value, s2);
+        }
+        // Drop the tiny coefficients that push towards an infinite bound.
+        let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let (mut total, mut scale, mut dropped, mut magnitude) = (0.0, 0.0, 0.0, 1.0f64);
+        for (j, &rj) in r.iter().enumerate() {
+            if rj == 0.0 {
+                continue;
+            }
+            let bound = if rj > 0.0 { d.lb[j] } else { d.ub[j] };
+            if bound.is_finite() {
+                total += rj * bound;
+                scale += (rj * bound).abs();
+                magnitude = magnitude.max(bound.abs());
+            } else if rj.abs() <= FARKAS_DROP * rmax {
+                dropped += rj.abs();
+            } else {
+                return false;
+            }
+        }
+        let value = m.constant + total;
+        margin(value, scale) && value / dropped >= FARKAS_RADIUS * magnitude
     }
 
     /// Re-checks a recession direction `dx` (clarabel's dual-infeasibility certificate): `c·dx < 0`,
