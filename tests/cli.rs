@@ -137,6 +137,7 @@ fn usage_errors_exit_2() {
         vec!["plan", wall, "--restricted-share", "half"],
         vec!["plan", wall, "--los", "sampled:0"],
         vec!["plan", wall, "--chain", "loose"],
+        vec!["plan", wall, "--solver-log", "chatty"],
         vec!["inspect", wall, "--heading", "north"],
         vec!["export", wall],
         vec!["verify", wall],
@@ -460,6 +461,19 @@ fn solve_mps_of_an_infeasible_model_exits_1() {
     let solved: Value = serde_json::from_str(&stdout(&o)).expect("JSON");
     assert_eq!(solved["status"], "infeasible");
     assert!(solved["objective"].is_null());
+    // A solver log would break the JSON on stdout: refused, with the reason.
+    let o = rccs(&["solve-mps", s(&mps), "--json", "--solver-log", "normal"]);
+    expect_code(&o, 2, "solve-mps --json --solver-log normal");
+    assert!(stderr(&o).contains("cannot be combined with --solver-log"));
+    // The solver's own log (HiGHS, the default backend where compiled in, prints its banner) on
+    // request only.
+    if cfg!(feature = "highs") {
+        let o = rccs(&["solve-mps", s(&mps), "--quiet", "--solver-log", "normal"]);
+        expect_code(&o, 1, "solve-mps --solver-log normal");
+        assert!(stdout(&o).contains("Running HiGHS"), "{}", stdout(&o));
+        let o = rccs(&["solve-mps", s(&mps), "--quiet"]);
+        assert!(!stdout(&o).contains("Running HiGHS"), "{}", stdout(&o));
+    }
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Command-line arguments shared by several commands: solver settings and formulation choices.
 
 use clap::Args;
-use rccs::backends::BackendKind;
+use rccs::backends::{BackendKind, Verbosity};
 use rccs::formulation::{
     ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
 };
@@ -72,6 +72,22 @@ pub struct SolverArgs {
     /// Random seed handed to the solver.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
+    /// The solver's own log, in its own format on stdout/stderr: quiet, normal or verbose (bnb
+    /// prints none).
+    #[arg(long, value_name = "LEVEL", value_parser = parse_verbosity, default_value = "quiet")]
+    pub solver_log: Verbosity,
+}
+
+/// Parses `quiet`, `normal` or `verbose`.
+fn parse_verbosity(s: &str) -> Result<Verbosity, String> {
+    match s.trim().to_ascii_lowercase().as_str() {
+        "quiet" => Ok(Verbosity::Quiet),
+        "normal" => Ok(Verbosity::Normal),
+        "verbose" => Ok(Verbosity::Verbose),
+        other => Err(format!(
+            "unknown solver log level '{other}' (expected quiet, normal or verbose)"
+        )),
+    }
 }
 
 /// Parses `separating_lines`, `faces` or `sampled:N` (N ≥ 1).

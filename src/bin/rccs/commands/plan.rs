@@ -128,6 +128,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         restricted_portfolio: args.portfolio as usize,
         restricted_share: args.restricted_share,
         probe_share: args.probe_share,
+        verbosity: args.solver.solver_log,
         ..PipelineOptions::default()
     };
     let out = args

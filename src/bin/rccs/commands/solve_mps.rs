@@ -5,7 +5,7 @@ use crate::exit::{CliError, Exit, OrExit};
 use crate::progress::{Progress, ProgressMode};
 use crate::report::MpsReport;
 use clap::Args;
-use rccs::backends::{SolveOptions, SolveStatus};
+use rccs::backends::{SolveOptions, SolveStatus, Verbosity};
 use rccs::ir::mps::read_mps_file;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -19,7 +19,7 @@ pub struct SolveMpsArgs {
     /// Solver settings.
     #[command(flatten)]
     pub solver: SolverArgs,
-    /// Print the report as JSON on stdout (and nothing else there).
+    /// Print the report as JSON on stdout (and nothing else there; so not with a solver log).
     #[arg(long)]
     pub json: bool,
     /// Print only the final summary (no live progress).
@@ -32,6 +32,11 @@ pub struct SolveMpsArgs {
 
 /// Runs `rccs solve-mps`: exit 0 with a solution, 1 without one.
 pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
+    if args.json && args.solver.solver_log != Verbosity::Quiet {
+        return Err(CliError::bad_input(
+            "--json prints only JSON on stdout, so it cannot be combined with --solver-log",
+        ));
+    }
     let model = read_mps_file(&args.file).or_exit(Exit::BadInput)?;
     let stats = model.statistics();
     let options = SolveOptions {
@@ -39,6 +44,7 @@ pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
         relative_gap: args.solver.gap,
         threads: args.solver.threads as usize,
         seed: args.solver.seed,
+        verbosity: args.solver.solver_log,
         ..SolveOptions::default()
     };
     let mode = ProgressMode::detect(args.quiet || args.json);
