@@ -72,8 +72,8 @@ pub struct SolverArgs {
     /// Random seed handed to the solver.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
-    /// The solver's own log, in its own format on stdout/stderr: quiet, normal or verbose (bnb
-    /// prints none).
+    /// The solver's own log, in its own format on stdout/stderr: quiet, normal or verbose (HiGHS
+    /// and CBC; microlp and bnb print none).
     #[arg(long, value_name = "LEVEL", value_parser = parse_verbosity, default_value = "quiet")]
     pub solver_log: Verbosity,
 }
