@@ -515,9 +515,10 @@ fn incumbents_carry_their_solutions() {
 }
 
 /// netlib's STANDATA (an LP, copied from HiGHS's `check/instances`; optimum 1257.6995): clarabel's
-/// point meets its own tolerances, which are relative to the data's norms, but violates a row by
-/// 1.2e-6, above the checker's 1e-6; the completion then solves again at tighter tolerances.
-/// Before that re-solve bnb reported `no_solution` after 0.04 s.
+/// point, clamped to the bounds, violates a row by 1.2e-6, above the checker's 1e-6; the completion
+/// then tries the point with values within half the checker's tolerance of their bounds left as
+/// they are, and solves again at tighter tolerances. Before both, bnb reported `no_solution` after
+/// 0.04 s.
 #[test]
 fn lp_points_are_polished_until_the_checker_accepts_them() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/standata.mps");

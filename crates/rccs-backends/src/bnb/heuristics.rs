@@ -48,25 +48,48 @@ impl Context<'_> {
         if !self.has_continuous() {
             return self.accept(d.lb.clone());
         }
-        let point = |r: LpResult| {
-            if r.status != LpStatus::Optimal {
-                return None;
-            }
-            let mut x = r.x?;
+        // How far outside its bounds a continuous value may stay: half the checker's tolerance.
+        let slack = 0.5 * Tolerances::default().absolute;
+        // The LP point with the integers at their fixed values and the continuous values clamped
+        // to their bounds; then, if different, the point with only the values farther than
+        // `slack` outside clamped (clamping a value 1e-10 below 0 moves a row with coefficient
+        // 1e4 by 1e-6: netlib's perold).
+        let points = |r: LpResult| -> Vec<Vec<f64>> {
+            let Some(mut x) = r.x.filter(|_| r.status == LpStatus::Optimal) else {
+                return Vec::new();
+            };
             for (j, xj) in x.iter_mut().enumerate() {
-                *xj = if p.integer[j] {
-                    d.lb[j]
-                } else {
-                    xj.clamp(p.lb[j], p.ub[j])
-                };
+                if p.integer[j] {
+                    *xj = d.lb[j];
+                }
             }
-            Some(x)
+            let mut loose = x.clone();
+            for (j, xj) in loose.iter_mut().enumerate() {
+                if *xj < p.lb[j] - slack || *xj > p.ub[j] + slack {
+                    *xj = xj.clamp(p.lb[j], p.ub[j]);
+                }
+            }
+            let clamped: Vec<f64> = x
+                .iter()
+                .enumerate()
+                .map(|(j, v)| v.clamp(p.lb[j], p.ub[j]))
+                .collect();
+            if loose == clamped {
+                vec![clamped]
+            } else {
+                vec![clamped, loose]
+            }
         };
-        let x = point(lp.solve(d))?;
         // An interior-point solution meets clarabel's tolerances, which are relative to the
         // data's norms; when that is not within the checker's, solve again more precisely.
-        self.accept(x)
-            .or_else(|| point(lp.solve_precise(d)).and_then(|x| self.accept(x)))
+        points(lp.solve(d))
+            .into_iter()
+            .find_map(|x| self.accept(x))
+            .or_else(|| {
+                points(lp.solve_precise(d))
+                    .into_iter()
+                    .find_map(|x| self.accept(x))
+            })
     }
 
     /// Rounds the integer variables of `x`, most nearly integral first, propagating after each
