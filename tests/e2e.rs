@@ -56,6 +56,16 @@ fn expected_optimum(name: &str) -> Option<f64> {
     table.get(name)?.get("optimal_objective")?.as_float()
 }
 
+/// Asserts that `obj`, found by `who` on the scenario file `name`, is the proven optimum
+/// `expected.toml` records, to 1e-6 relative.
+fn assert_expected_optimum(who: &str, name: &str, obj: f64) {
+    let expected = expected_optimum(name).expect("expected.toml records the optimum");
+    assert!(
+        (obj - expected).abs() <= 1e-6 * expected.abs(),
+        "{who} on {name}: {obj}, expected.toml {expected}"
+    );
+}
+
 fn solve(
     s: &Scenario,
     kind: BackendKind,
@@ -96,11 +106,7 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
             let check = out.verification.expect("verified plan has a report");
             assert!(check.is_valid(), "{kind} on {name}: {check}");
             let obj = out.objective.expect("objective");
-            let expected = expected_optimum(name).expect("expected.toml records the optimum");
-            assert!(
-                (obj - expected).abs() <= 1e-6 * expected.abs(),
-                "{kind} on {name}: {obj}, expected.toml {expected}"
-            );
+            assert_expected_optimum(kind.as_str(), name, obj);
             match optimum.get(name) {
                 Some((first, o)) => assert!(
                     (obj - o).abs() <= 1e-6 * o.abs().max(1.0),
@@ -153,12 +159,7 @@ fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
             let check = out.verification.as_ref().expect("a verified plan");
             assert!(check.is_valid(), "{kind} on {name}: {check}");
             let obj = out.objective.expect("objective");
-            let expected = expected_optimum(name).expect("expected.toml records the optimum");
-            assert!(
-                (obj - expected).abs() <= 1e-6 * expected.abs(),
-                "{kind} on {name}: {obj}, expected.toml {expected} (gap {:?})",
-                out.gap
-            );
+            assert_expected_optimum(&format!("{kind} (gap {:?})", out.gap), name, obj);
         }
     }
 }
@@ -495,11 +496,8 @@ fn bnb_plans_the_one_relay_wall_optimum_within_a_node_limit() {
     let check = verify_plan(&s, &plan, &VerifyOptions::default());
     assert!(check.is_valid(), "{check}");
     let obj = report.objective.expect("objective");
+    assert_expected_optimum("bnb", name, obj);
     let expected = expected_optimum(name).expect("expected.toml records the optimum");
-    assert!(
-        (obj - expected).abs() <= 1e-6 * expected.abs(),
-        "bnb on {name}: {obj}, expected.toml {expected}"
-    );
     let bound = report.bound.expect("bnb reports its bound");
     assert!(bound <= obj, "bound {bound} above objective {obj}");
     // Valid: no plan is better than the proven optimum, up to the verifier's tolerance.

@@ -521,12 +521,8 @@ fn incumbents_carry_their_solutions() {
 /// 0.04 s.
 #[test]
 fn lp_points_are_polished_until_the_checker_accepts_them() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/standata.mps");
-    let model = rccs_model::ir::mps::read_mps_file(path).expect("standata.mps reads");
-    let report = BnbBackend::default()
-        .solve(&model, &SolveOptions::default(), &mut ())
-        .expect("solve");
-    common::check_report(&model, &report);
+    let model = common::load_fixture("standata.mps");
+    let report = common::solve_checked(&BnbBackend::default(), &model, &SolveOptions::default());
     assert_optimal(&report, 1257.6995);
 }
 
@@ -536,10 +532,7 @@ fn lp_points_are_polished_until_the_checker_accepts_them() {
 /// accepts (see `LpWorker::farkas`); before, it reported `no_solution` after 0.03 s.
 #[test]
 fn farkas_rays_with_tiny_wrong_signs_prove_infeasibility() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/ex72a.mps");
-    let model = rccs_model::ir::mps::read_mps_file(path).expect("ex72a.mps reads");
-    let report = BnbBackend::default()
-        .solve(&model, &SolveOptions::default(), &mut ())
-        .expect("solve");
+    let model = common::load_fixture("ex72a.mps");
+    let report = common::solve_checked(&BnbBackend::default(), &model, &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
 }

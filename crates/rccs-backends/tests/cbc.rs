@@ -341,15 +341,10 @@ fn infeasible_full_start_is_ignored() {
 /// and presolve, which finds it unbounded. An infeasible MILP stays infeasible.
 #[test]
 fn an_unbounded_lp_that_clp_calls_infeasible_is_unbounded() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/gas11.mps");
-    let model = rccs_model::ir::mps::read_mps_file(path).expect("gas11.mps reads");
-    let report = CbcBackend
-        .solve(&model, &SolveOptions::default(), &mut ())
-        .expect("solve");
+    let model = common::load_fixture("gas11.mps");
+    let report = common::solve_checked(&CbcBackend, &model, &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Unbounded, "{report:?}");
     let infeasible = load("infeasible-mip0.mps");
-    let report = CbcBackend
-        .solve(&infeasible, &SolveOptions::default(), &mut ())
-        .expect("solve");
+    let report = common::solve_checked(&CbcBackend, &infeasible, &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Infeasible);
 }

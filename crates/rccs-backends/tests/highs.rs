@@ -106,8 +106,9 @@ fn incumbents_carry_their_solutions() {
 /// The unbounded test LP gas11 (see `tests/cbc.rs`, where CBC's LP solver gets it wrong).
 #[test]
 fn gas11_is_unbounded() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/gas11.mps");
-    let model = rccs_model::ir::mps::read_mps_file(path).expect("gas11.mps reads");
+    let model = common::load_fixture("gas11.mps");
+    // Not `common::solve_checked`: HiGHS hands over a point with `unbounded`, which the report's
+    // invariant (x only with optimal/feasible) rejects; recorded as an open fault.
     let report = HighsBackend
         .solve(&model, &SolveOptions::default(), &mut ())
         .expect("solve");

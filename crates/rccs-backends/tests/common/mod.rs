@@ -68,9 +68,21 @@ pub fn check_skip_names(skip: &[(&str, &str)], tests: &[&str]) {
     }
 }
 
+/// Test models copied from HiGHS's `check/instances` (netlib LPs that exposed backend faults).
+pub const FIXTURE_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
+
 /// Reads one MIPLIB instance through the IR's MPS reader.
 pub fn load(file: &str) -> MilpModel {
-    let path = PathBuf::from(MIPLIB_DIR).join(file);
+    read_from(MIPLIB_DIR, file)
+}
+
+/// Reads one file of [`FIXTURE_DIR`] through the IR's MPS reader.
+pub fn load_fixture(file: &str) -> MilpModel {
+    read_from(FIXTURE_DIR, file)
+}
+
+fn read_from(dir: &str, file: &str) -> MilpModel {
+    let path = PathBuf::from(dir).join(file);
     read_mps_file(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
 }
 
