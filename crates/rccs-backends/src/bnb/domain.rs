@@ -59,6 +59,15 @@ impl Domain {
     pub fn is_empty(&self) -> bool {
         self.lb.iter().zip(&self.ub).any(|(l, u)| l > u)
     }
+
+    /// This box with variable `j` fixed to `value` and the fixing propagated from `j`'s rows
+    /// (see [`propagate_from`]), or `None` when propagation refutes it.
+    pub fn fixed(&self, problem: &Problem, j: usize, value: f64, budget: usize) -> Option<Domain> {
+        let mut trial = self.clone();
+        trial.lb[j] = value;
+        trial.ub[j] = value;
+        propagate_from(problem, &mut trial, &[j], budget).then_some(trial)
+    }
 }
 
 /// Activity bounds of one row: finite parts and counts of infinite contributions.

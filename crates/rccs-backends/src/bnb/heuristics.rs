@@ -115,23 +115,10 @@ impl Context<'_> {
             let v = x[j].clamp(dom.lb[j], dom.ub[j]);
             let first = v.round();
             let second = if first > v { first - 1.0 } else { first + 1.0 };
-            let mut done = false;
-            for target in [first, second] {
-                if target < dom.lb[j] || target > dom.ub[j] {
-                    continue;
-                }
-                let mut trial = dom.clone();
-                trial.lb[j] = target;
-                trial.ub[j] = target;
-                if propagate_from(p, &mut trial, &[j], self.prop_budget) {
-                    dom = trial;
-                    done = true;
-                    break;
-                }
-            }
-            if !done {
-                return None;
-            }
+            dom = [first, second]
+                .into_iter()
+                .filter(|&t| t >= dom.lb[j] && t <= dom.ub[j])
+                .find_map(|t| dom.fixed(p, j, t, self.prop_budget))?;
         }
         if !dom.integers_fixed(p) {
             return None;

@@ -564,19 +564,7 @@ impl<'p> LpWorker<'p> {
                 *rj += v * y[i];
             }
         }
-        let mut total = 0.0;
-        let mut scale = 0.0;
-        for (j, &rj) in r.iter().enumerate() {
-            if rj == 0.0 {
-                continue;
-            }
-            let t = if rj > 0.0 { rj * d.lb[j] } else { rj * d.ub[j] };
-            if t.is_nan() {
-                continue;
-            }
-            total += t;
-            scale += t.abs();
-        }
+        let (total, scale) = min_over_box(d, &r);
         (total, r, scale)
     }
 
@@ -643,22 +631,22 @@ impl<'p> LpWorker<'p> {
         }
         // Drop the tiny coefficients that push towards an infinite bound.
         let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let (mut total, mut scale, mut dropped, mut magnitude) = (0.0, 0.0, 0.0, 1.0f64);
-        for (j, &rj) in r.iter().enumerate() {
-            if rj == 0.0 {
+        let (mut kept, mut dropped, mut magnitude) = (r, 0.0, 1.0f64);
+        for (j, rj) in kept.iter_mut().enumerate() {
+            if *rj == 0.0 {
                 continue;
             }
-            let bound = if rj > 0.0 { d.lb[j] } else { d.ub[j] };
+            let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
             if bound.is_finite() {
-                total += rj * bound;
-                scale += (rj * bound).abs();
                 magnitude = magnitude.max(bound.abs());
             } else if rj.abs() <= FARKAS_DROP * rmax {
                 dropped += rj.abs();
+                *rj = 0.0;
             } else {
                 return false;
             }
         }
+        let (total, scale) = min_over_box(d, &kept);
         let value = m.constant + total;
         margin(value, scale) && value / dropped >= FARKAS_RADIUS * magnitude
     }
@@ -697,6 +685,25 @@ impl<'p> LpWorker<'p> {
         }
         true
     }
+}
+
+/// `min over the box d of r·x` and the sum of its terms' sizes (a zero coefficient adds nothing,
+/// also against an infinite bound).
+fn min_over_box(d: &Domain, r: &[f64]) -> (f64, f64) {
+    let mut total = 0.0;
+    let mut scale = 0.0;
+    for (j, &rj) in r.iter().enumerate() {
+        if rj == 0.0 {
+            continue;
+        }
+        let t = if rj > 0.0 { rj * d.lb[j] } else { rj * d.ub[j] };
+        if t.is_nan() {
+            continue;
+        }
+        total += t;
+        scale += t.abs();
+    }
+    (total, scale)
 }
 
 /// Row multipliers of a dual vector, with `-b·z` and the scale of its terms.

@@ -26,7 +26,7 @@ const POOR_INCUMBENT_GAP: f64 = 0.1;
 pub(crate) struct Snapshot {
     /// Internal incumbent objective, if any.
     pub incumbent: Option<f64>,
-    /// The incumbent itself (for RINS), if any.
+    /// The incumbent itself, in the batch that runs RINS only.
     pub incumbent_x: Option<Arc<Vec<f64>>>,
     /// The node of the batch that runs RINS around the incumbent, if any (chosen by the search).
     pub sub_mip_node: Option<u64>,

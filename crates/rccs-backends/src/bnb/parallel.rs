@@ -183,7 +183,10 @@ pub(crate) fn search(
                         .flatten();
                     let snap = Arc::new(Snapshot {
                         incumbent: st.inc_value(),
-                        incumbent_x: st.incumbent.as_ref().map(|s| Arc::new(s.1.clone())),
+                        // Copied only for the batch that runs RINS.
+                        incumbent_x: sub_mip_node
+                            .and(st.incumbent.as_ref())
+                            .map(|s| Arc::new(s.1.clone())),
                         sub_mip_node,
                         pseudocosts: st.pc.clone(),
                     });

@@ -94,10 +94,7 @@ pub(crate) fn neighbourhood(
         if sub.lb[j] == sub.ub[j] {
             continue;
         }
-        let mut trial = sub.clone();
-        trial.lb[j] = t;
-        trial.ub[j] = t;
-        if propagate_from(p, &mut trial, &[j], ctx.prop_budget) {
+        if let Some(trial) = sub.fixed(p, j, t, ctx.prop_budget) {
             sub = trial;
             // Propagation fixes others too: they count.
             fixed = count_fixed(&sub);
