@@ -611,14 +611,8 @@ impl<'a> Reader<'a> {
 
     /// Parses a number; `what` (built only on error) says what the number is.
     fn number(&self, token: &str, what: &dyn Fn() -> String) -> Result<f64, MpsError> {
-        let parsed = token
-            .parse::<f64>()
-            .or_else(|e| match fortran_exponent(token) {
-                Some(t) => t.parse::<f64>(),
-                None => Err(e),
-            });
-        match parsed {
-            Ok(v) if !v.is_nan() => Ok(v),
+        match token.parse::<f64>().ok().or_else(|| fortran_number(token)) {
+            Some(v) if !v.is_nan() => Ok(v),
             _ => self.err(format!(
                 "bad number '{token}' for {}: expected a number",
                 what()
@@ -1038,25 +1032,14 @@ impl<'a> Reader<'a> {
 // Writer
 // ---------------------------------------------------------------------------------------------
 
-/// Shortest representation of `v` that parses back to the same `f64` (`1.0` is written `1`).
-/// A number written with a Fortran exponent (`1.0D3`, `2d-1`) in Rust syntax, if it is one.
-fn fortran_exponent(token: &str) -> Option<String> {
+/// A number written with a Fortran exponent (`1.0D3`, `2d-1`): the `D` read as `e`, if that
+/// makes a number.
+fn fortran_number(token: &str) -> Option<f64> {
     let k = token.find(['d', 'D'])?;
-    let (mantissa, exponent) = (&token[..k], &token[k + 1..]);
-    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
-    let exponent_ok = digits(exponent.strip_prefix(['+', '-']).unwrap_or(exponent));
-    let mantissa_ok = mantissa
-        .strip_prefix(['+', '-'])
-        .unwrap_or(mantissa)
-        .split_once('.')
-        .map_or(digits(mantissa.trim_start_matches(['+', '-'])), |(a, b)| {
-            (digits(a) || a.is_empty())
-                && (digits(b) || b.is_empty())
-                && !(a.is_empty() && b.is_empty())
-        });
-    (exponent_ok && mantissa_ok).then(|| format!("{mantissa}e{exponent}"))
+    format!("{}e{}", &token[..k], &token[k + 1..]).parse().ok()
 }
 
+/// Shortest representation of `v` that parses back to the same `f64` (`1.0` is written `1`).
 fn num(v: f64) -> Num {
     Num(v)
 }
@@ -1668,9 +1651,9 @@ ENDATA
         assert_eq!(m.vars()[0].upper, 3.0);
         assert_eq!(read(&write_mps(&m)).unwrap(), m);
         for bad in ["1.0D", "D3", "1.0Dx", ".D3", "1.0D3.5"] {
-            assert!(fortran_exponent(bad).is_none(), "{bad}");
+            assert!(fortran_number(bad).is_none(), "{bad}");
         }
-        assert_eq!(fortran_exponent("-.5D+2").as_deref(), Some("-.5e+2"));
+        assert_eq!(fortran_number("-.5D+2"), Some(-50.0));
     }
 
     #[test]
