@@ -385,13 +385,15 @@ fn cbc_probe_first_runs_the_staged_phases() {
     );
 }
 
-/// bnb honours the probe's stop request even in its root dive (before the search polls): the probe
-/// gives up on time, and the staged phases follow (a zero objective does not help bnb, so no
-/// feasibility phase).
+/// bnb honours the probe's stop request even in its root work (probing, the cut loop, the root
+/// dive: before the search polls): the probe gives up on time, and the staged phases follow (a
+/// zero objective does not help bnb, so no feasibility phase). The paper mission, because bnb's
+/// root rounding now plans the small scenarios at once (three_relays, this test's scenario until
+/// root probing and cuts: after 0.2 s).
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_probe_gives_up_on_time() {
-    let s = scenario("three_relays.toml");
+    let s = scenario("paper_4x3.toml");
     let options = PipelineOptions {
         backend: BackendKind::Bnb,
         time_limit: Duration::from_secs(8),
@@ -404,7 +406,8 @@ fn bnb_probe_gives_up_on_time() {
     let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
     assert_eq!(names[0], "probe");
     let probe = &out.phases[0].report;
-    // bnb finds no plan of three_relays' full model in 60 s (see `skip`), let alone in 0.5 s.
+    // Measured (release build): bnb's root dive of paper_4x3's full model runs 19 s without a
+    // plan, after 0.3 s of probing and 0.45 s of cuts.
     assert_eq!(probe.status, SolveStatus::NoSolution);
     // Measured: 1.0 s for a 1 s probe; before the root dive polled, 9.6 s.
     assert!(probe.time_s < 2.5, "probe ran {} s", probe.time_s);

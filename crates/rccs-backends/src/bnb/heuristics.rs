@@ -25,6 +25,9 @@ pub(crate) struct Context<'a> {
     pub prop_budget: usize,
 }
 
+/// Rounds without a rounding 1 % closer to its LP point after which the feasibility pump stops.
+const PUMP_STALL: usize = 5;
+
 /// A checked solution: internal objective and the full vector.
 pub(crate) type Solution = (f64, Vec<f64>);
 
@@ -248,6 +251,9 @@ impl Context<'_> {
         let mut seen: Vec<Vec<f64>> = Vec::new();
         // A small deterministic generator for the number of flips.
         let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        // The pump gives up after PUMP_STALL rounds without a closer rounding (three_relays: the
+        // best distance came at round 3 of 20, and the other 17 rounds took 4 s).
+        let (mut best_dist, mut stalled) = (f64::INFINITY, 0usize);
         for _ in 0..max_rounds {
             if !keep_going() {
                 return None;
@@ -287,12 +293,12 @@ impl Context<'_> {
                 y[j] = target[k];
             }
             let found = self.round(lp, d, &y);
+            let dist: f64 = free
+                .iter()
+                .zip(&target)
+                .map(|(&j, t)| (x[j] - t).abs())
+                .sum();
             if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
-                let dist: f64 = free
-                    .iter()
-                    .zip(&target)
-                    .map(|(&j, t)| (x[j] - t).abs())
-                    .sum();
                 eprintln!(
                     "bnb pump: distance {dist:.3}, rounding completes: {}",
                     found.is_some()
@@ -300,6 +306,14 @@ impl Context<'_> {
             }
             if found.is_some() {
                 return found;
+            }
+            if dist < 0.99 * best_dist {
+                (best_dist, stalled) = (dist, 0);
+            } else {
+                stalled += 1;
+                if stalled >= PUMP_STALL {
+                    return None;
+                }
             }
             // The distance LP.
             alpha *= 0.9;

@@ -7,6 +7,8 @@
 //! | `problem`      | the model in internal form (minimisation, integral integer bounds, CSR + CSC) |
 //! | `lp`           | each node's LP reduced to its box (fixed variables as constants, rows the box cannot violate left out); safe Lagrangian bounds and re-checked certificates over the full rows |
 //! | `domain`       | per-node bounds, activity-based bound propagation, reduced-cost fixing |
+//! | `probing`      | root probing on the binaries: fixings, tighter bounds, implied-bound cuts |
+//! | `root`         | the root: probing and the cut loop, root LP and heuristics, restarts after reduced-cost fixing |
 //! | `queue`        | best-bound queue with depth-first plunging; node, gap and time limits |
 //! | `branching`    | most-fractional or reliability pseudocost branching ([`Branching`]) |
 //! | `heuristics`   | rounding with propagation, fractional diving, feasibility pump, the MIP start |
@@ -55,14 +57,16 @@ mod heuristics;
 mod lp;
 mod node;
 mod parallel;
+mod probing;
 mod problem;
 mod queue;
+mod root;
 mod submip;
 
 pub use branching::Branching;
 
 use crate::{Backend, BackendError, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus};
-use branching::{Pseudocosts, SelectParams};
+use branching::SelectParams;
 use heuristics::{propagated_root, Context, Solution};
 use lp::{LpStatus, LpWorker};
 use node::{cutoff, EvalParams};
@@ -70,15 +74,16 @@ use parallel::{search, SearchConfig};
 use problem::Problem;
 use queue::{Limits, Node};
 use rccs_model::ir::MilpModel;
+use root::{
+    prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, RootEnd,
+    MAX_RESTARTS,
+};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
-use submip::{neighbourhood, search_neighbourhood, NeighbourhoodShares, SubMipLimits};
-
-/// Rounds of the root feasibility pump (each at most two LPs).
-const PUMP_ROUNDS: usize = 20;
+use submip::{NeighbourhoodShares, SubMipLimits};
 
 /// How much of the free integer variables a RENS/RINS neighbourhood fixes.
-const SUB_MIP_SHARES: NeighbourhoodShares = NeighbourhoodShares {
+pub(crate) const SUB_MIP_SHARES: NeighbourhoodShares = NeighbourhoodShares {
     fix: 0.5,
     min_fixed: 0.3,
 };
@@ -116,6 +121,12 @@ pub struct BnbSettings {
     pub sub_mip_every: u64,
     /// Nodes of each RENS/RINS search (0 switches them off). Default 200.
     pub sub_mip_nodes: u64,
+    /// Probe the binaries at the root (fix each to 0 and to 1 and propagate): fixings, tighter
+    /// root bounds and the implications behind the implied-bound cuts. Default `true`.
+    pub probing: bool,
+    /// Rounds of the root cut loop (LP, then the implied-bound cuts its point violates); 0 adds no
+    /// cuts. Needs [`BnbSettings::probing`]. Default 10.
+    pub cut_rounds: u32,
 }
 
 impl Default for BnbSettings {
@@ -133,6 +144,8 @@ impl Default for BnbSettings {
             max_lp_iterations: 100,
             sub_mip_every: 1000,
             sub_mip_nodes: 200,
+            probing: true,
+            cut_rounds: 10,
         }
     }
 }
@@ -183,7 +196,7 @@ fn outcome(
     sol: Option<Solution>,
     bound: Option<f64>,
     nodes: u64,
-    p: &Problem,
+    sign: f64,
 ) -> RawOutcome {
     let (x, objective) = match sol {
         Some((_, x)) => {
@@ -192,10 +205,10 @@ fn outcome(
         }
         None => (None, None),
     };
-    let bound = bound.filter(|b| b.is_finite()).map(|b| p.to_model(b));
+    let bound = bound.filter(|b| b.is_finite()).map(|b| sign * b);
     // Never report a bound beyond the incumbent (tolerance noise).
     let bound = match (bound, objective) {
-        (Some(b), Some(o)) => Some(if p.sign > 0.0 { b.min(o) } else { b.max(o) }),
+        (Some(b), Some(o)) => Some(if sign > 0.0 { b.min(o) } else { b.max(o) }),
         (b, _) => b,
     };
     RawOutcome {
@@ -214,19 +227,15 @@ fn solve(
     recorder: &mut ProgressRecorder<'_>,
 ) -> RawOutcome {
     let p = Problem::new(model);
-    let budget = 20 * p.m.max(1) + 1000;
-    let Some(root) = propagated_root(&p, budget) else {
-        return outcome(model, SolveStatus::Infeasible, None, None, 0, &p);
+    let sign = p.sign;
+    let Some(root) = propagated_root(&p, prop_budget(&p)) else {
+        return outcome(model, SolveStatus::Infeasible, None, None, 0, sign);
     };
     let stop = Arc::new(AtomicBool::new(false));
     let deadline = recorder.deadline();
-    let ctx = Context {
-        model,
-        problem: &p,
-        root: &root,
-        prop_budget: budget,
+    let Some((mut p, mut root)) = strengthen_root(p, root, settings, &stop, recorder) else {
+        return outcome(model, SolveStatus::Infeasible, None, None, 0, sign);
     };
-    let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
     let gap = options.relative_gap;
     let params = EvalParams {
         select: SelectParams {
@@ -250,142 +259,172 @@ fn solve(
         },
     };
     let mut incumbent: Option<Solution> = None;
-    let take = |inc: &mut Option<Solution>, s: Option<Solution>, rec: &mut ProgressRecorder<'_>| {
-        if let Some(s) = s {
-            if inc.as_ref().is_none_or(|i| s.0 < i.0) {
-                rec.incumbent_solution(p.to_model(s.0), &s.1);
-                *inc = Some(s);
-            }
-        }
-    };
     if let Some(start) = &options.mip_start {
+        let ctx = Context {
+            model,
+            problem: &p,
+            root: &root,
+            prop_budget: prop_budget(&p),
+        };
+        let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
         let s = ctx.mip_start(&mut lp, start);
-        take(&mut incumbent, s, recorder);
-    }
-    // Root LP.
-    let r = lp.solve(&root);
-    let mut root_bound = f64::NEG_INFINITY;
-    match r.status {
-        LpStatus::Infeasible => {
-            return outcome(model, SolveStatus::Infeasible, None, None, 1, &p);
-        }
-        LpStatus::Unbounded => {
-            return outcome(model, SolveStatus::Unbounded, None, None, 1, &p);
-        }
-        LpStatus::Aborted => {
-            let status = if incumbent.is_some() {
-                SolveStatus::Feasible
-            } else {
-                SolveStatus::NoSolution
-            };
-            return outcome(model, status, incumbent, None, 0, &p);
-        }
-        LpStatus::Failed => {}
-        LpStatus::Optimal => {
-            root_bound = p.round_bound(r.bound);
-            recorder.bound(p.to_model(root_bound));
-            if let Some(x) = r.x.as_deref() {
-                if p.int_vars.is_empty() {
-                    let s = ctx.complete(&mut lp, &root);
-                    let s = s.or_else(|| {
-                        let y: Vec<f64> = x
-                            .iter()
-                            .enumerate()
-                            .map(|(j, v)| v.clamp(p.lb[j], p.ub[j]))
-                            .collect();
-                        ctx.accept(y)
-                    });
-                    take(&mut incumbent, s, recorder);
-                } else {
-                    let s = ctx.round(&mut lp, &root, x);
-                    take(&mut incumbent, s, recorder);
-                    let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
-                    // The root dive runs before the search polls the recorder: it polls itself,
-                    // so that a stop request (a pipeline's probe giving up) ends it.
-                    let s = ctx.dive(&mut lp, &root, x, dive_lps, &mut || !recorder.should_stop());
-                    take(&mut incumbent, s, recorder);
-                    // The feasibility pump, also with an incumbent (a MIP start or the dive's):
-                    // its first completion alone often beats a start from a restricted model
-                    // (one_relay_wall: 2.115453 against the fixed-chain plan 4.111408). Its
-                    // length is a round count, not a time, so that deterministic mode stays
-                    // deterministic.
-                    let s = ctx.feasibility_pump(&mut lp, &root, x, PUMP_ROUNDS, &mut || {
-                        !recorder.should_stop()
-                    });
-                    take(&mut incumbent, s, recorder);
-                    // RENS without an incumbent, RINS with one.
-                    if settings.sub_mip_nodes > 0 {
-                        let centre = incumbent.as_ref().map(|s| s.1.as_slice());
-                        let sub = neighbourhood(&ctx, &root, x, centre, SUB_MIP_SHARES);
-                        if let Some(sub) = sub {
-                            let s = search_neighbourhood(
-                                &ctx,
-                                &params,
-                                &mut lp,
-                                &sub,
-                                incumbent.as_ref().map(|s| s.0),
-                                &Pseudocosts::new(p.n),
-                                &mut || !recorder.should_stop(),
-                            );
-                            take(&mut incumbent, s, recorder);
-                        }
-                    }
-                }
-            }
-        }
+        take(&mut incumbent, s, recorder, sign);
     }
     let limits = Limits {
         nodes: settings.node_limit,
         gap,
         deadline,
     };
-    if p.int_vars.is_empty() {
-        let status = if incumbent.is_some() && r.status == LpStatus::Optimal {
-            SolveStatus::Optimal
-        } else if incumbent.is_some() {
-            SolveStatus::Feasible
-        } else {
-            SolveStatus::NoSolution
+    // Each pass: the root (LP and heuristics), then the tree. A pass ends early in a restart when
+    // an incumbent lets reduced-cost fixing with the root's duals fix enough integers: the next
+    // pass probes and cuts the smaller box, which finds much more (see the `root` module).
+    let mut restarts = 0usize;
+    // Every point outside the current root box costs at least this (the restarts' cutoffs).
+    let mut outside = f64::INFINITY;
+    let mut nodes = 0u64;
+    loop {
+        let ctx = Context {
+            model,
+            problem: &p,
+            root: &root,
+            prop_budget: prop_budget(&p),
         };
-        let bound = (r.status == LpStatus::Optimal).then_some(root_bound);
-        return outcome(model, status, incumbent, bound, 1, &p);
+        let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
+        let end = root_phase(
+            &ctx,
+            &params,
+            settings,
+            &mut lp,
+            &mut incumbent,
+            outside,
+            recorder,
+        );
+        drop(lp);
+        let capped = |b: f64| b.min(outside);
+        let (root_lp, root_bound, duals) = match end {
+            // A restarted box holds every point better than the cutoff, so its infeasibility
+            // proves the incumbent (which restarts need) optimal.
+            RootEnd::Status(SolveStatus::Infeasible, n) if incumbent.is_some() => {
+                let b = incumbent.as_ref().map(|s| capped(s.0));
+                return outcome(model, SolveStatus::Optimal, incumbent, b, nodes + n, sign);
+            }
+            RootEnd::Status(status, n) => {
+                let bound = match status {
+                    SolveStatus::Infeasible | SolveStatus::Unbounded => None,
+                    _ => outside.is_finite().then_some(outside),
+                };
+                return outcome(model, status, incumbent, bound, nodes + n, sign);
+            }
+            RootEnd::Solved {
+                lp_status,
+                bound,
+                duals,
+            } => (lp_status, bound, duals),
+        };
+        let may_restart = restarts < MAX_RESTARTS && settings.probing;
+        let fixings_for = |inc: f64| {
+            let d = duals.as_ref().filter(|_| may_restart)?;
+            restart_fixings(&p, &root, gap, d, inc)
+        };
+        let (fixings, cut) = match incumbent.as_ref().and_then(|s| fixings_for(s.0)) {
+            Some(restart) => restart,
+            None => {
+                if p.int_vars.is_empty() {
+                    let status = if incumbent.is_some() && root_lp == LpStatus::Optimal {
+                        SolveStatus::Optimal
+                    } else if incumbent.is_some() {
+                        SolveStatus::Feasible
+                    } else {
+                        SolveStatus::NoSolution
+                    };
+                    let bound = (root_lp == LpStatus::Optimal).then_some(root_bound);
+                    return outcome(model, status, incumbent, bound, 1, sign);
+                }
+                let inc_value = incumbent.as_ref().map(|s| s.0);
+                if capped(root_bound) >= cutoff(&p, gap, inc_value) {
+                    let b = inc_value.map(|v| capped(root_bound).min(v));
+                    return outcome(model, SolveStatus::Optimal, incumbent, b, nodes + 1, sign);
+                }
+                let root_node = Node {
+                    id: 0,
+                    depth: 0,
+                    bound: root_bound,
+                    changes: Vec::new(),
+                    branch: None,
+                };
+                let trigger = |inc: f64| fixings_for(inc).is_some();
+                let cfg = SearchConfig {
+                    ctx,
+                    params,
+                    max_iter: settings.max_lp_iterations,
+                    workers: settings.threads.unwrap_or(options.threads).max(1),
+                    deterministic: settings.deterministic,
+                    batch: settings.batch,
+                    limits,
+                    bound_cap: outside,
+                    restart_when: Some(&trigger),
+                };
+                let res = search(&cfg, recorder, root_node, incumbent.take(), &stop);
+                nodes += res.nodes;
+                incumbent = res.incumbent;
+                let restart = if res.restart {
+                    incumbent.as_ref().and_then(|s| fixings_for(s.0))
+                } else {
+                    None
+                };
+                if let Some(restart) = restart {
+                    // The search stopped itself for the restart; later LPs must run again.
+                    stop.store(false, std::sync::atomic::Ordering::Relaxed);
+                    restart
+                } else {
+                    let bound = capped(res.bound);
+                    let inc_value = incumbent.as_ref().map(|s| s.0);
+                    let closed = limits.gap_closed(inc_value, bound);
+                    let status = match (&incumbent, res.exhausted && !res.restart, res.dropped) {
+                        _ if res.unbounded && incumbent.is_none() => SolveStatus::Unbounded,
+                        (Some(_), true, 0) => SolveStatus::Optimal,
+                        (Some(_), _, _) if closed => SolveStatus::Optimal,
+                        (Some(_), _, _) => SolveStatus::Feasible,
+                        (None, true, 0) => SolveStatus::Infeasible,
+                        (None, _, _) => SolveStatus::NoSolution,
+                    };
+                    let bound = match status {
+                        SolveStatus::Infeasible | SolveStatus::Unbounded => None,
+                        _ => Some(bound),
+                    };
+                    return outcome(model, status, incumbent, bound, nodes, sign);
+                }
+            }
+        };
+        restarts += 1;
+        outside = outside.min(cut);
+        if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+            eprintln!(
+                "bnb restart {restarts} after {nodes} nodes: {} bounds fixed, cutoff {cut:.9}",
+                fixings.len()
+            );
+        }
+        let proven = |incumbent: Option<Solution>| {
+            let b = incumbent.as_ref().map(|s| s.0.min(outside));
+            outcome(
+                model,
+                SolveStatus::Optimal,
+                incumbent,
+                b,
+                nodes.max(1),
+                sign,
+            )
+        };
+        let Some(reduced) = restart_box(&p, &root, &fixings) else {
+            return proven(incumbent);
+        };
+        match strengthen_root(p, reduced, settings, &stop, recorder) {
+            Some((p2, r2)) => {
+                p = p2;
+                root = r2;
+            }
+            // No point of the reduced box is feasible: nothing beats the cutoff.
+            None => return proven(incumbent),
+        }
     }
-    let root_node = Node {
-        id: 0,
-        depth: 0,
-        bound: root_bound,
-        changes: Vec::new(),
-        branch: None,
-    };
-    if root_bound >= cutoff(&p, gap, incumbent.as_ref().map(|s| s.0)) {
-        let b = incumbent.as_ref().map(|s| root_bound.min(s.0));
-        return outcome(model, SolveStatus::Optimal, incumbent, b, 1, &p);
-    }
-    let workers = settings.threads.unwrap_or(options.threads).max(1);
-    let cfg = SearchConfig {
-        ctx,
-        params,
-        max_iter: settings.max_lp_iterations,
-        workers,
-        deterministic: settings.deterministic,
-        batch: settings.batch,
-        limits,
-    };
-    drop(lp);
-    let res = search(&cfg, recorder, root_node, incumbent, &stop);
-    let inc_value = res.incumbent.as_ref().map(|s| s.0);
-    let closed = limits.gap_closed(inc_value, res.bound);
-    let status = match (&res.incumbent, res.exhausted, res.dropped) {
-        _ if res.unbounded && res.incumbent.is_none() => SolveStatus::Unbounded,
-        (Some(_), true, 0) => SolveStatus::Optimal,
-        (Some(_), _, _) if closed => SolveStatus::Optimal,
-        (Some(_), _, _) => SolveStatus::Feasible,
-        (None, true, 0) => SolveStatus::Infeasible,
-        (None, _, _) => SolveStatus::NoSolution,
-    };
-    let bound = match status {
-        SolveStatus::Infeasible | SolveStatus::Unbounded => None,
-        _ => Some(res.bound),
-    };
-    outcome(model, status, res.incumbent, bound, res.nodes, &p)
 }

@@ -39,6 +39,8 @@ pub(crate) struct SearchResult {
     pub dropped: u64,
     /// True when some node's relaxation was unbounded.
     pub unbounded: bool,
+    /// True when the search stopped because an incumbent asked for a restart.
+    pub restart: bool,
 }
 
 /// Static configuration of the search.
@@ -50,6 +52,12 @@ pub(crate) struct SearchConfig<'a> {
     pub deterministic: bool,
     pub batch: usize,
     pub limits: Limits,
+    /// Every point outside the root box costs at least this (a restart's cutoff; `+inf` before
+    /// any): bounds are capped by it.
+    pub bound_cap: f64,
+    /// Says, for a new incumbent value, whether the solve should restart (see `super::root`);
+    /// the search then stops and reports [`SearchResult::restart`].
+    pub restart_when: Option<&'a (dyn Fn(f64) -> bool + Sync)>,
 }
 
 struct Job {
@@ -69,6 +77,8 @@ struct State {
     unbounded: bool,
     /// The node count when the last RINS was dispatched.
     last_sub_mip: Option<u64>,
+    /// An incumbent asked for a restart.
+    restart: bool,
 }
 
 impl State {
@@ -96,6 +106,7 @@ pub(crate) fn search(
         dropped_min: f64::INFINITY,
         unbounded: false,
         last_sub_mip: None,
+        restart: false,
     };
     st.queue.push(root);
     let workers = cfg.workers.max(1);
@@ -132,7 +143,10 @@ pub(crate) fn search(
             let open_min = in_flight
                 .values()
                 .fold(st.queue.best_bound(), |a, &b| a.min(b));
-            let global = open_min.min(st.queue.pruned_min).min(st.dropped_min);
+            let global = open_min
+                .min(st.queue.pruned_min)
+                .min(st.dropped_min)
+                .min(cfg.bound_cap);
             if let Some(inc) = st.inc_value() {
                 recorder.bound(p.to_model(global.min(inc)));
             } else if global.is_finite() {
@@ -146,6 +160,7 @@ pub(crate) fn search(
                     exhausted = true;
                 }
                 if done
+                    || st.restart
                     || cfg.limits.gap_closed(st.inc_value(), global)
                     || cfg.limits.reached(st.nodes)
                     || recorder.should_stop()
@@ -242,7 +257,10 @@ pub(crate) fn search(
             st.dropped_min
         );
     }
-    let mut bound = open_min.min(st.queue.pruned_min).min(st.dropped_min);
+    let mut bound = open_min
+        .min(st.queue.pruned_min)
+        .min(st.dropped_min)
+        .min(cfg.bound_cap);
     if let Some(inc) = st.inc_value() {
         bound = bound.min(inc);
     }
@@ -253,6 +271,7 @@ pub(crate) fn search(
         exhausted: exhausted && st.queue.is_empty(),
         dropped: st.dropped,
         unbounded: st.unbounded,
+        restart: st.restart,
     }
 }
 
@@ -290,6 +309,9 @@ fn merge(
             recorder.incumbent_solution(p.to_model(s.0), &s.1);
             st.incumbent = Some(s);
             st.queue.prune(cutoff(p, cfg.params.gap, st.inc_value()));
+            if let (Some(wants), Some(v)) = (cfg.restart_when, st.inc_value()) {
+                st.restart |= wants(v);
+            }
         }
     }
     for o in &r.observations {

@@ -9,6 +9,17 @@ use rccs_model::ir::{MilpModel, Sense};
 /// Tolerance within which an integer variable counts as integral.
 pub(crate) const INT_TOL: f64 = 1e-6;
 
+/// A cut row `lower <= Σ coef·x <= upper`, valid for every integer-feasible point of the root box.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct CutRow {
+    /// Entries `(column, coefficient)`.
+    pub entries: Vec<(usize, f64)>,
+    /// Lower side (`-inf` for none).
+    pub lower: f64,
+    /// Upper side (`+inf` for none).
+    pub upper: f64,
+}
+
 /// The MILP `min c·x + offset` s.t. `row_lo <= A x <= row_up`, `lb <= x <= ub`, some `x` integer.
 #[derive(Debug, Clone)]
 pub(crate) struct Problem {
@@ -114,6 +125,47 @@ impl Problem {
         }
     }
 
+    /// This problem with `rows` appended: the root cut loop's cuts, which every integer-feasible
+    /// point of the root box satisfies. CSR and CSC are rebuilt.
+    pub fn with_rows(&self, rows: &[CutRow]) -> Problem {
+        let mut p = self.clone();
+        for row in rows {
+            let mut entries = row.entries.clone();
+            entries.sort_by_key(|e| e.0);
+            for (j, v) in entries {
+                p.row_idx.push(j);
+                p.row_val.push(v);
+            }
+            p.row_start.push(p.row_idx.len());
+            p.row_lo.push(row.lower);
+            p.row_up.push(row.upper);
+        }
+        p.m = p.row_lo.len();
+        // CSC from CSR, rows ascending within each column.
+        let mut count = vec![0usize; p.n + 1];
+        for &j in &p.row_idx {
+            count[j + 1] += 1;
+        }
+        for j in 0..p.n {
+            count[j + 1] += count[j];
+        }
+        let mut next = count.clone();
+        let mut col_idx = vec![0usize; p.row_idx.len()];
+        let mut col_val = vec![0.0; p.row_idx.len()];
+        for i in 0..p.m {
+            for k in p.row_start[i]..p.row_start[i + 1] {
+                let j = p.row_idx[k];
+                col_idx[next[j]] = i;
+                col_val[next[j]] = p.row_val[k];
+                next[j] += 1;
+            }
+        }
+        p.col_start = count;
+        p.col_idx = col_idx;
+        p.col_val = col_val;
+        p
+    }
+
     /// Entries `(column, value)` of row `i`.
     pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let r = self.row_start[i]..self.row_start[i + 1];
@@ -155,5 +207,47 @@ impl Problem {
     /// Distance of `v` to the nearest integer.
     pub fn frac(v: f64) -> f64 {
         (v - v.round()).abs()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rccs_model::ir::{ModelBuilder, Sense, VarKind};
+
+    #[test]
+    fn appended_rows_appear_in_rows_and_columns() {
+        let mut m = ModelBuilder::new("rows");
+        let f = m.family("test");
+        let x = m.add_var("x", 0.0, 4.0, VarKind::Continuous, f);
+        let y = m.add_var("y", 0.0, 1.0, VarKind::Binary, f);
+        let z = m.add_var("z", 0.0, 1.0, VarKind::Binary, f);
+        m.add_row("r0", f, &[(x, 1.0), (z, 2.0)], f64::NEG_INFINITY, 3.0);
+        m.set_objective(Sense::Minimize, &[(x, 1.0)], 0.0);
+        let p = Problem::new(&m.build().expect("valid model"));
+        let cuts = [
+            CutRow {
+                entries: vec![(2, -1.0), (0, 1.0)],
+                lower: f64::NEG_INFINITY,
+                upper: 0.5,
+            },
+            CutRow {
+                entries: vec![(1, 1.0)],
+                lower: 0.0,
+                upper: f64::INFINITY,
+            },
+        ];
+        let q = p.with_rows(&cuts);
+        assert_eq!((q.n, q.m), (3, 3));
+        assert_eq!(q.row(0).collect::<Vec<_>>(), p.row(0).collect::<Vec<_>>());
+        // Entries sorted by column within a row.
+        assert_eq!(q.row(1).collect::<Vec<_>>(), vec![(0, 1.0), (2, -1.0)]);
+        assert_eq!(q.row(2).collect::<Vec<_>>(), vec![(1, 1.0)]);
+        assert_eq!((q.row_lo[1], q.row_up[1]), (f64::NEG_INFINITY, 0.5));
+        assert_eq!((q.row_lo[2], q.row_up[2]), (0.0, f64::INFINITY));
+        // The columns see the same entries, rows ascending.
+        assert_eq!(q.col(0).collect::<Vec<_>>(), vec![(0, 1.0), (1, 1.0)]);
+        assert_eq!(q.col(1).collect::<Vec<_>>(), vec![(2, 1.0)]);
+        assert_eq!(q.col(2).collect::<Vec<_>>(), vec![(0, 2.0), (1, -1.0)]);
     }
 }

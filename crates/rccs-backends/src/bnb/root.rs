@@ -1,0 +1,301 @@
+//! The root node: probing and the cut loop, the root LP and its heuristics, and the restarts.
+//!
+//! # Strengthening
+//!
+//! [`strengthen_root`] probes the binaries of the root box ([`Probing`]) and then runs the cut
+//! loop: solve the root LP, append the implied-bound cuts its point violates as rows of the
+//! [`Problem`], until none is violated or [`BnbSettings::cut_rounds`] rounds are done. The cuts
+//! are valid for every integer-feasible point of the root box, so the tree, the heuristics and the
+//! certificates all work on the strengthened problem; solutions are still checked against the
+//! model.
+//!
+//! # Restarts
+//!
+//! Once an incumbent exists, reduced-cost fixing with the root LP's duals removes every point of
+//! the root box that cannot beat it ([`restart_fixings`]). When that fixes at least
+//! [`RESTART_SHARE`] of the root's free integers, the solve starts again from the reduced box
+//! (at most [`MAX_RESTARTS`] times): probing on the smaller box finds far more implications (on
+//! one_relay_wall the plateau 2.7e-6 below the optimum, which the tree does not close, is closed
+//! this way; HiGHS restarts the same way). Every point outside the reduced box costs at least
+//! the cutoff used, so the bounds reported afterwards are capped by it.
+
+use super::branching::Pseudocosts;
+use super::domain::{propagate_from, reduced_cost_fixing, BoundChange, Domain};
+use super::heuristics::{Context, Solution};
+use super::lp::{LpStatus, LpWorker};
+use super::node::{cutoff, EvalParams};
+use super::probing::Probing;
+use super::problem::Problem;
+use super::submip::{neighbourhood, search_neighbourhood};
+use super::{BnbSettings, SUB_MIP_SHARES};
+use crate::{ProgressRecorder, SolveStatus};
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+/// Rounds of the root feasibility pump (each at most two LPs).
+const PUMP_ROUNDS: usize = 20;
+
+/// Restarts of the root after reduced-cost fixing, at most.
+pub(crate) const MAX_RESTARTS: usize = 2;
+
+/// Share of the root's free integer variables reduced-cost fixing must fix for a restart.
+pub(crate) const RESTART_SHARE: f64 = 0.2;
+
+/// Row visits allowed per propagation call.
+pub(crate) fn prop_budget(p: &Problem) -> usize {
+    20 * p.m.max(1) + 1000
+}
+
+/// Records a solution if it beats the incumbent.
+pub(crate) fn take(
+    inc: &mut Option<Solution>,
+    s: Option<Solution>,
+    rec: &mut ProgressRecorder<'_>,
+    sign: f64,
+) {
+    if let Some(s) = s {
+        if inc.as_ref().is_none_or(|i| s.0 < i.0) {
+            rec.incumbent_solution(sign * s.0, &s.1);
+            *inc = Some(s);
+        }
+    }
+}
+
+/// How the root phase ended.
+pub(crate) enum RootEnd {
+    /// The solve ends here with this status (and node count).
+    Status(SolveStatus, u64),
+    /// The root LP's status and bound, and its duals when it was solved.
+    Solved {
+        lp_status: LpStatus,
+        bound: f64,
+        duals: Option<RootDuals>,
+    },
+}
+
+/// The root LP and the root heuristics (rounding, diving, the feasibility pump, RENS/RINS), then
+/// reduced-cost fixing of the root box against the incumbent.
+///
+/// `outside` bounds the objective of every point outside the root box (a restart's cutoff, `+inf`
+/// before any): the bound recorded is never above it, and a finite one marks a restarted root,
+/// which skips diving and the feasibility pump.
+pub(crate) fn root_phase(
+    ctx: &Context<'_>,
+    params: &EvalParams,
+    settings: &BnbSettings,
+    lp: &mut LpWorker<'_>,
+    incumbent: &mut Option<Solution>,
+    outside: f64,
+    recorder: &mut ProgressRecorder<'_>,
+) -> RootEnd {
+    let p = ctx.problem;
+    let root = ctx.root;
+    let restarted = outside.is_finite();
+    let r = lp.solve(root);
+    let mut root_bound = f64::NEG_INFINITY;
+    match r.status {
+        LpStatus::Infeasible => return RootEnd::Status(SolveStatus::Infeasible, 1),
+        LpStatus::Unbounded => return RootEnd::Status(SolveStatus::Unbounded, 1),
+        LpStatus::Aborted => {
+            let status = if incumbent.is_some() {
+                SolveStatus::Feasible
+            } else {
+                SolveStatus::NoSolution
+            };
+            return RootEnd::Status(status, 0);
+        }
+        LpStatus::Failed => {}
+        LpStatus::Optimal => {
+            root_bound = p.round_bound(r.bound);
+            recorder.bound(p.to_model(root_bound.min(outside)));
+            if let Some(x) = r.x.as_deref() {
+                if p.int_vars.is_empty() {
+                    let s = ctx.complete(lp, root);
+                    let s = s.or_else(|| {
+                        let y: Vec<f64> = x
+                            .iter()
+                            .enumerate()
+                            .map(|(j, v)| v.clamp(p.lb[j], p.ub[j]))
+                            .collect();
+                        ctx.accept(y)
+                    });
+                    take(incumbent, s, recorder, p.sign);
+                } else {
+                    let s = ctx.round(lp, root, x);
+                    debug_step("rounding", lp, &s);
+                    take(incumbent, s, recorder, p.sign);
+                    // No heuristic runs once the incumbent is proven within the gap.
+                    let open = |inc: &Option<Solution>| {
+                        root_bound.min(outside) < cutoff(p, params.gap, inc.as_ref().map(|s| s.0))
+                    };
+                    // Diving and the pump look for a first solution. After a restart, whose
+                    // incumbent is close to the bound, neither runs; nor does the dive once
+                    // rounding has a solution (three_relays: its 50 LPs took 2.1 s and found
+                    // nothing better).
+                    if !restarted && incumbent.is_none() {
+                        let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
+                        // The root dive runs before the search polls the recorder: it polls
+                        // itself, so that a stop request (a pipeline's probe giving up) ends it.
+                        let s = ctx.dive(lp, root, x, dive_lps, &mut || !recorder.should_stop());
+                        debug_step("dive", lp, &s);
+                        take(incumbent, s, recorder, p.sign);
+                    }
+                    if !restarted && open(incumbent) {
+                        // The feasibility pump, also with an incumbent (a MIP start or the
+                        // dive's): its first completion alone often beats a start from a
+                        // restricted model (one_relay_wall: 2.115453 against the fixed-chain plan
+                        // 4.111408). Its length is a round count, not a time, so that
+                        // deterministic mode stays deterministic.
+                        let s = ctx.feasibility_pump(lp, root, x, PUMP_ROUNDS, &mut || {
+                            !recorder.should_stop()
+                        });
+                        debug_step("pump", lp, &s);
+                        take(incumbent, s, recorder, p.sign);
+                    }
+                    // RENS without an incumbent, RINS with one.
+                    if settings.sub_mip_nodes > 0 && open(incumbent) {
+                        let centre = incumbent.as_ref().map(|s| s.1.as_slice());
+                        let sub = neighbourhood(ctx, root, x, centre, SUB_MIP_SHARES);
+                        if let Some(sub) = sub {
+                            let s = search_neighbourhood(
+                                ctx,
+                                params,
+                                lp,
+                                &sub,
+                                incumbent.as_ref().map(|s| s.0),
+                                &Pseudocosts::new(p.n),
+                                &mut || !recorder.should_stop(),
+                            );
+                            take(incumbent, s, recorder, p.sign);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let duals = match (r.status, r.reduced) {
+        (LpStatus::Optimal, Some(reduced)) if r.lagrangian.is_finite() => Some(RootDuals {
+            reduced,
+            lagrangian: r.lagrangian,
+        }),
+        _ => None,
+    };
+    RootEnd::Solved {
+        lp_status: r.status,
+        bound: root_bound,
+        duals,
+    }
+}
+
+/// Debug statistics of one root heuristic: LPs and seconds so far, and what it found.
+fn debug_step(name: &str, lp: &LpWorker<'_>, found: &Option<Solution>) {
+    if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+        eprintln!(
+            "bnb root {name}: {:?}; {} LPs, {:.3} s so far",
+            found.as_ref().map(|s| s.0),
+            lp.solves,
+            lp.seconds
+        );
+    }
+}
+
+/// The reduced costs and Lagrangian bound of the root LP, for reduced-cost fixing at a restart.
+pub(crate) struct RootDuals {
+    reduced: Vec<f64>,
+    lagrangian: f64,
+}
+
+/// Reduced-cost fixing of the root box `root` against an incumbent of value `incumbent`, with the
+/// cutoff used, when it fixes at least [`RESTART_SHARE`] of the box's free integers.
+pub(crate) fn restart_fixings(
+    p: &Problem,
+    root: &Domain,
+    gap: f64,
+    duals: &RootDuals,
+    incumbent: f64,
+) -> Option<(Vec<BoundChange>, f64)> {
+    let cut = cutoff(p, gap, Some(incumbent));
+    if !cut.is_finite() {
+        return None;
+    }
+    let free = p
+        .int_vars
+        .iter()
+        .filter(|&&j| root.lb[j] < root.ub[j])
+        .count();
+    let fixings = reduced_cost_fixing(p, root, &duals.reduced, duals.lagrangian, cut);
+    let newly_fixed = fixings.iter().filter(|f| f.lower == f.upper).count();
+    if free == 0 || (newly_fixed as f64) < RESTART_SHARE * free as f64 {
+        return None;
+    }
+    Some((fixings, cut))
+}
+
+/// The root box with `fixings` applied and propagated; `None` when propagation refutes it.
+pub(crate) fn restart_box(p: &Problem, root: &Domain, fixings: &[BoundChange]) -> Option<Domain> {
+    let mut d = root.clone();
+    d.apply(fixings);
+    let vars: Vec<usize> = fixings.iter().map(|f| f.var).collect();
+    propagate_from(p, &mut d, &vars, prop_budget(p)).then_some(d)
+}
+/// Root probing and the cut loop: the problem with the cuts appended and the tightened root box,
+/// or `None` when probing proves the root infeasible. Without probing, or when a stop request
+/// comes first, the problem and box come back as they were (or with the rounds done so far).
+pub(crate) fn strengthen_root(
+    p: Problem,
+    root: Domain,
+    settings: &BnbSettings,
+    stop: &Arc<AtomicBool>,
+    recorder: &mut ProgressRecorder<'_>,
+) -> Option<(Problem, Domain)> {
+    if !settings.probing || p.int_vars.is_empty() {
+        return Some((p, root));
+    }
+    let debug = std::env::var_os("RCCS_BNB_DEBUG").is_some();
+    let t0 = std::time::Instant::now();
+    let mut probing = Probing::run(&p, &root, &mut || !recorder.should_stop())?;
+    if debug {
+        eprintln!(
+            "bnb probing: {} binaries probed, {} fixed, {} bounds tightened, {} implications, {:.3} s",
+            probing.probed,
+            probing.fixed,
+            probing.tightened,
+            probing.implication_count(),
+            t0.elapsed().as_secs_f64()
+        );
+    }
+    let root = probing.root.clone();
+    let mut p = p;
+    let max_cuts = p.n.max(50);
+    for round in 0..settings.cut_rounds {
+        if recorder.should_stop() {
+            break;
+        }
+        let mut lp = LpWorker::new(
+            &p,
+            Arc::clone(stop),
+            recorder.deadline(),
+            settings.max_lp_iterations,
+        );
+        let r = lp.solve(&root);
+        let (LpStatus::Optimal, Some(x)) = (r.status, r.x.as_deref()) else {
+            break;
+        };
+        let cuts = probing.separate(x, max_cuts);
+        if debug {
+            eprintln!(
+                "bnb cut round {round}: bound {:.9}, {} rows, {} cuts added, {:.3} s",
+                p.to_model(r.bound),
+                p.m,
+                cuts.len(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+        if cuts.is_empty() {
+            break;
+        }
+        drop(lp);
+        p = p.with_rows(&cuts);
+    }
+    Some((p, root))
+}
