@@ -35,15 +35,15 @@ const SMALL: &[(&str, bool)] = &[
 /// Measured on the 2-core CI machine (release build, 60 s limit, plain solve):
 /// - microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
 ///   open_far_target or three_relays in 60 s;
-/// - bnb proves open_far_target in 15 s (214 nodes); on one_relay_wall it finds the optimum
-///   (2.0614071, after about 1950 nodes: `bnb_plans_the_one_relay_wall_optimum_within_a_node_limit`)
-///   but its LP relaxation has a plateau 2.7e-6 below it that it cannot enumerate within 60 s at the
-///   1e-6 gap, and it finds no plan of three_relays in 60 s. HiGHS closes both at the root with its
-///   presolve and cuts; bnb has neither. Their comparisons live in rccs-bench.
+/// - bnb (2026-12-17, with root probing, implied-bound cuts and restarts) proves open_far_target
+///   in 0.07 s and three_relays in 1.8 s, but one_relay_wall only after 18.7 s (426 nodes: the
+///   optimum comes after 407 and three restarts then close the gap), too close to the limit for
+///   a test build on a busy CI machine; `bnb_proves_the_one_relay_wall_optimum_within_a_node_limit`
+///   runs it deterministically instead. Their comparisons live in rccs-bench.
 fn skip(kind: BackendKind, name: &str) -> bool {
     match kind.as_str() {
         "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
-        "bnb" => matches!(name, "one_relay_wall.toml" | "three_relays.toml"),
+        "bnb" => name == "one_relay_wall.toml",
         _ => false,
     }
 }
@@ -123,16 +123,16 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 
 /// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
 /// either within its 10 s below. Measured (2026-12-17, release CLI, default `probe_first`): bnb on
-/// one_relay_wall ends at 2.063199 after 10 s and at 2.061614 after 30 s (the optimum is
-/// 2.0614071, which its plain solve reaches within a node limit: see the bnb test at the end).
+/// one_relay_wall ends at 2.112456 after 10 s (its first nodes strong-branch; the optimum
+/// 2.0614071 comes after 407 nodes, 14 s: see the bnb test at the end).
 fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
     kind.as_str() == "bnb" && name == "one_relay_wall.toml"
 }
 
 /// The pairs `skip` leaves out of the plain solve, through the default pipeline (`probe_first`;
 /// on microlp that is `staged`) with a 10 s limit: verified plans with the proven optimum of
-/// `expected.toml`, also where the backend cannot prove it (microlp reports no bound; bnb's
-/// bound stays below the optimum), so their status is `optimal` or `feasible`.
+/// `expected.toml`, also where the backend cannot prove it (microlp reports no bound), so their
+/// status is `optimal` or `feasible`. (bnb's one skipped pair is in `pipeline_skip`.)
 #[test]
 fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
     for &kind in BackendKind::ALL {
@@ -455,16 +455,17 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
     ));
 }
 
-/// bnb plans one_relay_wall's optimum with the plain solve, deterministically: one worker and a
+/// bnb proves one_relay_wall's optimum with the plain solve, deterministically: one worker and a
 /// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
-/// machine. Measured (2026-12-17): incumbents 2.219137, 2.115168, 2.063172, 2.061614 and the
-/// optimum 2.0614071 after about 1950 nodes (24 s on the 2-core CI machine); the limit leaves
-/// 20 % to spare. bnb cannot prove it (see `skip`: the bound stops 2.7e-6 below the optimum), so
-/// the status is `feasible` with the honest gap, or `optimal` should a later change close it. The
-/// plan is decoded and verified here as the pipeline does.
+/// machine. Measured (2026-12-17): incumbents 3.115106, 2.113726, 2.112456 and the optimum
+/// 2.0614071 after 407 nodes; three restarts from root reduced-cost fixing then lift the root
+/// bound to 2.0599 and prove it after 426 nodes in all (18.7 s in a release build on the 2-core
+/// CI machine). The limit leaves 40 % to spare. Before root probing, cuts and restarts the bound
+/// stalled 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified
+/// here as the pipeline does.
 #[cfg(feature = "bnb")]
 #[test]
-fn bnb_plans_the_one_relay_wall_optimum_within_a_node_limit() {
+fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
     use rccs::backends::bnb::{BnbBackend, BnbSettings};
     use rccs::backends::{relative_gap, Backend, SolveOptions};
     use rccs::formulation::formulate;
@@ -474,7 +475,7 @@ fn bnb_plans_the_one_relay_wall_optimum_within_a_node_limit() {
     let s = scenario(name);
     let f = formulate(&s, &FormulationOptions::default()).expect("one_relay_wall formulates");
     let backend = BnbBackend::new(BnbSettings {
-        node_limit: Some(2400),
+        node_limit: Some(600),
         threads: Some(1),
         ..BnbSettings::default()
     });
@@ -485,10 +486,11 @@ fn bnb_plans_the_one_relay_wall_optimum_within_a_node_limit() {
     let report = backend
         .solve(&f.model, &options, &mut ())
         .expect("bnb solves");
+    assert_eq!(report.status, SolveStatus::Optimal);
     assert!(
-        matches!(report.status, SolveStatus::Optimal | SolveStatus::Feasible),
-        "{}",
-        report.status
+        report.nodes.is_some_and(|n| n < 600),
+        "proven before the node limit: {:?} nodes",
+        report.nodes
     );
     assert!(
         report.time_s < 600.0,

@@ -360,7 +360,11 @@ fn solve(
                     workers: settings.threads.unwrap_or(options.threads).max(1),
                     deterministic: settings.deterministic,
                     batch: settings.batch,
-                    limits,
+                    // The node limit counts the nodes of every pass.
+                    limits: Limits {
+                        nodes: limits.nodes.map(|n| n.saturating_sub(nodes)),
+                        ..limits
+                    },
                     bound_cap: outside,
                     restart_when: Some(&trigger),
                 };

@@ -13,11 +13,15 @@
 //!
 //! Once an incumbent exists, reduced-cost fixing with the root LP's duals removes every point of
 //! the root box that cannot beat it ([`restart_fixings`]). When that fixes at least
-//! [`RESTART_SHARE`] of the root's free integers, the solve starts again from the reduced box
-//! (at most [`MAX_RESTARTS`] times): probing on the smaller box finds far more implications (on
-//! one_relay_wall the plateau 2.7e-6 below the optimum, which the tree does not close, is closed
-//! this way; HiGHS restarts the same way). Every point outside the reduced box costs at least
-//! the cutoff used, so the bounds reported afterwards are capped by it.
+//! [`RESTART_SHARE`] of the root's free integers — checked after the root heuristics and again at
+//! every new incumbent of the tree, which then stops — the solve starts again from the reduced
+//! box (at most [`MAX_RESTARTS`] times): probing and cuts on the smaller box find far more, and
+//! each restart's root LP gives new duals for the next. HiGHS restarts the same way. On
+//! one_relay_wall, once the tree finds the optimum, three restarts in a row lift the root bound
+//! from 2.0316 to 2.0599 (HiGHS's root bound after its cuts) and the rest of the tree is 19 nodes,
+//! where the tree alone stalled for thousands of nodes on an LP plateau 2.7e-6 below the optimum.
+//! Every point outside the reduced box costs at least the cutoff used, so the bounds reported
+//! afterwards are capped by it.
 
 use super::branching::Pseudocosts;
 use super::domain::{propagate_from, reduced_cost_fixing, BoundChange, Domain};
@@ -35,11 +39,14 @@ use std::sync::Arc;
 /// Rounds of the root feasibility pump (each at most two LPs).
 const PUMP_ROUNDS: usize = 20;
 
-/// Restarts of the root after reduced-cost fixing, at most.
-pub(crate) const MAX_RESTARTS: usize = 2;
+/// Restarts of the root after reduced-cost fixing, at most (each costs a root: probing, cut
+/// loop, LP, rounding and RINS, but no dive or pump).
+pub(crate) const MAX_RESTARTS: usize = 4;
 
-/// Share of the root's free integer variables reduced-cost fixing must fix for a restart.
-pub(crate) const RESTART_SHARE: f64 = 0.2;
+/// Share of the root's free integer variables reduced-cost fixing must fix for a restart: HiGHS's
+/// threshold after its root cut loop (`HighsMipSolverData::evaluateRootNode`: 2.5 %; 10 % right
+/// after the first root LP). Our check also comes after the cut loop.
+pub(crate) const RESTART_SHARE: f64 = 0.025;
 
 /// Row visits allowed per propagation call.
 pub(crate) fn prop_budget(p: &Problem) -> usize {
@@ -225,6 +232,9 @@ pub(crate) fn restart_fixings(
         .count();
     let fixings = reduced_cost_fixing(p, root, &duals.reduced, duals.lagrangian, cut);
     let newly_fixed = fixings.iter().filter(|f| f.lower == f.upper).count();
+    if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+        eprintln!("bnb restart check: {newly_fixed} of {free} free integers fixed at cutoff {cut}");
+    }
     if free == 0 || (newly_fixed as f64) < RESTART_SHARE * free as f64 {
         return None;
     }
