@@ -342,14 +342,14 @@ mod tests {
         let b = m.add_var("b", 0.0, 1.0, VarKind::Binary, f);
         for (name, x) in [("x1", x1), ("x2", x2)] {
             m.add_row(
-                &format!("{name}_zero"),
+                format!("{name}_zero"),
                 f,
                 &[(x, 1.0), (b, 6.0)],
                 6.0,
                 f64::INFINITY,
             );
             m.add_row(
-                &format!("{name}_one"),
+                format!("{name}_one"),
                 f,
                 &[(x, 1.0), (b, -6.0)],
                 0.0,

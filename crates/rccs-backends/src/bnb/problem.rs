@@ -220,7 +220,7 @@ mod tests {
         let mut m = ModelBuilder::new("rows");
         let f = m.family("test");
         let x = m.add_var("x", 0.0, 4.0, VarKind::Continuous, f);
-        let y = m.add_var("y", 0.0, 1.0, VarKind::Binary, f);
+        let _y = m.add_var("y", 0.0, 1.0, VarKind::Binary, f);
         let z = m.add_var("z", 0.0, 1.0, VarKind::Binary, f);
         m.add_row("r0", f, &[(x, 1.0), (z, 2.0)], f64::NEG_INFINITY, 3.0);
         m.set_objective(Sense::Minimize, &[(x, 1.0)], 0.0);
