@@ -226,6 +226,7 @@ fn solve(
     settings: &BnbSettings,
     recorder: &mut ProgressRecorder<'_>,
 ) -> RawOutcome {
+    let t_start = std::time::Instant::now();
     let p = Problem::new(model);
     let sign = p.sign;
     let Some(root) = propagated_root(&p, prop_budget(&p)) else {
@@ -404,7 +405,8 @@ fn solve(
         outside = outside.min(cut);
         if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
             eprintln!(
-                "bnb restart {restarts} after {nodes} nodes: {} bounds fixed, cutoff {cut:.9}",
+                "bnb restart {restarts} after {nodes} nodes, {:.2} s: {} bounds fixed, cutoff {cut:.9}",
+                t_start.elapsed().as_secs_f64(),
                 fixings.len()
             );
         }

@@ -40,7 +40,7 @@ use std::sync::Arc;
 const PUMP_ROUNDS: usize = 20;
 
 /// Restarts of the root after reduced-cost fixing, at most (each costs a root: probing, cut
-/// loop, LP, rounding and RINS, but no dive or pump).
+/// loop, LP and rounding, but no dive, pump or RINS).
 pub(crate) const MAX_RESTARTS: usize = 4;
 
 /// Share of the root's free integer variables reduced-cost fixing must fix for a restart: HiGHS's
@@ -85,7 +85,7 @@ pub(crate) enum RootEnd {
 ///
 /// `outside` bounds the objective of every point outside the root box (a restart's cutoff, `+inf`
 /// before any): the bound recorded is never above it, and a finite one marks a restarted root,
-/// which skips diving and the feasibility pump.
+/// which skips diving, the feasibility pump and RINS.
 pub(crate) fn root_phase(
     ctx: &Context<'_>,
     params: &EvalParams,
@@ -159,8 +159,11 @@ pub(crate) fn root_phase(
                         debug_step("pump", lp, &s);
                         take(incumbent, s, recorder, p.sign);
                     }
-                    // RENS without an incumbent, RINS with one.
-                    if settings.sub_mip_nodes > 0 && open(incumbent) {
+                    // RENS without an incumbent, RINS with one; not after a restart, whose tree
+                    // runs RINS around the same incumbent at its first node anyway
+                    // (one_relay_wall: three restart roots' RINS took 1 s each and found
+                    // nothing).
+                    if settings.sub_mip_nodes > 0 && !restarted && open(incumbent) {
                         let centre = incumbent.as_ref().map(|s| s.1.as_slice());
                         let sub = neighbourhood(ctx, root, x, centre, SUB_MIP_SHARES);
                         if let Some(sub) = sub {
