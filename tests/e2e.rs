@@ -36,10 +36,10 @@ const SMALL: &[(&str, bool)] = &[
 /// - microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
 ///   open_far_target or three_relays in 60 s;
 /// - bnb (2026-12-17, with root probing, implied-bound cuts and restarts) proves open_far_target
-///   in 0.07 s and three_relays in 1.8 s, but one_relay_wall only after 18.7 s (426 nodes: the
-///   optimum comes after 407 and three restarts then close the gap), too close to the limit for
-///   a test build on a busy CI machine; `bnb_proves_the_one_relay_wall_optimum_within_a_node_limit`
-///   runs it deterministically instead. Their comparisons live in rccs-bench.
+///   in 0.07 s and three_relays in 2.4 s, but one_relay_wall only after 12–13 s (307 nodes), too
+///   close to the limit for a test build on a busy CI machine;
+///   `bnb_proves_the_one_relay_wall_optimum_within_a_node_limit` runs it deterministically
+///   instead. Their comparisons live in rccs-bench.
 fn skip(kind: BackendKind, name: &str) -> bool {
     match kind.as_str() {
         "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
@@ -123,8 +123,8 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 
 /// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
 /// either within its 10 s below. Measured (2026-12-17, release CLI, default `probe_first`): bnb on
-/// one_relay_wall ends at 2.112456 after 10 s (its first nodes strong-branch; the optimum
-/// 2.0614071 comes after 407 nodes, 14 s: see the bnb test at the end).
+/// one_relay_wall ends at about 2.1137 after 10 s (its first nodes strong-branch; the optimum
+/// 2.0614071 comes after 307 nodes, 12.5 s: see the bnb test at the end).
 fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
     kind.as_str() == "bnb" && name == "one_relay_wall.toml"
 }
@@ -457,12 +457,12 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 
 /// bnb proves one_relay_wall's optimum with the plain solve, deterministically: one worker and a
 /// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
-/// machine. Measured (2026-12-17): incumbents 3.115106, 2.113726, 2.112456 and the optimum
-/// 2.0614071 after 407 nodes; three restarts from root reduced-cost fixing then lift the root
-/// bound to 2.0599 and prove it after 426 nodes in all (18.7 s in a release build on the 2-core
-/// CI machine). The limit leaves 40 % to spare. Before root probing, cuts and restarts the bound
-/// stalled 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified
-/// here as the pipeline does.
+/// machine. Measured (2026-12-17, release build, 2-core CI machine): incumbents 3.115106 (root
+/// pump), 2.113726 (root RINS; a restart with objective-cutoff probing lifts the root bound from
+/// 2.0316 to 2.0590), 2.113650, 2.062260 after 287 nodes (a second restart: bound 2.06118),
+/// 2.061614 and the optimum 2.0614071, proven after 307 nodes in all, 13 s. The limit leaves
+/// twice that. Before root probing, cuts and restarts the bound stalled 2.7e-6 below the optimum
+/// after thousands of nodes. The plan is decoded and verified here as the pipeline does.
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {

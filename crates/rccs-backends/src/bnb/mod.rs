@@ -234,7 +234,9 @@ fn solve(
     };
     let stop = Arc::new(AtomicBool::new(false));
     let deadline = recorder.deadline();
-    let Some((mut p, mut root)) = strengthen_root(p, root, settings, &stop, recorder) else {
+    let Some((mut p, mut root)) =
+        strengthen_root(p, root, f64::INFINITY, settings, &stop, recorder)
+    else {
         return outcome(model, SolveStatus::Infeasible, None, None, 0, sign);
     };
     let gap = options.relative_gap;
@@ -424,7 +426,7 @@ fn solve(
         let Some(reduced) = restart_box(&p, &root, &fixings) else {
             return proven(incumbent);
         };
-        match strengthen_root(p, reduced, settings, &stop, recorder) {
+        match strengthen_root(p, reduced, outside, settings, &stop, recorder) {
             Some((p2, r2)) => {
                 p = p2;
                 root = r2;

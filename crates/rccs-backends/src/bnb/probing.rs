@@ -364,6 +364,26 @@ mod tests {
     }
 
     #[test]
+    fn the_objective_cutoff_refutes_values_too_expensive() {
+        // min x + 1 with b = 1 forcing x ≥ 5 (x − 5b ≥ 0): against a cutoff of 4 (objective
+        // 3 + 1 beaten), b = 1 is refuted; without the cutoff it is not.
+        let mut m = ModelBuilder::new("cutoff");
+        let f = m.family("test");
+        let x = m.add_var("x", 0.0, 10.0, VarKind::Continuous, f);
+        let b = m.add_var("b", 0.0, 1.0, VarKind::Binary, f);
+        m.add_row("b_costs", f, &[(x, 1.0), (b, -5.0)], 0.0, f64::INFINITY);
+        m.set_objective(Sense::Minimize, &[(x, 1.0)], 1.0);
+        let p = Problem::new(&m.build().expect("valid model"));
+        let root = propagated_root(&p, 1000).expect("root feasible");
+        let plain = Probing::run(&p, &root, &mut || true).expect("feasible");
+        assert_eq!((plain.root.lb[1], plain.root.ub[1]), (0.0, 1.0));
+        let with_cutoff = p.with_objective_cutoff(4.0);
+        assert_eq!(with_cutoff.m, p.m + 1);
+        let pr = Probing::run(&with_cutoff, &root, &mut || true).expect("b = 0 survives");
+        assert_eq!((pr.root.lb[1], pr.root.ub[1]), (0.0, 0.0));
+    }
+
+    #[test]
     fn a_stop_request_ends_probing_with_a_valid_result() {
         let p = big_m();
         let root = propagated_root(&p, 1000).expect("root feasible");

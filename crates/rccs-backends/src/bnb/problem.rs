@@ -166,6 +166,24 @@ impl Problem {
         p
     }
 
+    /// This problem with the objective cutoff row `c·x + offset <= cutoff` appended: for
+    /// propagation and probing only (in an LP a row parallel to the objective leaves no interior
+    /// to the optimal face). Every point better than `cutoff` satisfies it.
+    pub fn with_objective_cutoff(&self, cutoff: f64) -> Problem {
+        let entries: Vec<(usize, f64)> = self
+            .c
+            .iter()
+            .enumerate()
+            .filter(|(_, &v)| v != 0.0)
+            .map(|(j, &v)| (j, v))
+            .collect();
+        self.with_rows(&[CutRow {
+            entries,
+            lower: f64::NEG_INFINITY,
+            upper: cutoff - self.offset,
+        }])
+    }
+
     /// Entries `(column, value)` of row `i`.
     pub fn row(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         let r = self.row_start[i]..self.row_start[i + 1];

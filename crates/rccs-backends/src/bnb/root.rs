@@ -16,10 +16,13 @@
 //! [`RESTART_SHARE`] of the root's free integers — checked after the root heuristics and again at
 //! every new incumbent of the tree, which then stops — the solve starts again from the reduced
 //! box (at most [`MAX_RESTARTS`] times): probing and cuts on the smaller box find far more, and
-//! each restart's root LP gives new duals for the next. HiGHS restarts the same way. On
-//! one_relay_wall, once the tree finds the optimum, three restarts in a row lift the root bound
-//! from 2.0316 to 2.0599 (HiGHS's root bound after its cuts) and the rest of the tree is 19 nodes,
-//! where the tree alone stalled for thousands of nodes on an LP plateau 2.7e-6 below the optimum.
+//! each restart's root LP gives new duals for the next; probing on a restarted root also sees the
+//! objective cutoff row (`Problem::with_objective_cutoff`, never an LP row), which refutes values
+//! that would cost too much. HiGHS restarts the same way. On one_relay_wall the first restart,
+//! with the root RINS's 2.113726, lifts the root bound from 2.0316 to 2.0590 (HiGHS's root bound
+//! after its cuts is 2.0599), a second one after 287 nodes to 2.06118, and the optimum is proven
+//! after 307 nodes, where the tree alone stalled for thousands of nodes on an LP plateau 2.7e-6
+//! below the optimum.
 //! Every point outside the reduced box costs at least the cutoff used, so the bounds reported
 //! afterwards are capped by it.
 
@@ -257,6 +260,7 @@ pub(crate) fn restart_box(p: &Problem, root: &Domain, fixings: &[BoundChange]) -
 pub(crate) fn strengthen_root(
     p: Problem,
     root: Domain,
+    cutoff: f64,
     settings: &BnbSettings,
     stop: &Arc<AtomicBool>,
     recorder: &mut ProgressRecorder<'_>,
@@ -266,7 +270,15 @@ pub(crate) fn strengthen_root(
     }
     let debug = std::env::var_os("RCCS_BNB_DEBUG").is_some();
     let t0 = std::time::Instant::now();
-    let mut probing = Probing::run(&p, &root, &mut || !recorder.should_stop())?;
+    // After a restart, probing also sees the objective cutoff: a value that forces the objective
+    // past it is refuted like any other (one_relay_wall: 48 binaries fixed instead of 11 after
+    // the first restart, and the root bound 2.0590 instead of 2.0316).
+    let mut probing = if cutoff.is_finite() {
+        let with_cutoff = p.with_objective_cutoff(cutoff);
+        Probing::run(&with_cutoff, &root, &mut || !recorder.should_stop())?
+    } else {
+        Probing::run(&p, &root, &mut || !recorder.should_stop())?
+    };
     if debug {
         eprintln!(
             "bnb probing: {} binaries probed, {} fixed, {} bounds tightened, {} implications, {:.3} s",
