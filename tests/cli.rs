@@ -575,3 +575,22 @@ fn a_plan_failing_verification_is_rejected_with_exit_3() {
         .expect("violations")
         .is_empty());
 }
+
+/// Output into a pipe whose reader has gone (`rccs inspect … | head`) stops the command quietly
+/// with SIGPIPE's status 141, not with "internal failure, this is a bug" (std's print macros panic
+/// on the broken pipe).
+#[test]
+fn a_closed_stdout_stops_quietly() {
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader);
+    let out = Command::new(env!("CARGO_BIN_EXE_rccs"))
+        .args(["inspect", "scenarios/no_relay.toml"])
+        .current_dir(root())
+        .stdout(writer)
+        .stderr(std::process::Stdio::piped())
+        .output()
+        .expect("the rccs binary runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("internal failure"), "{err}");
+    assert_eq!(code(&out), 141, "{err}");
+}

@@ -217,6 +217,13 @@ impl Backend for HighsBackend {
             None
         };
 
+        // A point only with a solution status: on an unbounded LP (netlib's gas11) HiGHS keeps
+        // the last simplex point, which is not a solution the report may carry.
+        let (x, objective) = if status.has_solution() {
+            (x, objective)
+        } else {
+            (None, None)
+        };
         Ok(RawOutcome {
             status,
             x,

@@ -4,7 +4,7 @@
 mod common;
 
 use rccs_backends::highs_backend::HighsBackend;
-use rccs_backends::{Backend, SolveOptions, SolveStatus};
+use rccs_backends::{SolveOptions, SolveStatus};
 
 backend_tests! {
     make: HighsBackend,
@@ -107,10 +107,9 @@ fn incumbents_carry_their_solutions() {
 #[test]
 fn gas11_is_unbounded() {
     let model = common::load_fixture("gas11.mps");
-    // Not `common::solve_checked`: HiGHS hands over a point with `unbounded`, which the report's
-    // invariant (x only with optimal/feasible) rejects; recorded as an open fault.
-    let report = HighsBackend
-        .solve(&model, &SolveOptions::default(), &mut ())
-        .expect("solve");
+    // Checked like every other report: HiGHS used to hand over its last simplex point with
+    // `unbounded`, which the report's invariant (x only with optimal/feasible) rejects.
+    let report = common::solve_checked(&HighsBackend, &model, &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Unbounded, "{report:?}");
+    assert!(report.x.is_none() && report.objective.is_none());
 }

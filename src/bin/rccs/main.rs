@@ -21,6 +21,7 @@
 //! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
 //! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts |
 //! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
+//! | 141 | stdout closed by its reader (`rccs inspect … \| head`): the command stops at its next print, quietly, as one killed by SIGPIPE would (128 + 13) |
 //!
 //! Errors are printed as one line `error: ...` naming the file, the field or line and what was
 //! expected.
@@ -84,6 +85,9 @@ enum Command {
 }
 
 /// Turns a panic into an `error:` line and exit code 3 (a panic is always a bug of rccs).
+/// Exit status when stdout's reader has gone away: that of a command killed by SIGPIPE.
+const BROKEN_PIPE_EXIT: i32 = 128 + 13;
+
 fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         let what = info
@@ -92,6 +96,13 @@ fn install_panic_hook() {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown failure".to_string());
+        // The reader of stdout went away (`rccs inspect … | head`): std's print macros panic on
+        // the broken pipe (EPIPE, os error 32). Not a bug: stop quietly with the status of a
+        // command killed by SIGPIPE, 128 + 13, since the work may be unfinished (`plan` prints
+        // its header before it solves).
+        if what.starts_with("failed printing to std") && what.contains("os error 32") {
+            std::process::exit(BROKEN_PIPE_EXIT);
+        }
         let at = info
             .location()
             .map(|l| format!(" ({}:{})", l.file(), l.line()))

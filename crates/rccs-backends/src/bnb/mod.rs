@@ -76,7 +76,7 @@ use queue::{Limits, Node};
 use rccs_model::ir::MilpModel;
 use root::{
     prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, RootEnd,
-    MAX_RESTARTS,
+    MAX_RESTARTS, RESTART_SHARE, TREE_RESTART_SHARE,
 };
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -325,11 +325,14 @@ fn solve(
             } => (lp_status, bound, duals),
         };
         let may_restart = restarts < MAX_RESTARTS && settings.probing;
-        let fixings_for = |inc: f64| {
+        let fixings_for = |inc: f64, share: f64| {
             let d = duals.as_ref().filter(|_| may_restart)?;
-            restart_fixings(&p, &root, gap, d, inc)
+            restart_fixings(&p, &root, gap, d, inc, share)
         };
-        let (fixings, cut) = match incumbent.as_ref().and_then(|s| fixings_for(s.0)) {
+        let (fixings, cut) = match incumbent
+            .as_ref()
+            .and_then(|s| fixings_for(s.0, RESTART_SHARE))
+        {
             Some(restart) => restart,
             None => {
                 if p.int_vars.is_empty() {
@@ -355,7 +358,7 @@ fn solve(
                     changes: Vec::new(),
                     branch: None,
                 };
-                let trigger = |inc: f64| fixings_for(inc).is_some();
+                let trigger = |inc: f64| fixings_for(inc, TREE_RESTART_SHARE).is_some();
                 let cfg = SearchConfig {
                     ctx,
                     params,
@@ -375,7 +378,9 @@ fn solve(
                 nodes += res.nodes;
                 incumbent = res.incumbent;
                 let restart = if res.restart {
-                    incumbent.as_ref().and_then(|s| fixings_for(s.0))
+                    incumbent
+                        .as_ref()
+                        .and_then(|s| fixings_for(s.0, TREE_RESTART_SHARE))
                 } else {
                     None
                 };

@@ -13,8 +13,9 @@
 //!
 //! Once an incumbent exists, reduced-cost fixing with the root LP's duals removes every point of
 //! the root box that cannot beat it ([`restart_fixings`]). When that fixes at least
-//! [`RESTART_SHARE`] of the root's free integers — checked after the root heuristics and again at
-//! every new incumbent of the tree, which then stops — the solve starts again from the reduced
+//! [`RESTART_SHARE`] of the root's free integers — checked after the root heuristics, and at every
+//! new incumbent of the tree against the stricter [`TREE_RESTART_SHARE`], since the tree is then
+//! thrown away — the solve starts again from the reduced
 //! box (at most [`MAX_RESTARTS`] times): probing and cuts on the smaller box find far more, and
 //! each restart's root LP gives new duals for the next; probing on a restarted root also sees the
 //! objective cutoff row (`Problem::with_objective_cutoff`, never an LP row), which refutes values
@@ -50,6 +51,11 @@ pub(crate) const MAX_RESTARTS: usize = 4;
 /// threshold after its root cut loop (`HighsMipSolverData::evaluateRootNode`: 2.5 %; 10 % right
 /// after the first root LP). Our check also comes after the cut loop.
 pub(crate) const RESTART_SHARE: f64 = 0.025;
+
+/// The share for a restart from inside the tree, which throws the tree away: HiGHS's stricter
+/// root threshold. With 2.5 % here, issue-3451 (HiGHS's test instance, 29 integers) restarted
+/// after 1, 956 and 10723 nodes on single fixings and took 11.4 s instead of 8.2 s.
+pub(crate) const TREE_RESTART_SHARE: f64 = 0.1;
 
 /// Row visits allowed per propagation call.
 pub(crate) fn prop_budget(p: &Problem) -> usize {
@@ -219,13 +225,15 @@ pub(crate) struct RootDuals {
 }
 
 /// Reduced-cost fixing of the root box `root` against an incumbent of value `incumbent`, with the
-/// cutoff used, when it fixes at least [`RESTART_SHARE`] of the box's free integers.
+/// cutoff used, when it fixes at least `share` of the box's free integers ([`RESTART_SHARE`] at
+/// the root, [`TREE_RESTART_SHARE`] in the tree).
 pub(crate) fn restart_fixings(
     p: &Problem,
     root: &Domain,
     gap: f64,
     duals: &RootDuals,
     incumbent: f64,
+    share: f64,
 ) -> Option<(Vec<BoundChange>, f64)> {
     let cut = cutoff(p, gap, Some(incumbent));
     if !cut.is_finite() {
@@ -241,7 +249,7 @@ pub(crate) fn restart_fixings(
     if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
         eprintln!("bnb restart check: {newly_fixed} of {free} free integers fixed at cutoff {cut}");
     }
-    if free == 0 || (newly_fixed as f64) < RESTART_SHARE * free as f64 {
+    if free == 0 || newly_fixed == 0 || (newly_fixed as f64) < share * free as f64 {
         return None;
     }
     Some((fixings, cut))
