@@ -307,9 +307,21 @@ fn solve(
         let (root_lp, root_bound, duals) = match end {
             // A restarted box holds every point better than the cutoff, so its infeasibility
             // proves the incumbent (which restarts need) optimal.
-            RootEnd::Status(SolveStatus::Infeasible, n) if incumbent.is_some() => {
+            RootEnd::Status(SolveStatus::Infeasible, n) if restarts > 0 && incumbent.is_some() => {
                 let b = incumbent.as_ref().map(|s| capped(s.0));
                 return outcome(model, SolveStatus::Optimal, incumbent, b, nodes + n, sign);
+            }
+            // A root "infeasible" beside a checked MIP start contradicts itself (a certificate
+            // that re-checked only within its tolerances): keep the plan, claim nothing.
+            RootEnd::Status(SolveStatus::Infeasible, n) if incumbent.is_some() => {
+                return outcome(
+                    model,
+                    SolveStatus::Feasible,
+                    incumbent,
+                    None,
+                    nodes + n,
+                    sign,
+                );
             }
             RootEnd::Status(status, n) => {
                 let bound = match status {
@@ -377,7 +389,8 @@ fn solve(
                 let res = search(&cfg, recorder, root_node, incumbent.take(), &stop);
                 nodes += res.nodes;
                 incumbent = res.incumbent;
-                let restart = if res.restart {
+                // No restart once the tree is exhausted or a stop request came.
+                let restart = if res.restart && !res.exhausted && !recorder.should_stop() {
                     incumbent
                         .as_ref()
                         .and_then(|s| fixings_for(s.0, TREE_RESTART_SHARE))
@@ -392,7 +405,7 @@ fn solve(
                     let bound = capped(res.bound);
                     let inc_value = incumbent.as_ref().map(|s| s.0);
                     let closed = limits.gap_closed(inc_value, bound);
-                    let status = match (&incumbent, res.exhausted && !res.restart, res.dropped) {
+                    let status = match (&incumbent, res.exhausted, res.dropped) {
                         _ if res.unbounded && incumbent.is_none() => SolveStatus::Unbounded,
                         (Some(_), true, 0) => SolveStatus::Optimal,
                         (Some(_), _, _) if closed => SolveStatus::Optimal,
