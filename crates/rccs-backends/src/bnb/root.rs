@@ -21,9 +21,9 @@
 //! objective cutoff row (`Problem::with_objective_cutoff`, never an LP row), which refutes values
 //! that would cost too much. HiGHS restarts the same way. On one_relay_wall the first restart,
 //! with the root RINS's 2.113726, lifts the root bound from 2.0316 to 2.0590 (HiGHS's root bound
-//! after its cuts is 2.0599), a second one after 287 nodes to 2.06118, and the optimum is proven
-//! after 307 nodes, where the tree alone stalled for thousands of nodes on an LP plateau 2.7e-6
-//! below the optimum.
+//! after its cuts is 2.0599); the dive on that relaxation finds 2.062468, a second restart lifts
+//! the bound to 2.06118, and the optimum is proven after 20 nodes, where the tree alone stalled
+//! for thousands of nodes on an LP plateau 2.7e-6 below the optimum.
 //! Every point outside the reduced box costs at least the cutoff used, so the bounds reported
 //! afterwards are capped by it.
 
@@ -44,7 +44,7 @@ use std::sync::Arc;
 const PUMP_ROUNDS: usize = 20;
 
 /// Restarts of the root after reduced-cost fixing, at most (each costs a root: probing, cut
-/// loop, LP and rounding, but no dive, pump or RINS).
+/// loop, LP, rounding and a dive, but no pump or RINS).
 pub(crate) const MAX_RESTARTS: usize = 4;
 
 /// Share of the root's free integer variables reduced-cost fixing must fix for a restart: HiGHS's
@@ -94,7 +94,7 @@ pub(crate) enum RootEnd {
 ///
 /// `outside` bounds the objective of every point outside the root box (a restart's cutoff, `+inf`
 /// before any): the bound recorded is never above it, and a finite one marks a restarted root,
-/// which skips diving, the feasibility pump and RINS.
+/// which skips the feasibility pump and RINS (and dives although rounding found a plan).
 pub(crate) fn root_phase(
     ctx: &Context<'_>,
     params: &EvalParams,
@@ -144,11 +144,13 @@ pub(crate) fn root_phase(
                     let open = |inc: &Option<Solution>| {
                         root_bound.min(outside) < cutoff(p, params.gap, inc.as_ref().map(|s| s.0))
                     };
-                    // Diving and the pump look for a first solution. After a restart, whose
-                    // incumbent is close to the bound, neither runs; nor does the dive once
-                    // rounding has a solution (three_relays: its 50 LPs took 2.1 s and found
-                    // nothing better).
-                    if !restarted && incumbent.is_none() {
+                    // The dive looks for a first solution, and after a restart for a better
+                    // one on the much stronger relaxation (one_relay_wall: the first restart's
+                    // dive finds 2.062468 at once, where the tree needed 287 nodes for 2.062260);
+                    // it does not run on a first root whose rounding has a solution
+                    // (three_relays: its 50 LPs took 2.1 s and found nothing better). The pump
+                    // runs on the first root only.
+                    if (restarted && open(incumbent)) || incumbent.is_none() {
                         let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
                         // The root dive runs before the search polls the recorder: it polls
                         // itself, so that a stop request (a pipeline's probe giving up) ends it.
