@@ -33,17 +33,15 @@ const SMALL: &[(&str, bool)] = &[
 /// Backends too slow for some small scenarios within the test budget.
 ///
 /// Measured on the 2-core CI machine (release build, 60 s limit, plain solve):
-/// - microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
-///   open_far_target or three_relays in 60 s;
-/// - bnb (2026-12-17, with root probing, implied-bound cuts and restarts) proves open_far_target
-///   in 0.07 s and three_relays in 2.4 s, but one_relay_wall only after 12–13 s (307 nodes), too
-///   close to the limit for a test build on a busy CI machine;
-///   `bnb_proves_the_one_relay_wall_optimum_within_a_node_limit` runs it deterministically
-///   instead. Their comparisons live in rccs-bench.
+/// microlp (no cuts, no bound) proves one_relay_wall in 5.2 s, but finds no plan of
+/// open_far_target or three_relays in 60 s.
+///
+/// bnb (2026-12-17, with root probing, implied-bound cuts and restarts) proves every small
+/// scenario with the plain solve: open_far_target in 0.07 s, three_relays in 2.4 s,
+/// one_relay_wall in about 5 s (release builds), so it skips none.
 fn skip(kind: BackendKind, name: &str) -> bool {
     match kind.as_str() {
         "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
-        "bnb" => name == "one_relay_wall.toml",
         _ => false,
     }
 }
@@ -121,23 +119,15 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
     }
 }
 
-/// Pairs that `skip` leaves out of the plain solve and that the pipeline cannot plan optimally
-/// either within its 10 s below. Measured (2026-12-17, release CLI, default `probe_first`): bnb on
-/// one_relay_wall ends at about 2.1137 after 10 s (its first nodes strong-branch; the optimum
-/// 2.0614071 comes after 307 nodes, 12.5 s: see the bnb test at the end).
-fn pipeline_skip(kind: BackendKind, name: &str) -> bool {
-    kind.as_str() == "bnb" && name == "one_relay_wall.toml"
-}
-
 /// The pairs `skip` leaves out of the plain solve, through the default pipeline (`probe_first`;
 /// on microlp that is `staged`) with a 10 s limit: verified plans with the proven optimum of
 /// `expected.toml`, also where the backend cannot prove it (microlp reports no bound), so their
-/// status is `optimal` or `feasible`. (bnb's one skipped pair is in `pipeline_skip`.)
+/// status is `optimal` or `feasible`.
 #[test]
 fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
     for &kind in BackendKind::ALL {
         for &(name, feasible) in SMALL {
-            if !feasible || !skip(kind, name) || pipeline_skip(kind, name) {
+            if !feasible || !skip(kind, name) {
                 continue;
             }
             let s = scenario(name);
@@ -457,12 +447,14 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 
 /// bnb proves one_relay_wall's optimum with the plain solve, deterministically: one worker and a
 /// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
-/// machine. Measured (2026-12-17, release build, 2-core CI machine): incumbents 3.115106 (root
-/// pump), 2.113726 (root RINS; a restart with objective-cutoff probing lifts the root bound from
-/// 2.0316 to 2.0590), 2.113650, 2.062260 after 287 nodes (a second restart: bound 2.06118),
-/// 2.061614 and the optimum 2.0614071, proven after 307 nodes in all, 13 s. The limit leaves
-/// twice that. Before root probing, cuts and restarts the bound stalled 2.7e-6 below the optimum
-/// after thousands of nodes. The plan is decoded and verified here as the pipeline does.
+/// machine, and its bound and gap are checked. Measured (2026-12-17, release build, 2-core CI
+/// machine): incumbents 3.115106 (root pump), 2.113726 (root RINS); a restart with
+/// objective-cutoff probing lifts the root bound from 2.0316 to 2.0590 and its dive finds
+/// 2.062468; a second restart lifts the bound to 2.06118, its rounding finds 2.061614, and the
+/// tree finds the optimum 2.0614071 and proves it after 20 nodes in all, about 5 s. The limit
+/// leaves ten times that. Before root probing, cuts and restarts the bound stalled 2.7e-6 below
+/// the optimum after thousands of nodes. The plan is decoded and verified here as the pipeline
+/// does.
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
@@ -475,7 +467,7 @@ fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
     let s = scenario(name);
     let f = formulate(&s, &FormulationOptions::default()).expect("one_relay_wall formulates");
     let backend = BnbBackend::new(BnbSettings {
-        node_limit: Some(600),
+        node_limit: Some(200),
         threads: Some(1),
         ..BnbSettings::default()
     });
@@ -488,7 +480,7 @@ fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
         .expect("bnb solves");
     assert_eq!(report.status, SolveStatus::Optimal);
     assert!(
-        report.nodes.is_some_and(|n| n < 600),
+        report.nodes.is_some_and(|n| n < 200),
         "proven before the node limit: {:?} nodes",
         report.nodes
     );
