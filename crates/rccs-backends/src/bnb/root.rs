@@ -144,6 +144,18 @@ pub(crate) fn root_phase(
                     let open = |inc: &Option<Solution>| {
                         root_bound.min(outside) < cutoff(p, params.gap, inc.as_ref().map(|s| s.0))
                     };
+                    if !restarted && open(incumbent) {
+                        // The feasibility pump, also with an incumbent (a MIP start or the
+                        // dive's): its first completion alone often beats a start from a
+                        // restricted model (one_relay_wall: 2.115453 against the fixed-chain plan
+                        // 4.111408). Its length is a round count, not a time, so that
+                        // deterministic mode stays deterministic.
+                        let s = ctx.feasibility_pump(lp, root, x, PUMP_ROUNDS, &mut || {
+                            !recorder.should_stop()
+                        });
+                        debug_step("pump", lp, &s);
+                        take(incumbent, s, recorder, p.sign);
+                    }
                     // The dive looks for a first solution, and after a restart for a better
                     // one on the much stronger relaxation (one_relay_wall: the first restart's
                     // dive finds 2.062468 at once, where the tree needed 287 nodes for 2.062260);
@@ -156,18 +168,6 @@ pub(crate) fn root_phase(
                         // itself, so that a stop request (a pipeline's probe giving up) ends it.
                         let s = ctx.dive(lp, root, x, dive_lps, &mut || !recorder.should_stop());
                         debug_step("dive", lp, &s);
-                        take(incumbent, s, recorder, p.sign);
-                    }
-                    if !restarted && open(incumbent) {
-                        // The feasibility pump, also with an incumbent (a MIP start or the
-                        // dive's): its first completion alone often beats a start from a
-                        // restricted model (one_relay_wall: 2.115453 against the fixed-chain plan
-                        // 4.111408). Its length is a round count, not a time, so that
-                        // deterministic mode stays deterministic.
-                        let s = ctx.feasibility_pump(lp, root, x, PUMP_ROUNDS, &mut || {
-                            !recorder.should_stop()
-                        });
-                        debug_step("pump", lp, &s);
                         take(incumbent, s, recorder, p.sign);
                     }
                     // RENS without an incumbent, RINS with one; not after a restart, whose tree
