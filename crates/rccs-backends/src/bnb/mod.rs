@@ -66,7 +66,7 @@ mod submip;
 pub use branching::Branching;
 
 use crate::{Backend, BackendError, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus};
-use branching::SelectParams;
+use branching::{Pseudocosts, SelectParams};
 use heuristics::{propagated_root, Context, Solution};
 use lp::{LpStatus, LpWorker};
 use node::{cutoff, EvalParams};
@@ -282,6 +282,8 @@ fn solve(
     // an incumbent lets reduced-cost fixing with the root's duals fix enough integers: the next
     // pass probes and cuts the smaller box, which finds much more (see the `root` module).
     let mut restarts = 0usize;
+    // Pseudocosts carry over from one pass to the next (the variables are the same).
+    let mut pseudocosts = Pseudocosts::new(p.n);
     // Every point outside the current root box costs at least this (the restarts' cutoffs).
     let mut outside = f64::INFINITY;
     let mut nodes = 0u64;
@@ -386,9 +388,17 @@ fn solve(
                     bound_cap: outside,
                     restart_when: Some(&trigger),
                 };
-                let res = search(&cfg, recorder, root_node, incumbent.take(), &stop);
+                let res = search(
+                    &cfg,
+                    recorder,
+                    root_node,
+                    incumbent.take(),
+                    std::mem::replace(&mut pseudocosts, Pseudocosts::new(0)),
+                    &stop,
+                );
                 nodes += res.nodes;
                 incumbent = res.incumbent;
+                pseudocosts = res.pseudocosts;
                 // No restart once the tree is exhausted or a stop request came.
                 let restart = if res.restart && !res.exhausted && !recorder.should_stop() {
                     incumbent

@@ -41,6 +41,8 @@ pub(crate) struct SearchResult {
     pub unbounded: bool,
     /// True when the search stopped because an incumbent asked for a restart.
     pub restart: bool,
+    /// The pseudocosts at the end (for the next pass after a restart).
+    pub pseudocosts: Pseudocosts,
 }
 
 /// Static configuration of the search.
@@ -87,19 +89,21 @@ impl State {
     }
 }
 
-/// Runs the search from `root` with an optional starting incumbent.
+/// Runs the search from `root` with an optional starting incumbent and the pseudocosts learnt
+/// so far (empty at the first pass; a restart hands on the previous tree's, as HiGHS does).
 pub(crate) fn search(
     cfg: &SearchConfig<'_>,
     recorder: &mut ProgressRecorder<'_>,
     root: Node,
     incumbent: Option<Solution>,
+    pseudocosts: Pseudocosts,
     stop: &Arc<AtomicBool>,
 ) -> SearchResult {
     let p = cfg.ctx.problem;
     let mut st = State {
         queue: NodeQueue::new(),
         incumbent,
-        pc: Pseudocosts::new(p.n),
+        pc: pseudocosts,
         next_id: root.id + 1,
         nodes: 0,
         dropped: 0,
@@ -272,6 +276,7 @@ pub(crate) fn search(
         dropped: st.dropped,
         unbounded: st.unbounded,
         restart: st.restart,
+        pseudocosts: st.pc,
     }
 }
 
