@@ -174,7 +174,19 @@ pub(crate) fn root_phase(
                     // runs RINS around the same incumbent at its first node anyway
                     // (one_relay_wall: three restart roots' RINS took 1 s each and found
                     // nothing).
-                    if settings.sub_mip_nodes > 0 && !restarted && open(incumbent) {
+                    // A restart due anyway comes first: RINS runs on its stronger root.
+                    let restart_due = match (&r.reduced, incumbent.as_ref()) {
+                        (Some(red), Some(inc)) if r.lagrangian.is_finite() => {
+                            let duals = RootDuals {
+                                reduced: red.clone(),
+                                lagrangian: r.lagrangian,
+                            };
+                            restart_fixings(p, root, params.gap, &duals, inc.0, RESTART_SHARE)
+                                .is_some()
+                        }
+                        _ => false,
+                    };
+                    if settings.sub_mip_nodes > 0 && !restarted && !restart_due && open(incumbent) {
                         let centre = incumbent.as_ref().map(|s| s.1.as_slice());
                         let sub = neighbourhood(ctx, root, x, centre, SUB_MIP_SHARES);
                         if let Some(sub) = sub {
