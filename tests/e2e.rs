@@ -37,8 +37,8 @@ const SMALL: &[(&str, bool)] = &[
 /// open_far_target or three_relays in 60 s.
 ///
 /// bnb (2026-12-17, with root probing, implied-bound cuts and restarts) proves every small
-/// scenario with the plain solve: open_far_target in 0.07 s, three_relays in 2.4 s,
-/// one_relay_wall in about 5 s (release builds), so it skips none.
+/// scenario with the plain solve: open_far_target in 0.05 s, three_relays in 1.3 s,
+/// one_relay_wall in about 4.5 s (release builds), so it skips none.
 fn skip(kind: BackendKind, name: &str) -> bool {
     match kind.as_str() {
         "microlp" => matches!(name, "open_far_target.toml" | "three_relays.toml"),
@@ -451,7 +451,7 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 /// machine): incumbents 3.115106 (root pump), 2.113726 (root RINS); a restart with
 /// objective-cutoff probing lifts the root bound from 2.0316 to 2.0590 and its dive finds
 /// 2.062468; a second restart lifts the bound to 2.06118, its rounding finds 2.061614, and the
-/// tree finds the optimum 2.0614071 and proves it after 20 nodes in all, about 5 s. The limit
+/// tree's RINS finds the optimum 2.0614071, proven after 20 nodes in all, about 4.5 s. The limit
 /// leaves ten times that. Before root probing, cuts and restarts the bound stalled 2.7e-6 below
 /// the optimum after thousands of nodes. The plan is decoded and verified here as the pipeline
 /// does.
