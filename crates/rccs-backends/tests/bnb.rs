@@ -152,6 +152,38 @@ fn miplib_two_threads_and_most_fractional() {
     assert_eq!(r.status, SolveStatus::Infeasible);
 }
 
+/// Root probing, its cuts and the restarts change the tree, not the answer: switched off, egout
+/// (whose root cuts leave 1 node instead of 2103) and p01 reach the same optima, and the
+/// infeasible instance stays infeasible.
+#[test]
+fn without_probing_and_cuts_the_same_answers() {
+    let plain = BnbBackend::new(BnbSettings {
+        probing: false,
+        cut_rounds: 0,
+        ..BnbSettings::default()
+    });
+    let with = BnbBackend::default();
+    // egout without probing searches 2103 nodes: a heavy test in an unoptimised build.
+    let mut cases = vec![("p01.mps", 263.0)];
+    if run_heavy("without_probing_and_cuts_the_same_answers on egout") {
+        cases.push(("egout.mps", 568.1007));
+    }
+    for (file, obj) in cases {
+        let a = miplib_with(&plain, file, Duration::from_secs(60));
+        let b = miplib_with(&with, file, Duration::from_secs(60));
+        assert_optimal(&a, obj);
+        assert_optimal(&b, obj);
+        assert!(
+            b.nodes <= a.nodes,
+            "{file}: {:?} nodes with probing, {:?} without",
+            b.nodes,
+            a.nodes
+        );
+    }
+    let r = miplib_with(&plain, "infeasible-mip0.mps", Duration::from_secs(60));
+    assert_eq!(r.status, SolveStatus::Infeasible);
+}
+
 #[test]
 fn deterministic_mode_repeats_node_counts() {
     let model = common::load("flugpl.mps");

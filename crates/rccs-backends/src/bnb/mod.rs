@@ -21,7 +21,9 @@
 //! - `optimal`: an incumbent and a safe global bound within `SolveOptions::relative_gap`, or the
 //!   tree exhausted without dropped nodes (every pruned node was then pruned against the incumbent
 //!   within the gap tolerance, so the final bound is within it up to the absolute floor
-//!   `1e-9 · max(1, |objective|)` used for objectives near 0);
+//!   `1e-9 · max(1, |objective|)` used for objectives near 0), or a restarted root box proven
+//!   empty (it holds every point better than the restart's cutoff, which lies within the gap of
+//!   the incumbent);
 //! - `infeasible`: the tree is exhausted without incumbent and no node was dropped for numerical
 //!   reasons (a dropped node keeps its inherited bound in the global bound, so it also keeps a
 //!   solve from claiming optimality beyond that bound);
@@ -32,7 +34,13 @@
 //!   open.
 //!
 //! The reported bound is the minimum of the safe bounds of every open, pruned and dropped node
-//! (capped by the incumbent), mapped back to the model's sense.
+//! (capped by the incumbent and, after restarts, by their cutoffs: every point outside a
+//! restarted root box costs at least its cutoff), mapped back to the model's sense.
+//!
+//! Before the tree: root probing, the cut loop and restarts (module `root`, settings
+//! [`BnbSettings::probing`] and [`BnbSettings::cut_rounds`]). The cuts are rows of the internal
+//! problem, valid for every integer-feasible point of the root box; plans are still checked
+//! against the model itself.
 //!
 //! ```
 //! use rccs_backends::bnb::{BnbBackend, BnbSettings, Branching};
