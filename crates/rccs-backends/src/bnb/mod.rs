@@ -270,17 +270,6 @@ fn solve(
         },
     };
     let mut incumbent: Option<Solution> = None;
-    if let Some(start) = &options.mip_start {
-        let ctx = Context {
-            model,
-            problem: &p,
-            root: &root,
-            prop_budget: prop_budget(&p),
-        };
-        let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
-        let s = ctx.mip_start(&mut lp, start);
-        take(&mut incumbent, s, recorder, sign);
-    }
     let limits = Limits {
         nodes: settings.node_limit,
         gap,
@@ -303,6 +292,10 @@ fn solve(
             prop_budget: prop_budget(&p),
         };
         let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
+        if let Some(start) = options.mip_start.as_ref().filter(|_| restarts == 0) {
+            let s = ctx.mip_start(&mut lp, start);
+            take(&mut incumbent, s, recorder, sign);
+        }
         let end = root_phase(
             &ctx,
             &params,

@@ -4,7 +4,7 @@
 //! model is negated once here and its values are mapped back with [`Problem::to_model`]), integer
 //! variables have integral bounds, and the constraint rows keep the IR's `lower <= a·x <= upper` form.
 
-use rccs_model::ir::{MilpModel, Sense};
+use rccs_model::ir::{CompressedMatrix, MilpModel, Sense};
 
 /// Tolerance within which an integer variable counts as integral.
 pub(crate) const INT_TOL: f64 = 1e-6;
@@ -141,28 +141,14 @@ impl Problem {
             p.row_up.push(row.upper);
         }
         p.m = p.row_lo.len();
-        // CSC from CSR, rows ascending within each column.
-        let mut count = vec![0usize; p.n + 1];
-        for &j in &p.row_idx {
-            count[j + 1] += 1;
-        }
-        for j in 0..p.n {
-            count[j + 1] += count[j];
-        }
-        let mut next = count.clone();
-        let mut col_idx = vec![0usize; p.row_idx.len()];
-        let mut col_val = vec![0.0; p.row_idx.len()];
-        for i in 0..p.m {
-            for k in p.row_start[i]..p.row_start[i + 1] {
-                let j = p.row_idx[k];
-                col_idx[next[j]] = i;
-                col_val[next[j]] = p.row_val[k];
-                next[j] += 1;
-            }
-        }
-        p.col_start = count;
-        p.col_idx = col_idx;
-        p.col_val = col_val;
+        let csr = CompressedMatrix {
+            starts: std::mem::take(&mut p.row_start),
+            indices: std::mem::take(&mut p.row_idx),
+            values: std::mem::take(&mut p.row_val),
+        };
+        let csc = csr.transpose(p.n);
+        (p.row_start, p.row_idx, p.row_val) = (csr.starts, csr.indices, csr.values);
+        (p.col_start, p.col_idx, p.col_val) = (csc.starts, csc.indices, csc.values);
         p
     }
 

@@ -107,7 +107,14 @@ pub(crate) fn root_phase(
     let p = ctx.problem;
     let root = ctx.root;
     let restarted = outside.is_finite();
-    let r = lp.solve(root);
+    let mut r = lp.solve(root);
+    let duals = match (r.status, r.reduced.take()) {
+        (LpStatus::Optimal, Some(reduced)) if r.lagrangian.is_finite() => Some(RootDuals {
+            reduced,
+            lagrangian: r.lagrangian,
+        }),
+        _ => None,
+    };
     let mut root_bound = f64::NEG_INFINITY;
     match r.status {
         LpStatus::Infeasible => return RootEnd::Status(SolveStatus::Infeasible, 1),
@@ -175,14 +182,9 @@ pub(crate) fn root_phase(
                     // (one_relay_wall: three restart roots' RINS took 1 s each and found
                     // nothing).
                     // A restart due anyway comes first: RINS runs on its stronger root.
-                    let restart_due = match (&r.reduced, incumbent.as_ref()) {
-                        (Some(red), Some(inc)) if r.lagrangian.is_finite() => {
-                            let duals = RootDuals {
-                                reduced: red.clone(),
-                                lagrangian: r.lagrangian,
-                            };
-                            restart_fixings(p, root, params.gap, &duals, inc.0, RESTART_SHARE)
-                                .is_some()
+                    let restart_due = match (&duals, incumbent.as_ref()) {
+                        (Some(d), Some(inc)) => {
+                            restart_fixings(p, root, params.gap, d, inc.0, RESTART_SHARE).is_some()
                         }
                         _ => false,
                     };
@@ -206,13 +208,6 @@ pub(crate) fn root_phase(
             }
         }
     }
-    let duals = match (r.status, r.reduced) {
-        (LpStatus::Optimal, Some(reduced)) if r.lagrangian.is_finite() => Some(RootDuals {
-            reduced,
-            lagrangian: r.lagrangian,
-        }),
-        _ => None,
-    };
     RootEnd::Solved {
         lp_status: r.status,
         bound: root_bound,
@@ -295,12 +290,10 @@ pub(crate) fn strengthen_root(
     // After a restart, probing also sees the objective cutoff: a value that forces the objective
     // past it is refuted like any other (one_relay_wall: 48 binaries fixed instead of 11 after
     // the first restart, and the root bound 2.0590 instead of 2.0316).
-    let mut probing = if cutoff.is_finite() {
-        let with_cutoff = p.with_objective_cutoff(cutoff);
-        Probing::run(&with_cutoff, &root, &mut || !recorder.should_stop())?
-    } else {
-        Probing::run(&p, &root, &mut || !recorder.should_stop())?
-    };
+    let with_cutoff = cutoff.is_finite().then(|| p.with_objective_cutoff(cutoff));
+    let probed = with_cutoff.as_ref().unwrap_or(&p);
+    let mut probing = Probing::run(probed, &root, &mut || !recorder.should_stop())?;
+    drop(with_cutoff);
     if debug {
         eprintln!(
             "bnb probing: {} binaries probed, {} fixed, {} bounds tightened, {} implications, {:.3} s",

@@ -165,6 +165,43 @@ impl CompressedMatrix {
     pub fn col(&self, j: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
         self.row(j)
     }
+
+    /// The other orientation, with `minor_len` major slices: CSR (m rows) to CSC over
+    /// `minor_len` columns or back; indices come out sorted within each slice.
+    ///
+    /// ```
+    /// use rccs_model::ir::CompressedMatrix;
+    /// // Rows [1 0 2] and [0 3 0].
+    /// let csr = CompressedMatrix { starts: vec![0, 2, 3], indices: vec![0, 2, 1], values: vec![1.0, 2.0, 3.0] };
+    /// let csc = csr.transpose(3);
+    /// assert_eq!(csc.col(2).collect::<Vec<_>>(), vec![(0, 2.0)]);
+    /// assert_eq!(csc.col(1).collect::<Vec<_>>(), vec![(1, 3.0)]);
+    /// ```
+    pub fn transpose(&self, minor_len: usize) -> CompressedMatrix {
+        let mut starts = vec![0usize; minor_len + 1];
+        for &c in &self.indices {
+            starts[c + 1] += 1;
+        }
+        for j in 0..minor_len {
+            starts[j + 1] += starts[j];
+        }
+        let mut next = starts.clone();
+        let mut indices = vec![0usize; self.nnz()];
+        let mut values = vec![0.0; self.nnz()];
+        for r in 0..self.major_len() {
+            for (c, v) in self.row(r) {
+                let p = next[c];
+                indices[p] = r;
+                values[p] = v;
+                next[c] += 1;
+            }
+        }
+        CompressedMatrix {
+            starts,
+            indices,
+            values,
+        }
+    }
 }
 
 /// Errors found while validating a model in [`ModelBuilder::build`].
@@ -488,7 +525,7 @@ impl ModelBuilder {
         }
 
         let csr = assemble_csr(m, n, &triplets);
-        let csc = transpose(&csr, n);
+        let csc = csr.transpose(n);
         Ok(MilpModel {
             name,
             families,
@@ -619,33 +656,6 @@ fn assemble_csr(m: usize, n: usize, triplets: &[(usize, usize, f64)]) -> Compres
         starts,
         indices: cols,
         values: vals,
-    }
-}
-
-/// CSR (m rows) to CSC over `n` columns; row indices come out sorted within each column.
-fn transpose(a: &CompressedMatrix, n: usize) -> CompressedMatrix {
-    let mut starts = vec![0usize; n + 1];
-    for &c in &a.indices {
-        starts[c + 1] += 1;
-    }
-    for j in 0..n {
-        starts[j + 1] += starts[j];
-    }
-    let mut next = starts.clone();
-    let mut indices = vec![0usize; a.nnz()];
-    let mut values = vec![0.0; a.nnz()];
-    for r in 0..a.major_len() {
-        for (c, v) in a.row(r) {
-            let p = next[c];
-            indices[p] = r;
-            values[p] = v;
-            next[c] += 1;
-        }
-    }
-    CompressedMatrix {
-        starts,
-        indices,
-        values,
     }
 }
 
