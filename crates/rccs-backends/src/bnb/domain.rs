@@ -77,6 +77,30 @@ struct Activity {
     max: f64,
     min_inf: usize,
     max_inf: usize,
+    /// The largest `|a_j| · (u_j − l_j)` of the row's entries (infinite for an unbounded one): no
+    /// bound can move unless a side's slack over the activity is below it.
+    max_span: f64,
+}
+
+impl Activity {
+    /// True when some bound of the row's variables can move: a finite side whose slack against the
+    /// activity is below the widest entry's span, or with exactly one infinite contribution (whose
+    /// variable the others bound).
+    fn can_tighten(&self, lo: f64, up: f64) -> bool {
+        let by_up = up.is_finite()
+            && match self.min_inf {
+                0 => up - self.min < self.max_span,
+                1 => true,
+                _ => false,
+            };
+        let by_lo = lo.is_finite()
+            && match self.max_inf {
+                0 => self.max - lo < self.max_span,
+                1 => true,
+                _ => false,
+            };
+        by_up || by_lo
+    }
 }
 
 fn activity(problem: &Problem, d: &Domain, i: usize) -> Activity {
@@ -97,6 +121,11 @@ fn activity(problem: &Problem, d: &Domain, i: usize) -> Activity {
         } else {
             a.max_inf += 1;
         }
+        // `hi - lo` is NaN only for an entry whose bounds are both infinite on one side.
+        let span = hi - lo;
+        a.max_span = a
+            .max_span
+            .max(if span.is_nan() { f64::INFINITY } else { span });
     }
     a
 }
@@ -155,6 +184,9 @@ fn propagate_rows(
         }
         if act.max_inf == 0 && lo.is_finite() && act.max < lo - FEAS_TOL * lo.abs().max(1.0) {
             return false;
+        }
+        if !act.can_tighten(lo, up) {
+            continue;
         }
         changed.clear();
         for (j, v) in problem.row(i) {
@@ -291,4 +323,158 @@ pub(crate) fn reduced_cost_fixing(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use rccs_model::ir::{ModelBuilder, Sense, VarKind};
+
+    /// A row `lo <= a·x <= up` as `(a, lo, up)`.
+    type TestRow = (Vec<f64>, f64, f64);
+
+    /// A model with integer variables in `[0, ub_j]` and rows `lo <= a·x <= up`.
+    fn integer_model(ubs: &[f64], rows: &[TestRow]) -> Problem {
+        let mut m = ModelBuilder::new("rows");
+        let f = m.family("test");
+        let vars: Vec<_> = ubs
+            .iter()
+            .enumerate()
+            .map(|(j, &u)| m.add_var(format!("x{j}"), 0.0, u, VarKind::Integer, f))
+            .collect();
+        for (i, (a, lo, up)) in rows.iter().enumerate() {
+            let entries: Vec<_> = vars
+                .iter()
+                .zip(a)
+                .filter(|(_, &v)| v != 0.0)
+                .map(|(&x, &v)| (x, v))
+                .collect();
+            m.add_row(format!("r{i}"), f, &entries, *lo, *up);
+        }
+        m.set_objective(Sense::Minimize, &[(vars[0], 1.0)], 0.0);
+        Problem::new(&m.build().expect("valid model"))
+    }
+
+    #[test]
+    fn a_row_tightens_both_variables_and_rounds_integers() {
+        // x + 2y <= 5 over [0, 10]²: x <= 5 and y <= 2 (2.5 rounded down).
+        let p = integer_model(&[10.0, 10.0], &[(vec![1.0, 2.0], f64::NEG_INFINITY, 5.0)]);
+        let mut d = Domain::root(&p);
+        assert!(propagate(&p, &mut d, 100));
+        assert_eq!((d.ub[0], d.ub[1]), (5.0, 2.0));
+        assert_eq!((d.lb[0], d.lb[1]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn a_row_no_point_of_the_box_can_meet_proves_it_empty() {
+        let p = integer_model(&[3.0, 3.0], &[(vec![1.0, 1.0], 7.0, f64::INFINITY)]);
+        let mut d = Domain::root(&p);
+        assert!(!propagate(&p, &mut d, 100));
+    }
+
+    #[test]
+    fn a_row_with_slack_beyond_every_span_cannot_tighten() {
+        // x + y <= 30 over [0, 10]²: slack 30 against spans of 10.
+        let a = Activity {
+            min: 0.0,
+            max: 20.0,
+            min_inf: 0,
+            max_inf: 0,
+            max_span: 10.0,
+        };
+        assert!(!a.can_tighten(f64::NEG_INFINITY, 30.0));
+        // A slack of 5 is below the span: x <= 5 follows.
+        assert!(a.can_tighten(f64::NEG_INFINITY, 5.0));
+        // The lower side: x + y >= 15 leaves a slack of 5 under the maximum.
+        assert!(a.can_tighten(15.0, f64::INFINITY));
+        assert!(!a.can_tighten(-5.0, f64::INFINITY));
+        // One unbounded entry: the others bound it.
+        let one_inf = Activity {
+            min_inf: 1,
+            max_span: f64::INFINITY,
+            ..a
+        };
+        assert!(one_inf.can_tighten(f64::NEG_INFINITY, 1e9));
+        let two_inf = Activity {
+            min_inf: 2,
+            ..one_inf
+        };
+        assert!(!two_inf.can_tighten(f64::NEG_INFINITY, 1e9));
+    }
+
+    /// Every integer point of the box `ubs` that satisfies every row.
+    fn feasible_points(ubs: &[f64], rows: &[TestRow]) -> Vec<Vec<f64>> {
+        let mut out = Vec::new();
+        let mut x = vec![0.0; ubs.len()];
+        loop {
+            let ok = rows.iter().all(|(a, lo, up)| {
+                let act: f64 = a.iter().zip(&x).map(|(v, x)| v * x).sum();
+                act >= *lo - 1e-9 && act <= *up + 1e-9
+            });
+            if ok {
+                out.push(x.clone());
+            }
+            // Next point, odometer order.
+            let mut k = 0;
+            loop {
+                if k == x.len() {
+                    return out;
+                }
+                if x[k] < ubs[k] {
+                    x[k] += 1.0;
+                    break;
+                }
+                x[k] = 0.0;
+                k += 1;
+            }
+        }
+    }
+
+    fn small_rows() -> impl Strategy<Value = (Vec<f64>, Vec<TestRow>)> {
+        (2usize..=4).prop_flat_map(|n| {
+            let ubs = prop::collection::vec(1u8..=4, n);
+            let row = (
+                prop::collection::vec(-3i8..=3, n),
+                -6i8..=6,
+                0u8..=6,
+                0u8..3,
+            );
+            (ubs, prop::collection::vec(row, 1..=4)).prop_map(|(ubs, rows)| {
+                let rows = rows
+                    .into_iter()
+                    .map(|(a, lo, width, sides)| {
+                        let a: Vec<f64> = a.into_iter().map(f64::from).collect();
+                        let (lo, up) = (f64::from(lo), f64::from(lo) + f64::from(width));
+                        match sides {
+                            0 => (a, lo, up),
+                            1 => (a, f64::NEG_INFINITY, up),
+                            _ => (a, lo, f64::INFINITY),
+                        }
+                    })
+                    .collect();
+                (ubs.into_iter().map(f64::from).collect(), rows)
+            })
+        })
+    }
+
+    proptest! {
+        /// Propagation never removes a feasible integer point, and proves the box empty only when
+        /// it has none.
+        #[test]
+        fn propagation_keeps_every_feasible_point((ubs, rows) in small_rows()) {
+            let p = integer_model(&ubs, &rows);
+            let points = feasible_points(&ubs, &rows);
+            let mut d = Domain::root(&p);
+            let kept = propagate(&p, &mut d, 10_000);
+            if !kept {
+                prop_assert!(points.is_empty(), "emptied a box with {points:?}");
+            }
+            for x in &points {
+                for (j, v) in x.iter().enumerate() {
+                    prop_assert!(d.lb[j] <= *v && *v <= d.ub[j], "{x:?} cut off by {d:?}");
+                }
+            }
+        }
+    }
 }
