@@ -458,6 +458,28 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
+    bnb_proves_one_relay_wall(FormulationOptions::default(), 200);
+}
+
+/// The same with the adjacency heading encoding, whose tree sat on a dual-degenerate LP plateau
+/// 2.7e-6 below the optimum for 30 s and more until the restart check counted the binaries that
+/// probing against the objective cutoff fixes (measured 2026-12-17, release build: the root RINS's
+/// 2.113726 fixes 4 of 186 free binaries by reduced costs and 57 by probing; after two restarts
+/// the optimum is proven at 142 nodes, 2.4–2.9 s). The optimum is the default formulation's.
+#[cfg(feature = "bnb")]
+#[test]
+fn bnb_proves_the_one_relay_wall_optimum_with_adjacency_headings_within_a_node_limit() {
+    let options = FormulationOptions {
+        heading: HeadingEncoding::Adjacency,
+        ..FormulationOptions::default()
+    };
+    bnb_proves_one_relay_wall(options, 1000);
+}
+
+/// Solves one_relay_wall with bnb, one worker and `node_limit`, and checks the proof, the plan and
+/// the bound against expected.toml's optimum.
+#[cfg(feature = "bnb")]
+fn bnb_proves_one_relay_wall(formulation: FormulationOptions, node_limit: u64) {
     use rccs::backends::bnb::{BnbBackend, BnbSettings};
     use rccs::backends::{relative_gap, Backend, SolveOptions};
     use rccs::formulation::formulate;
@@ -465,9 +487,9 @@ fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
 
     let name = "one_relay_wall.toml";
     let s = scenario(name);
-    let f = formulate(&s, &FormulationOptions::default()).expect("one_relay_wall formulates");
+    let f = formulate(&s, &formulation).expect("one_relay_wall formulates");
     let backend = BnbBackend::new(BnbSettings {
-        node_limit: Some(200),
+        node_limit: Some(node_limit),
         threads: Some(1),
         ..BnbSettings::default()
     });
@@ -480,7 +502,7 @@ fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
         .expect("bnb solves");
     assert_eq!(report.status, SolveStatus::Optimal);
     assert!(
-        report.nodes.is_some_and(|n| n < 200),
+        report.nodes.is_some_and(|n| n < node_limit),
         "proven before the node limit: {:?} nodes",
         report.nodes
     );

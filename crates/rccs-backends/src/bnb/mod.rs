@@ -340,13 +340,13 @@ fn solve(
             } => (lp_status, bound, duals),
         };
         let may_restart = restarts < MAX_RESTARTS && settings.probing;
-        let fixings_for = |inc: f64, share: f64| {
+        let fixings_for = |inc: f64, share: f64, probe: bool| {
             let d = duals.as_ref().filter(|_| may_restart)?;
-            restart_fixings(&p, &root, gap, d, inc, share)
+            restart_fixings(&p, &root, gap, d, inc, share, probe)
         };
         let (fixings, cut) = match incumbent
             .as_ref()
-            .and_then(|s| fixings_for(s.0, RESTART_SHARE))
+            .and_then(|s| fixings_for(s.0, RESTART_SHARE, true))
         {
             Some(restart) => restart,
             None => {
@@ -373,7 +373,23 @@ fn solve(
                     changes: Vec::new(),
                     branch: None,
                 };
-                let trigger = |inc: f64| fixings_for(inc, TREE_RESTART_SHARE).is_some();
+                // Probing against the cutoff at a tree incumbent only once the gap to the root
+                // bound has halved since the last probe (a probe is a pass over the binaries).
+                let probed_gap = std::sync::Mutex::new(f64::INFINITY);
+                let trigger = |inc: f64| {
+                    let g = inc - root_bound;
+                    let probe = probed_gap
+                        .lock()
+                        .map(|mut last| {
+                            let due = g <= 0.5 * *last;
+                            if due {
+                                *last = g;
+                            }
+                            due
+                        })
+                        .unwrap_or(false);
+                    fixings_for(inc, TREE_RESTART_SHARE, probe).is_some()
+                };
                 let cfg = SearchConfig {
                     ctx,
                     params,
@@ -404,7 +420,7 @@ fn solve(
                 let restart = if res.restart && !res.exhausted && !recorder.should_stop() {
                     incumbent
                         .as_ref()
-                        .and_then(|s| fixings_for(s.0, TREE_RESTART_SHARE))
+                        .and_then(|s| fixings_for(s.0, TREE_RESTART_SHARE, true))
                 } else {
                     None
                 };

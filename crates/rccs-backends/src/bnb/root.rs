@@ -15,7 +15,9 @@
 //! the root box that cannot beat it ([`restart_fixings`]). When that fixes at least
 //! [`RESTART_SHARE`] of the root's free integers — checked after the root heuristics, and at every
 //! new incumbent of the tree against the stricter [`TREE_RESTART_SHARE`], since the tree is then
-//! thrown away — the solve starts again from the reduced
+//! thrown away; where reduced costs alone fix too few, the binaries that probing against the
+//! objective cutoff then fixes count too (in the tree only once the gap to the root bound has
+//! halved since the last such probe) — the solve starts again from the reduced
 //! box (at most [`MAX_RESTARTS`] times): probing and cuts on the smaller box find far more, and
 //! each restart's root LP gives new duals for the next; probing on a restarted root also sees the
 //! objective cutoff row (`Problem::with_objective_cutoff`, never an LP row), which refutes values
@@ -184,7 +186,8 @@ pub(crate) fn root_phase(
                     // A restart due anyway comes first: RINS runs on its stronger root.
                     let restart_due = match (&duals, incumbent.as_ref()) {
                         (Some(d), Some(inc)) => {
-                            restart_fixings(p, root, params.gap, d, inc.0, RESTART_SHARE).is_some()
+                            restart_fixings(p, root, params.gap, d, inc.0, RESTART_SHARE, true)
+                                .is_some()
                         }
                         _ => false,
                     };
@@ -236,6 +239,17 @@ pub(crate) struct RootDuals {
 /// Reduced-cost fixing of the root box `root` against an incumbent of value `incumbent`, with the
 /// cutoff used, when it fixes at least `share` of the box's free integers ([`RESTART_SHARE`] at
 /// the root, [`TREE_RESTART_SHARE`] in the tree).
+///
+/// With `probe`, when reduced costs alone fix too few, the box they leave is probed against the
+/// objective cutoff row as a restarted root would be ([`strengthen_root`]), and the binaries that
+/// probing fixes count too (and are returned with the fixings: every point they exclude costs at
+/// least the cutoff). Probing that refutes the whole box means nothing beats the cutoff: the
+/// restart then proves the incumbent optimal. Reduced costs of a weak root bound fix little where
+/// the cutoff row, propagated, fixes much: one_relay_wall with the adjacency heading encoding, at
+/// the root RINS's 2.113726, fixes 4 of 186 free binaries by reduced costs and 57 more by probing;
+/// the restart that follows proves the optimum after 142 nodes (2.4–2.9 s), where without it the
+/// tree did not close the last 2.7e-6 of gap in 30 s. Probing fixings count against at least
+/// [`TREE_RESTART_SHARE`], also at the root.
 pub(crate) fn restart_fixings(
     p: &Problem,
     root: &Domain,
@@ -243,6 +257,7 @@ pub(crate) fn restart_fixings(
     duals: &RootDuals,
     incumbent: f64,
     share: f64,
+    probe: bool,
 ) -> Option<(Vec<BoundChange>, f64)> {
     let cut = cutoff(p, gap, Some(incumbent));
     if !cut.is_finite() {
@@ -253,14 +268,58 @@ pub(crate) fn restart_fixings(
         .iter()
         .filter(|&&j| root.lb[j] < root.ub[j])
         .count();
-    let fixings = reduced_cost_fixing(p, root, &duals.reduced, duals.lagrangian, cut);
+    let mut fixings = reduced_cost_fixing(p, root, &duals.reduced, duals.lagrangian, cut);
     let newly_fixed = fixings.iter().filter(|f| f.lower == f.upper).count();
-    if std::env::var_os("RCCS_BNB_DEBUG").is_some() {
+    let debug = std::env::var_os("RCCS_BNB_DEBUG").is_some();
+    if debug {
         eprintln!("bnb restart check: {newly_fixed} of {free} free integers fixed at cutoff {cut}");
     }
-    if free == 0 || newly_fixed == 0 || (newly_fixed as f64) < share * free as f64 {
+    let enough = |k: usize| free > 0 && k > 0 && (k as f64) >= share * free as f64;
+    if enough(newly_fixed) {
+        return Some((fixings, cut));
+    }
+    if !probe || free == 0 {
         return None;
     }
+    // Nothing in the box left by the fixings beats the cutoff: the restart proves optimality.
+    let Some(reduced) = restart_box(p, root, &fixings) else {
+        return Some((fixings, cut));
+    };
+    let with_cutoff = p.with_objective_cutoff(cut);
+    let Some(probed) = Probing::run(&with_cutoff, &reduced, &mut || true) else {
+        return Some((fixings, cut));
+    };
+    let already: std::collections::HashSet<usize> = fixings
+        .iter()
+        .filter(|f| f.lower == f.upper)
+        .map(|f| f.var)
+        .collect();
+    let by_probing: Vec<BoundChange> = p
+        .int_vars
+        .iter()
+        .copied()
+        .filter(|&j| root.lb[j] < root.ub[j] && !already.contains(&j))
+        .filter(|&j| probed.root.lb[j] == probed.root.ub[j])
+        .map(|j| BoundChange {
+            var: j,
+            lower: probed.root.lb[j],
+            upper: probed.root.ub[j],
+        })
+        .collect();
+    if debug {
+        eprintln!(
+            "bnb restart check: {} more fixed by probing against the cutoff",
+            by_probing.len()
+        );
+    }
+    // Fixings that rest on probing must reach the tree's share even at the root: with 2.5 %,
+    // one_relay_wall restarted on the pump's 3.115 and on the next two poor incumbents and spent
+    // its restarts before the tree (5.4 s instead of 3.0 s).
+    let probe_share = share.max(TREE_RESTART_SHARE);
+    if ((newly_fixed + by_probing.len()) as f64) < probe_share * free as f64 {
+        return None;
+    }
+    fixings.extend(by_probing);
     Some((fixings, cut))
 }
 
@@ -338,4 +397,72 @@ pub(crate) fn strengthen_root(
         p = p.with_rows(&cuts);
     }
     Some((p, root))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rccs_model::ir::{ModelBuilder, Sense, VarKind};
+
+    /// `min 3·b1 + 3·b2 + b3 + b4` subject to `b1 + b2 + b3 + b4 >= 1`, binaries.
+    fn cover() -> Problem {
+        let mut m = ModelBuilder::new("cover");
+        let f = m.family("test");
+        let b: Vec<_> = (0..4)
+            .map(|i| m.add_var(format!("b{i}"), 0.0, 1.0, VarKind::Binary, f))
+            .collect();
+        let ones: Vec<_> = b.iter().map(|&v| (v, 1.0)).collect();
+        m.add_row("cover", f, &ones, 1.0, f64::INFINITY);
+        let costs = [3.0, 3.0, 1.0, 1.0];
+        let obj: Vec<_> = b.iter().zip(costs).map(|(&v, c)| (v, c)).collect();
+        m.set_objective(Sense::Minimize, &obj, 0.0);
+        Problem::new(&m.build().expect("valid model"))
+    }
+
+    /// Duals that let reduced-cost fixing fix nothing.
+    fn flat_duals(p: &Problem) -> RootDuals {
+        RootDuals {
+            reduced: vec![0.0; p.n],
+            lagrangian: 0.0,
+        }
+    }
+
+    #[test]
+    fn probing_against_the_cutoff_counts_for_a_restart() {
+        let p = cover();
+        let root = Domain::root(&p);
+        let duals = flat_duals(&p);
+        // Reduced costs alone fix nothing: no restart without probing.
+        assert!(restart_fixings(&p, &root, 1e-6, &duals, 3.0, RESTART_SHARE, false).is_none());
+        // Against the incumbent 3, the cutoff row 3·b1 + 3·b2 + b3 + b4 < 3 refutes b1 = 1 and
+        // b2 = 1: half of the free binaries.
+        let (fixings, cut) = restart_fixings(&p, &root, 1e-6, &duals, 3.0, RESTART_SHARE, true)
+            .expect("probing fixes half of the binaries");
+        assert!(cut < 3.0 && cut > 2.9, "{cut}");
+        let mut fixed: Vec<(usize, f64, f64)> =
+            fixings.iter().map(|f| (f.var, f.lower, f.upper)).collect();
+        fixed.sort_by_key(|f| f.0);
+        assert_eq!(fixed, vec![(0, 0.0, 0.0), (1, 0.0, 0.0)]);
+        // The restart box keeps every solution better than the incumbent.
+        let reduced = restart_box(&p, &root, &fixings).expect("b3 = 1 is still in the box");
+        assert_eq!((reduced.lb[2], reduced.ub[2]), (0.0, 1.0));
+    }
+
+    #[test]
+    fn probing_that_refutes_every_better_point_restarts_into_a_proof() {
+        let p = cover();
+        let root = Domain::root(&p);
+        let duals = flat_duals(&p);
+        // Nothing costs less than the incumbent 1: every binary at 1 breaks the cutoff row, and
+        // all at 0 break the cover row, so probing refutes the box and the restart proves 1.
+        let restart = restart_fixings(&p, &root, 1e-6, &duals, 1.0, RESTART_SHARE, true);
+        let (fixings, cut) = restart.expect("a restart that proves the incumbent optimal");
+        assert!(cut < 1.0);
+        let with_cutoff = p.with_objective_cutoff(cut);
+        let reduced = restart_box(&p, &root, &fixings);
+        let proven = reduced
+            .map(|r| Probing::run(&with_cutoff, &r, &mut || true).is_none())
+            .unwrap_or(true);
+        assert!(proven);
+    }
 }
