@@ -131,13 +131,17 @@ impl Context<'_> {
 
     /// Fractional diving from the LP solution `x` of domain `d`: bound the least fractional
     /// variable towards its nearest integer, propagate, re-solve; at most `max_lps` LP solves.
-    /// `keep_going` is asked before every LP; `false` abandons the dive (a stop request).
+    /// A direction whose LP bound reaches `cutoff` (internal objective; the incumbent's pruning
+    /// threshold, or infinity) holds nothing better than the incumbent and counts as failed, like
+    /// an infeasible one. `keep_going` is asked before every LP; `false` abandons the dive (a stop
+    /// request).
     pub fn dive(
         &self,
         lp: &mut LpWorker<'_>,
         d: &Domain,
         x: &[f64],
         max_lps: usize,
+        cutoff: f64,
         keep_going: &mut dyn FnMut() -> bool,
     ) -> Option<Solution> {
         let p = self.problem;
@@ -186,6 +190,7 @@ impl Context<'_> {
                 }
                 let r = lp.solve(&trial);
                 match r.status {
+                    LpStatus::Optimal if r.bound >= cutoff => {}
                     LpStatus::Optimal => {
                         if let Some(nx) = r.x {
                             x = nx;
@@ -380,7 +385,10 @@ impl Context<'_> {
         let r = lp.solve(&dom);
         let x = r.x?;
         self.round(lp, &dom, &x)
-            .or_else(|| self.dive(lp, &dom, &x, 2 * p.int_vars.len() + 10, &mut || true))
+            .or_else(|| {
+                let lps = 2 * p.int_vars.len() + 10;
+                self.dive(lp, &dom, &x, lps, f64::INFINITY, &mut || true)
+            })
     }
 }
 

@@ -226,7 +226,8 @@ pub(crate) fn evaluate(
         }
     }
     if every(params.dive_every) {
-        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, &mut || true) {
+        let cut = cutoff(p, params.gap, incumbent);
+        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, cut, &mut || true) {
             found(&mut res, s, &mut incumbent);
         }
     }

@@ -175,7 +175,9 @@ pub(crate) fn root_phase(
                         let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
                         // The root dive runs before the search polls the recorder: it polls
                         // itself, so that a stop request (a pipeline's probe giving up) ends it.
-                        let s = ctx.dive(lp, root, x, dive_lps, &mut || !recorder.should_stop());
+                        let cut = cutoff(p, params.gap, incumbent.as_ref().map(|s| s.0));
+                        let mut go = || !recorder.should_stop();
+                        let s = ctx.dive(lp, root, x, dive_lps, cut, &mut go);
                         debug_step("dive", lp, &s);
                         take(incumbent, s, recorder, p.sign);
                     }
