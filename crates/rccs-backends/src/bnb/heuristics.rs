@@ -384,11 +384,10 @@ impl Context<'_> {
         }
         let r = lp.solve(&dom);
         let x = r.x?;
-        self.round(lp, &dom, &x)
-            .or_else(|| {
-                let lps = 2 * p.int_vars.len() + 10;
-                self.dive(lp, &dom, &x, lps, f64::INFINITY, &mut || true)
-            })
+        self.round(lp, &dom, &x).or_else(|| {
+            let lps = 2 * p.int_vars.len() + 10;
+            self.dive(lp, &dom, &x, lps, f64::INFINITY, &mut || true)
+        })
     }
 }
 
