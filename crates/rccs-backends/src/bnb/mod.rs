@@ -259,6 +259,7 @@ fn solve(
         dive_every: settings.dive_every,
         dive_lps: (p.int_vars.len() / 2).clamp(5, 50),
         round_every: 10,
+        round_while_poor: true,
         sub_mip_every: if settings.sub_mip_nodes == 0 {
             0
         } else {

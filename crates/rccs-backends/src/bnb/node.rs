@@ -47,6 +47,9 @@ pub(crate) struct EvalParams {
     pub dive_lps: usize,
     /// Run rounding at every node while there is no incumbent, else every this many nodes.
     pub round_every: u64,
+    /// Also round at every node while the incumbent is poor (more than [`POOR_INCUMBENT_GAP`]
+    /// above the node's bound): the main tree does, a sub-MIP does not.
+    pub round_while_poor: bool,
     /// Run RINS (see [`super::submip`]) at most every this many nodes once there is an incumbent
     /// (0: never).
     pub sub_mip_every: u64,
@@ -219,7 +222,8 @@ pub(crate) fn evaluate(
     // Rounding at every node while there is no incumbent, or only a poor one (a MIP start from a
     // restricted model: one_relay_wall's fixed-chain plan is 51 % above the root bound), else
     // every `round_every` nodes.
-    let poor = |inc: f64| inc - bound > POOR_INCUMBENT_GAP * inc.abs().max(1.0);
+    let poor =
+        |inc: f64| params.round_while_poor && inc - bound > POOR_INCUMBENT_GAP * inc.abs().max(1.0);
     if incumbent.is_none_or(poor) || every(params.round_every) {
         if let Some(s) = ctx.round(lp, &d, x) {
             found(&mut res, s, &mut incumbent);

@@ -25,6 +25,10 @@ use super::node::{cutoff, evaluate, EvalParams, Outcome, Snapshot};
 use super::problem::Problem;
 use super::queue::{Node, NodeQueue};
 
+/// A sub-search rounds at the nodes whose id is a multiple of this (the first one included), and
+/// at every node while it has no incumbent.
+const SUB_MIP_ROUND_EVERY: u64 = 5;
+
 /// Limits of one sub-search.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct SubMipLimits {
@@ -161,11 +165,17 @@ pub(crate) fn search_neighbourhood(
         prop_budget: ctx.prop_budget,
     };
     // No strong branching either: the main tree's pseudocosts guide the sub-search, whose nodes
-    // then cost one LP each (plus rounding).
+    // then cost one LP each, plus rounding at every fifth node. The incumbent handed in is the
+    // main search's, usually poor against the neighbourhood's bounds, so rounding at every node
+    // while it is poor (as the main tree does) would round at all of them: one_relay_wall's
+    // first RINS (200 nodes) then took 1.45 s instead of 0.64 s and found its 2.113726 at an
+    // integral LP point all the same; every fifth node: one_relay_wall 3.0 -> 1.8 s (the same 20
+    // nodes), its adjacency formulation 2.2 -> 1.6 s, faces 6.9 -> 6.2 s, gt2 2.0 -> 1.9 s.
     let params = EvalParams {
         dive_every: 0,
         sub_mip_every: 0,
-        round_every: 1,
+        round_every: SUB_MIP_ROUND_EVERY,
+        round_while_poor: false,
         select: SelectParams {
             strong_candidates: 0,
             ..params.select
