@@ -465,7 +465,7 @@ fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
 /// 2.7e-6 below the optimum for 30 s and more until the restart check counted the binaries that
 /// probing against the objective cutoff fixes (measured 2026-12-17, release build: the root RINS's
 /// 2.113726 fixes 4 of 186 free binaries by reduced costs and 57 by probing; after two restarts
-/// the optimum is proven at 142 nodes, 2.4–2.9 s). The optimum is the default formulation's.
+/// the optimum is proven at 42 nodes, about 2 s). The optimum is the default formulation's.
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_with_adjacency_headings_within_a_node_limit() {

@@ -249,7 +249,7 @@ pub(crate) struct RootDuals {
 /// restart then proves the incumbent optimal. Reduced costs of a weak root bound fix little where
 /// the cutoff row, propagated, fixes much: one_relay_wall with the adjacency heading encoding, at
 /// the root RINS's 2.113726, fixes 4 of 186 free binaries by reduced costs and 57 more by probing;
-/// the restart that follows proves the optimum after 142 nodes (2.4–2.9 s), where without it the
+/// the restart that follows proves the optimum after 42 nodes (about 2 s), where without it the
 /// tree did not close the last 2.7e-6 of gap in 30 s. Probing fixings count against at least
 /// [`TREE_RESTART_SHARE`], also at the root.
 pub(crate) fn restart_fixings(
