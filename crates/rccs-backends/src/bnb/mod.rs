@@ -83,8 +83,8 @@ use problem::Problem;
 use queue::{Limits, Node};
 use rccs_model::ir::MilpModel;
 use root::{
-    prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, RootEnd,
-    MAX_RESTARTS, RESTART_SHARE, TREE_RESTART_SHARE,
+    prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, Restart, RootEnd,
+    MAX_RESTARTS, TREE_RESTART_SHARE,
 };
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -297,6 +297,7 @@ fn solve(
             let s = ctx.mip_start(&mut lp, start);
             take(&mut incumbent, s, recorder, sign);
         }
+        let may_restart = restarts < MAX_RESTARTS && settings.probing;
         let end = root_phase(
             &ctx,
             &params,
@@ -304,11 +305,12 @@ fn solve(
             &mut lp,
             &mut incumbent,
             outside,
+            may_restart,
             recorder,
         );
         drop(lp);
         let capped = |b: f64| b.min(outside);
-        let (root_lp, root_bound, duals) = match end {
+        let (root_lp, root_bound, duals, root_restart) = match end {
             // A restarted box holds every point better than the cutoff, so its infeasibility
             // proves the incumbent (which restarts need) optimal.
             RootEnd::Status(SolveStatus::Infeasible, n) if restarts > 0 && incumbent.is_some() => {
@@ -338,17 +340,14 @@ fn solve(
                 lp_status,
                 bound,
                 duals,
-            } => (lp_status, bound, duals),
+                restart,
+            } => (lp_status, bound, duals, restart),
         };
-        let may_restart = restarts < MAX_RESTARTS && settings.probing;
         let fixings_for = |inc: f64, share: f64, probe: bool| {
             let d = duals.as_ref().filter(|_| may_restart)?;
             restart_fixings(&p, &root, gap, d, inc, share, probe)
         };
-        let (fixings, cut) = match incumbent
-            .as_ref()
-            .and_then(|s| fixings_for(s.0, RESTART_SHARE, true))
-        {
+        let (fixings, cut) = match root_restart {
             Some(restart) => restart,
             None => {
                 if p.int_vars.is_empty() {
@@ -377,6 +376,9 @@ fn solve(
                 // Probing against the cutoff at a tree incumbent only once the gap to the root
                 // bound has halved since the last probe (a probe is a pass over the binaries).
                 let probed_gap = std::sync::Mutex::new(f64::INFINITY);
+                // The restart the trigger found, with the incumbent value it is for.
+                let triggered: std::sync::Mutex<Option<(f64, Restart)>> =
+                    std::sync::Mutex::new(None);
                 let trigger = |inc: f64| {
                     let g = inc - root_bound;
                     let probe = probed_gap
@@ -389,7 +391,12 @@ fn solve(
                             due
                         })
                         .unwrap_or(false);
-                    fixings_for(inc, TREE_RESTART_SHARE, probe).is_some()
+                    let restart = fixings_for(inc, TREE_RESTART_SHARE, probe);
+                    let fired = restart.is_some();
+                    if let (Some(r), Ok(mut slot)) = (restart, triggered.lock()) {
+                        *slot = Some((inc, r));
+                    }
+                    fired
                 };
                 let cfg = SearchConfig {
                     ctx,
@@ -417,11 +424,15 @@ fn solve(
                 nodes += res.nodes;
                 incumbent = res.incumbent;
                 pseudocosts = res.pseudocosts;
-                // No restart once the tree is exhausted or a stop request came.
+                // No restart once the tree is exhausted or a stop request came. The trigger's
+                // restart serves when the incumbent is still the one it fired for (a check with
+                // probing gives the same answer then: reduced costs alone sufficed, or it probed).
                 let restart = if res.restart && !res.exhausted && !recorder.should_stop() {
-                    incumbent
-                        .as_ref()
-                        .and_then(|s| fixings_for(s.0, TREE_RESTART_SHARE, true))
+                    let fired = triggered.into_inner().ok().flatten();
+                    incumbent.as_ref().and_then(|s| match fired {
+                        Some((value, r)) if value == s.0 => Some(r),
+                        _ => fixings_for(s.0, TREE_RESTART_SHARE, true),
+                    })
                 } else {
                     None
                 };

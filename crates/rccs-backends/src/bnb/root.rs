@@ -79,15 +79,20 @@ pub(crate) fn take(
     }
 }
 
+/// A restart: the root box's bound changes and the cutoff they rest on ([`restart_fixings`]).
+pub(crate) type Restart = (Vec<BoundChange>, f64);
+
 /// How the root phase ended.
 pub(crate) enum RootEnd {
     /// The solve ends here with this status (and node count).
     Status(SolveStatus, u64),
-    /// The root LP's status and bound, and its duals when it was solved.
+    /// The root LP's status and bound, its duals when it was solved, and the restart the final
+    /// incumbent calls for at [`RESTART_SHARE`], if any.
     Solved {
         lp_status: LpStatus,
         bound: f64,
         duals: Option<RootDuals>,
+        restart: Option<Restart>,
     },
 }
 
@@ -97,6 +102,9 @@ pub(crate) enum RootEnd {
 /// `outside` bounds the objective of every point outside the root box (a restart's cutoff, `+inf`
 /// before any): the bound recorded is never above it, and a finite one marks a restarted root,
 /// which skips the feasibility pump and RINS (and dives although rounding found a plan).
+/// `may_restart` says whether the solve may restart from here; the restart check runs only then,
+/// and once per incumbent.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn root_phase(
     ctx: &Context<'_>,
     params: &EvalParams,
@@ -104,6 +112,7 @@ pub(crate) fn root_phase(
     lp: &mut LpWorker<'_>,
     incumbent: &mut Option<Solution>,
     outside: f64,
+    may_restart: bool,
     recorder: &mut ProgressRecorder<'_>,
 ) -> RootEnd {
     let p = ctx.problem;
@@ -117,6 +126,14 @@ pub(crate) fn root_phase(
         }),
         _ => None,
     };
+    let check = |inc: &Option<Solution>| match (&duals, inc) {
+        (Some(d), Some(s)) if may_restart => {
+            restart_fixings(p, root, params.gap, d, s.0, RESTART_SHARE, true)
+        }
+        _ => None,
+    };
+    // The incumbent value last checked, and the check's result.
+    let mut checked: Option<(f64, Option<Restart>)> = None;
     let mut root_bound = f64::NEG_INFINITY;
     match r.status {
         LpStatus::Infeasible => return RootEnd::Status(SolveStatus::Infeasible, 1),
@@ -186,13 +203,10 @@ pub(crate) fn root_phase(
                     // (one_relay_wall: three restart roots' RINS took 1 s each and found
                     // nothing).
                     // A restart due anyway comes first: RINS runs on its stronger root.
-                    let restart_due = match (&duals, incumbent.as_ref()) {
-                        (Some(d), Some(inc)) => {
-                            restart_fixings(p, root, params.gap, d, inc.0, RESTART_SHARE, true)
-                                .is_some()
-                        }
-                        _ => false,
-                    };
+                    if let Some(s) = incumbent.as_ref() {
+                        checked = Some((s.0, check(incumbent)));
+                    }
+                    let restart_due = checked.as_ref().is_some_and(|c| c.1.is_some());
                     if settings.sub_mip_nodes > 0 && !restarted && !restart_due && open(incumbent) {
                         let centre = incumbent.as_ref().map(|s| s.1.as_slice());
                         let sub = neighbourhood(ctx, root, x, centre, SUB_MIP_SHARES);
@@ -213,10 +227,15 @@ pub(crate) fn root_phase(
             }
         }
     }
+    let restart = match (checked, incumbent.as_ref()) {
+        (Some((value, restart)), Some(s)) if value == s.0 => restart,
+        _ => check(incumbent),
+    };
     RootEnd::Solved {
         lp_status: r.status,
         bound: root_bound,
         duals,
+        restart,
     }
 }
 
@@ -260,7 +279,7 @@ pub(crate) fn restart_fixings(
     incumbent: f64,
     share: f64,
     probe: bool,
-) -> Option<(Vec<BoundChange>, f64)> {
+) -> Option<Restart> {
     let cut = cutoff(p, gap, Some(incumbent));
     if !cut.is_finite() {
         return None;
@@ -332,6 +351,7 @@ pub(crate) fn restart_box(p: &Problem, root: &Domain, fixings: &[BoundChange]) -
     let vars: Vec<usize> = fixings.iter().map(|f| f.var).collect();
     propagate_from(p, &mut d, &vars, prop_budget(p)).then_some(d)
 }
+
 /// Root probing and the cut loop: the problem with the cuts appended and the tightened root box,
 /// or `None` when probing proves the root infeasible. Without probing, or when a stop request
 /// comes first, the problem and box come back as they were (or with the rounds done so far).
