@@ -26,6 +26,7 @@
 
 pub mod error;
 pub mod file;
+pub mod generate;
 pub mod links;
 mod validate;
 
