@@ -478,8 +478,13 @@ fn sampled_accepts_a_plan_through_a_thin_wall_and_the_verifier_names_it() {
         );
     }
 
-    // The verifier's exact test is the judge: exactly one violation, the blocked link at k = 2.
-    let report = verify_plan(&s, &plan, &VerifyOptions::default());
+    // The verifier's exact test is the judge. At the sample instants: exactly one violation,
+    // the blocked link at k = 2.
+    let sample_only = VerifyOptions {
+        continuous: false,
+        ..VerifyOptions::default()
+    };
+    let report = verify_plan(&s, &plan, &sample_only);
     assert_eq!(report.violations.len(), 1, "{report}");
     let v = &report.violations[0];
     assert_eq!(
@@ -496,6 +501,23 @@ fn sampled_accepts_a_plan_through_a_thin_wall_and_the_verifier_names_it() {
     // It crosses the whole 0.3 m wall at slope 0.58/1.9: 0.3·√(1.9² + 0.58²)/1.9 m inside it.
     let inside = 0.3 * (1.9f64.powi(2) + 0.58f64.powi(2)).sqrt() / 1.9;
     assert!((v.amount - inside).abs() < 1e-9, "{} vs {inside}", v.amount);
+
+    // With the continuous checks (the default) the link is blocked at kT + Δt too, and already
+    // after step 1's rotation window: 1 s into step 1 the leader has driven from (2.2, 1.2) to
+    // (2.2, 1.3325) (ξ = 0.22 m/s, a = −0.055 m/s²), past the corner its line of sight cleared
+    // by 6 cm at k = 1.
+    let report = verify_plan(&s, &plan, &VerifyOptions::default());
+    let after = ViolationKind::LinkBlockedAfterRotation { to: 1, obstacle: 0 };
+    let steps: Vec<Option<usize>> = report
+        .violations
+        .iter()
+        .filter(|v| v.kind == after)
+        .map(|v| v.step)
+        .collect();
+    assert_eq!(steps, vec![Some(1), Some(2)], "{report}");
+    assert_eq!(report.violations.len(), 3, "{report}");
+    let at1 = report.violations.iter().find(|v| v.kind == after).unwrap();
+    assert!(at1.message.contains("(2.2000, 1.3325)"), "{}", at1.message);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -255,7 +255,13 @@ fn leader_driving_into_an_obstacle_is_a_collision() {
     let mut p = line_plan(&s, &line_controls(&s));
     p.agents[1].states[4].position = [2.35, 1.5];
     let r = verify(&s, &p);
-    rejected_with(&r, "obstacle_collision", &["dynamics", "link_blocked"]);
+    // Jumping into the wall blocks the line of sight at k = 4, and at 4T + Δt too (the
+    // leader stays at r(N̄) after the last step).
+    rejected_with(
+        &r,
+        "obstacle_collision",
+        &["dynamics", "link_blocked", "link_blocked_after_rotation"],
+    );
 }
 
 #[test]
@@ -264,8 +270,13 @@ fn base_turning_away_puts_the_link_out_of_the_cone() {
     let mut c = line_controls(&s);
     c.heading[0] = vec![0, 2, 2, 2, 2]; // the base turns 60° (allowed), away from the leader
     let r = verify(&s, &line_plan(&s, &c));
-    rejected_only(&r, "link_out_of_cone");
+    // Out of the cone at every kT from k = 1, and 1 s later too (the continuous check).
+    rejected_with(&r, "link_out_of_cone", &["link_out_of_cone_after_rotation"]);
     assert_eq!(r.count(|k| *k == ViolationKind::LinkOutOfCone { to: 1 }), 4);
+    assert_eq!(
+        r.count(|k| *k == ViolationKind::LinkOutOfConeAfterRotation { to: 1 }),
+        4
+    );
     assert!(r
         .violations
         .iter()
@@ -278,7 +289,17 @@ fn leader_beyond_the_wall_is_blocked() {
     let mut p = line_plan(&s, &line_controls(&s));
     p.agents[1].states[4].position = [2.7, 1.5]; // behind the wall, still inside the cone
     let r = verify(&s, &p);
-    rejected_with(&r, "link_blocked", &["dynamics"]);
+    // The jump from x = 1.7 to 2.7 also drives through the wall (continuous checks).
+    rejected_with(
+        &r,
+        "link_blocked",
+        &[
+            "dynamics",
+            "swept_obstacle_collision",
+            "link_blocked_after_rotation",
+        ],
+    );
+    assert!(r.has(|k| *k == ViolationKind::SweptObstacleCollision { obstacle: 0 }));
     let v = r
         .worst(|k| matches!(k, ViolationKind::LinkBlocked { .. }))
         .unwrap();
@@ -434,8 +455,12 @@ fn a_relay_turned_to_face_its_transmitter_is_rejected() {
         vec![2],
     );
     let r = verify(&s, &p);
-    rejected_only(&r, "link_facing");
+    rejected_with(&r, "link_facing", &["link_facing_after_rotation"]);
     assert_eq!(r.count(|k| *k == ViolationKind::LinkFacing { to: 1 }), 2); // k = 3 and 4
+    assert_eq!(
+        r.count(|k| *k == ViolationKind::LinkFacingAfterRotation { to: 1 }),
+        2
+    );
     let v = &r.violations[0];
     assert_eq!((v.agent, v.step), (Some(0), Some(3)));
     // 0.6 m straight ahead of the receiver: 0.6·sin 30° = 0.3 m inside its cone polytope.
@@ -464,11 +489,23 @@ fn a_relay_driving_onto_the_leader_is_a_collision() {
         vec![2],
     );
     let r = verify(&s, &p);
-    rejected_only(&r, "robot_collision");
+    // Between k = 3 and 4 the relay drives from 2.1 right through the leader at 2.3 to 2.5
+    // (the continuous check): their centres coincide during the step.
+    rejected_with(&r, "robot_collision", &["swept_robot_collision"]);
     assert_eq!(
         r.count(|k| *k == ViolationKind::RobotCollision { other: 2 }),
         2
     );
+    let swept = r
+        .worst(|k| *k == ViolationKind::SweptRobotCollision { other: 2 })
+        .expect("the relay drives through the leader");
+    assert_eq!(swept.step, Some(3));
+    assert!(
+        (swept.amount - s.body_side()).abs() < 1e-9,
+        "{}",
+        swept.amount
+    );
+    assert_eq!(r.violations.len(), 3);
     assert!(r.violations.iter().all(|v| v.agent == Some(1)));
     assert!((r.violations[0].amount - (s.body_side() - 0.2)).abs() < 1e-9);
     // A perturbed copy: the relay put next to the leader at the last step.
@@ -503,9 +540,13 @@ fn relay_offset_plan_is_accepted_and_the_direct_link_is_blocked() {
     // The base can reach the leader's position with its cone, but the box is in the way.
     let p = relay_offset_plan(&s, &[Link::new(0, 1), Link::new(1, 2), Link::new(0, 2)]);
     let r = verify(&s, &p);
-    rejected_only(&r, "link_blocked");
+    rejected_with(&r, "link_blocked", &["link_blocked_after_rotation"]);
     assert_eq!(
         r.count(|k| *k == ViolationKind::LinkBlocked { to: 2, obstacle: 0 }),
+        s.params.max_horizon + 1
+    );
+    assert_eq!(
+        r.count(|k| *k == ViolationKind::LinkBlockedAfterRotation { to: 2, obstacle: 0 }),
         s.params.max_horizon + 1
     );
     assert!(r
@@ -516,7 +557,7 @@ fn relay_offset_plan_is_accepted_and_the_direct_link_is_blocked() {
     // reported: the chain check is topological over the listed links.
     let p = relay_offset_plan(&s, &[Link::new(0, 1), Link::new(0, 2)]);
     let r = verify(&s, &p);
-    rejected_only(&r, "link_blocked");
+    rejected_with(&r, "link_blocked", &["link_blocked_after_rotation"]);
     assert!(!r.has(|k| *k == ViolationKind::ChainBroken));
 }
 
@@ -531,7 +572,11 @@ fn the_relay_turning_off_its_receiver_is_rejected() {
     rejected_with(
         &verify(&s, &p),
         "link_out_of_cone",
-        &["heading_increment", "objective"],
+        &[
+            "heading_increment",
+            "objective",
+            "link_out_of_cone_after_rotation",
+        ],
     );
 }
 
@@ -556,6 +601,10 @@ fn no_relay_file_plan_is_accepted_and_its_base_may_not_turn() {
         &s,
         &build(&s, &c, same_links(&s, &[Link::new(0, 1)]), vec![2]),
     );
-    rejected_with(&r, "base_moved", &["link_out_of_cone"]);
+    rejected_with(
+        &r,
+        "base_moved",
+        &["link_out_of_cone", "link_out_of_cone_after_rotation"],
+    );
     assert_eq!(r.count(|k| *k == ViolationKind::BaseMoved), 3);
 }

@@ -19,6 +19,10 @@ pub struct VerifyArgs {
     /// Absolute tolerance of every comparison.
     #[arg(long, value_name = "TOL", default_value_t = VerifyOptions::default().tolerance)]
     pub tolerance: f64,
+    /// Check the sample instants kT only, without the continuous-time checks (swept bodies,
+    /// pairs over each step, links at kT + Δt); for comparison with older plans.
+    #[arg(long)]
+    pub sample_only: bool,
 }
 
 /// Runs `rccs verify`: exit 0 if the plan has no violation, 3 if it has any.
@@ -44,6 +48,7 @@ pub fn run(args: &VerifyArgs) -> Result<Exit, CliError> {
         &plan,
         &VerifyOptions {
             tolerance: args.tolerance,
+            continuous: !args.sample_only,
         },
     );
     println!("{}: {report}", args.plan.display());

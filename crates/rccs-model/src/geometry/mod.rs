@@ -11,6 +11,8 @@
 //!   sector (the verifier's judge of a light link).
 //! - [`segment_clip`], [`segment_intersects_polygon`], [`segment_polygon_distance`]: exact tests
 //!   of a segment (a line of sight) against a convex polygon.
+//! - [`segment_penetration`], [`QuadraticPath`]: moving bodies over one step, exactly (a body
+//!   swept along a segment against a grown obstacle; two squares moving on quadratic paths).
 //!
 //! Errors are reported as [`GeometryError`]; no function panics on user data.
 //!
@@ -25,10 +27,12 @@
 //! ```
 
 mod cone;
+mod motion;
 mod polygon;
 mod segment;
 
 pub use cone::LightCone;
+pub use motion::{segment_penetration, QuadraticPath};
 pub use polygon::{padded_square, ConvexPolygon, HalfSpace};
 pub use segment::{segment_clip, segment_intersects_polygon, segment_polygon_distance};
 

@@ -2,9 +2,10 @@
 //!
 //! [`verify_plan`] judges a [`Plan`] against its [`Scenario`] independently of the formulation
 //! that produced it: it recomputes the dynamics, measures bodies against the grown obstacles, the
-//! free region and each other, tests every light link against the TRUE circular sector shrunk by
-//! the rotation allowance d and against the ORIGINAL obstacles with an exact segment clip, checks
-//! the no-facing rule, searches a directed path base → leader at every step, checks the target
+//! free region and each other at the sample instants and over every step (swept bodies, pairs
+//! moving at the same time), tests every light link at kT against the TRUE circular sector shrunk by
+//! the rotation allowance d and against the ORIGINAL obstacles with an exact segment clip, and
+//! again at kT + Δt after the rotation window, checks the no-facing rule, searches a directed path base → leader at every step, checks the target
 //! visits and recomputes the objective. Every violation is reported (nothing stops at the first
 //! one) with the quantity it measured, so a report says how wrong a plan is, not only that it is.
 //!
@@ -23,12 +24,28 @@
 //! | [`ViolationKind::ObstacleCollision`] | the centre not inside any obstacle grown by the padded body |
 //! | [`ViolationKind::RobotCollision`] | \|Δx\| ≥ s or \|Δy\| ≥ s for every pair, s = [`Scenario::body_side`] |
 //! | [`ViolationKind::InvalidLink`] | the transmitter is the base or a relay, the receiver a relay or the leader, no self link |
-//! | [`ViolationKind::LinkOutOfCone`] | the receiver in the transmitter's true sector shrunk by d ([`LightCone::sector_margin`]) |
-//! | [`ViolationKind::LinkBlocked`] | the segment between the centres misses every original obstacle ([`segment_clip`]) |
+//! | [`ViolationKind::LinkOutOfCone`] | the receiver in the transmitter's true sector shrunk by d ([`LightCone::sector_margin`](crate::geometry::LightCone::sector_margin)) |
+//! | [`ViolationKind::LinkBlocked`] | the segment between the centres misses every original obstacle ([`segment_clip`](crate::geometry::segment_clip)) |
 //! | [`ViolationKind::LinkFacing`] | a relay receiver does not have the transmitter inside its own (unshrunk) cone polytope |
 //! | [`ViolationKind::ChainBroken`] | a directed path base → leader over the step's links |
 //! | [`ViolationKind::TargetMissed`] | each target visited at a step ≤ N with the leader's centre inside it |
 //! | [`ViolationKind::Objective`] | the plan's objective equals N + Σ_{k<N̄} Σ_i (γ_a\|a_i(k)\| + γ_Δψ\|Δψ̄_i(k)\|) recomputed from the states |
+//!
+//! Between the samples and after the rotation window ([`VerifyOptions::continuous`], on by
+//! default): a robot drives the straight segment r(k) → r(k+1) over step k, its speed changing
+//! linearly from ξ(k) (its heading ψ(k) held), and turns to ψ(k) during [kT, kT + Δt]:
+//!
+//! | kind | check, for every step k |
+//! |---|---|
+//! | [`ViolationKind::SweptObstacleCollision`] | the padded body swept along r(k) → r(k+1) (k < N̄) clear of every obstacle: the segment misses the obstacle grown by the body ([`segment_penetration`](crate::geometry::segment_penetration)) |
+//! | [`ViolationKind::SweptRobotCollision`] | every pair over the whole step k < N̄, both moving at the same time: \|Δx(t)\| ≥ s or \|Δy(t)\| ≥ s for every t ([`QuadraticPath::min_chebyshev_norm`]) |
+//! | [`ViolationKind::LinkOutOfConeAfterRotation`] | at kT + Δt, with the headings ψ(k) and the positions reached by then: the receiver in the transmitter's true, unshrunk sector |
+//! | [`ViolationKind::LinkBlockedAfterRotation`] | at kT + Δt: the segment between the moved centres misses every original obstacle |
+//! | [`ViolationKind::LinkFacingAfterRotation`] | at kT + Δt: a relay receiver does not have the moved transmitter inside its own cone polytope |
+//!
+//! A swept kind is reported when the step goes deeper than at either of its ends (a collision at
+//! a sample instant is reported once, by the sample kind). The free region is convex, so the
+//! swept body stays inside it iff both ends do ([`ViolationKind::Region`]).
 //!
 //! The tolerance of [`VerifyOptions`] applies to every comparison: absolute in metres, m/s,
 //! m/s², radians and seconds, relative (to max(1, |objective|)) for the objective. A
@@ -58,29 +75,46 @@ mod dynamics;
 mod links;
 mod mission;
 mod report;
+mod rotation;
 mod sampled;
 mod shape;
+mod swept;
 #[cfg(test)]
 mod tests;
 
 pub use report::{VerifyReport, Violation, ViolationKind};
 
-use crate::geometry::{padded_square, ConvexPolygon, LightCone, Vec2};
+use crate::geometry::{padded_square, ConvexPolygon, LightCone, QuadraticPath, Vec2};
 use crate::plan::{AgentState, Plan};
 use crate::scenario::Scenario;
 use serde::Serialize;
 
 /// Options of [`verify_plan`].
+///
+/// ```
+/// use rccs_model::verify::VerifyOptions;
+/// // The checks at the sample instants kT only, for comparison with the full verifier.
+/// let sample_only = VerifyOptions { continuous: false, ..VerifyOptions::default() };
+/// assert!(VerifyOptions::default().continuous && !sample_only.continuous);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct VerifyOptions {
     /// Tolerance of every comparison (absolute; relative to max(1, |objective|) for the
     /// objective). Default 1e-6. A negative or non-finite value is treated as 0.
     pub tolerance: f64,
+    /// Also check what is driven between the samples (default `true`): every swept body, every
+    /// pair of robots over the whole step and the links at kT + Δt after rotation (the kinds
+    /// [`ViolationKind::is_continuous`] names). `false` keeps only the checks at the sample
+    /// instants kT, which accept plans that cut through walls and robots.
+    pub continuous: bool,
 }
 
 impl Default for VerifyOptions {
     fn default() -> Self {
-        VerifyOptions { tolerance: 1e-6 }
+        VerifyOptions {
+            tolerance: 1e-6,
+            continuous: true,
+        }
     }
 }
 
@@ -95,7 +129,7 @@ pub fn verify_plan(scenario: &Scenario, plan: &Plan, options: &VerifyOptions) ->
     } else {
         0.0
     };
-    let mut v = Verifier::new(scenario, plan, tol);
+    let mut v = Verifier::new(scenario, plan, tol, options.continuous);
     if scenario.n_agents() < 2 {
         v.push(
             ViolationKind::Shape,
@@ -117,6 +151,14 @@ pub fn verify_plan(scenario: &Scenario, plan: &Plan, options: &VerifyOptions) ->
     for k in 0..=v.nbar {
         v.bodies(k);
         v.links(k);
+    }
+    if v.continuous {
+        for k in 0..v.nbar {
+            v.swept_bodies(k);
+        }
+        for k in 0..=v.nbar {
+            v.links_after_rotation(k);
+        }
     }
     v.targets();
     let objective = v.objective();
@@ -145,6 +187,8 @@ struct Verifier<'a> {
     eroded: Vec<Option<ConvexPolygon>>,
     d: f64,
     s: f64,
+    /// Whether the continuous-time checks run.
+    continuous: bool,
     out: Vec<Violation>,
 }
 
@@ -166,7 +210,7 @@ fn outside(x: f64, lo: f64, hi: f64) -> f64 {
 }
 
 impl<'a> Verifier<'a> {
-    fn new(scn: &'a Scenario, plan: &'a Plan, tol: f64) -> Self {
+    fn new(scn: &'a Scenario, plan: &'a Plan, tol: f64, continuous: bool) -> Self {
         let p = &scn.params;
         let nbar = p.max_horizon;
         let n_agents = scn.n_agents();
@@ -204,6 +248,7 @@ impl<'a> Verifier<'a> {
             eroded,
             d: scn.shrink_distance(),
             s,
+            continuous,
             out: Vec::new(),
         }
     }
@@ -252,6 +297,27 @@ impl<'a> Verifier<'a> {
 
     fn leader(&self) -> usize {
         self.scn.leader_index()
+    }
+
+    /// What agent i drives over step k (k < N̄): the straight segment r(k) → r(k+1) as a
+    /// [`QuadraticPath`] in the step fraction λ, timed by the plan's speed ξ(k) (the middle
+    /// control point is r(k) + ξ(k)T/2 along the segment, so the speed changes linearly to
+    /// what the end point requires). For a plan that obeys the dynamics this is exactly
+    /// r(k) + (ξ(k)τ + a(k)τ²/2)(cos ψ(k), sin ψ(k)), τ = λT; for one that does not (reported
+    /// as [`ViolationKind::Dynamics`]) it is still the segment between the two samples, with
+    /// the middle point clamped onto it. `None` if a state is missing or non-finite.
+    fn path(&self, i: usize, k: usize) -> Option<QuadraticPath> {
+        let (a, b) = (self.state(i, k)?, self.state(i, k + 1)?);
+        let (p0, p2) = (pos(a), pos(b));
+        let len = (p2 - p0).norm();
+        let head = a.speed * self.scn.params.sampling_period / 2.0;
+        let mu = if len > 0.0 {
+            (head / len).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let mu = if mu.is_finite() { mu } else { 0.0 };
+        Some(QuadraticPath::new(p0, p0 + (p2 - p0) * mu, p2))
     }
 }
 

@@ -69,6 +69,39 @@ pub enum ViolationKind {
     },
     /// The plan's objective differs from the recomputed one.
     Objective,
+    /// Between the samples: the padded body swept along the segment r(k) → r(k+1) (`step` k)
+    /// runs deeper into an obstacle than at either end (the centre line enters the obstacle
+    /// grown by the padded body), e.g. a step straight through a thin wall or across a corner.
+    SweptObstacleCollision {
+        /// Index of the obstacle.
+        obstacle: usize,
+    },
+    /// Between the samples: over step k (`step`), with both robots moving at the same time,
+    /// the padded bodies of `agent` and `other` overlap more than at either end.
+    SweptRobotCollision {
+        /// Index of the other agent.
+        other: usize,
+    },
+    /// At kT + Δt (`step` k), after the rotation window, with the headings ψ(k) and the
+    /// positions reached by then: the receiver is outside the transmitter's true (unshrunk)
+    /// sector. The paper shrinks the cones by d = ξ_max·Δt for the receiver's motion; the
+    /// transmitter moves too.
+    LinkOutOfConeAfterRotation {
+        /// The receiver.
+        to: usize,
+    },
+    /// At kT + Δt (`step` k): the line of sight between the moved centres crosses an obstacle.
+    LinkBlockedAfterRotation {
+        /// The receiver.
+        to: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+    },
+    /// At kT + Δt (`step` k): a relay receiver has the moved transmitter inside its own cone.
+    LinkFacingAfterRotation {
+        /// The receiver.
+        to: usize,
+    },
 }
 
 impl ViolationKind {
@@ -93,7 +126,25 @@ impl ViolationKind {
             ViolationKind::ChainBroken => "chain_broken",
             ViolationKind::TargetMissed { .. } => "target_missed",
             ViolationKind::Objective => "objective",
+            ViolationKind::SweptObstacleCollision { .. } => "swept_obstacle_collision",
+            ViolationKind::SweptRobotCollision { .. } => "swept_robot_collision",
+            ViolationKind::LinkOutOfConeAfterRotation { .. } => "link_out_of_cone_after_rotation",
+            ViolationKind::LinkBlockedAfterRotation { .. } => "link_blocked_after_rotation",
+            ViolationKind::LinkFacingAfterRotation { .. } => "link_facing_after_rotation",
         }
+    }
+
+    /// Whether the kind is one of the continuous-time checks (between the samples or at
+    /// kT + Δt), which [`super::VerifyOptions::continuous`] switches.
+    pub fn is_continuous(&self) -> bool {
+        matches!(
+            self,
+            ViolationKind::SweptObstacleCollision { .. }
+                | ViolationKind::SweptRobotCollision { .. }
+                | ViolationKind::LinkOutOfConeAfterRotation { .. }
+                | ViolationKind::LinkBlockedAfterRotation { .. }
+                | ViolationKind::LinkFacingAfterRotation { .. }
+        )
     }
 }
 
@@ -101,14 +152,19 @@ impl fmt::Display for ViolationKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let name = self.name();
         match *self {
-            ViolationKind::ObstacleCollision { obstacle } => {
+            ViolationKind::ObstacleCollision { obstacle }
+            | ViolationKind::SweptObstacleCollision { obstacle } => {
                 write!(f, "{name}(obstacle {obstacle})")
             }
-            ViolationKind::RobotCollision { other } => write!(f, "{name}(other {other})"),
+            ViolationKind::RobotCollision { other }
+            | ViolationKind::SweptRobotCollision { other } => write!(f, "{name}(other {other})"),
             ViolationKind::LinkOutOfCone { to }
             | ViolationKind::LinkFacing { to }
-            | ViolationKind::InvalidLink { to } => write!(f, "{name}(to {to})"),
-            ViolationKind::LinkBlocked { to, obstacle } => {
+            | ViolationKind::InvalidLink { to }
+            | ViolationKind::LinkOutOfConeAfterRotation { to }
+            | ViolationKind::LinkFacingAfterRotation { to } => write!(f, "{name}(to {to})"),
+            ViolationKind::LinkBlocked { to, obstacle }
+            | ViolationKind::LinkBlockedAfterRotation { to, obstacle } => {
                 write!(f, "{name}(to {to}, obstacle {obstacle})")
             }
             ViolationKind::TargetMissed { target } => write!(f, "{name}(target {target})"),
@@ -125,7 +181,8 @@ pub struct Violation {
     /// The agent concerned (the transmitter for link kinds, the first of a pair for robot
     /// collisions), if any.
     pub agent: Option<usize>,
-    /// The step k concerned, if any.
+    /// The step k concerned, if any: the sample instant kT, the segment k → k+1 for the swept
+    /// kinds, the instant kT + Δt for the kinds after rotation.
     pub step: Option<usize>,
     /// The measured size of the violation, in the quantity's unit: metres of penetration,
     /// distance or position error, m/s or m/s² beyond a bound, radians, seconds, the objective
@@ -150,7 +207,7 @@ impl fmt::Display for Violation {
     }
 }
 
-/// The outcome of [`verify_plan`].
+/// The outcome of [`verify_plan`](super::verify_plan).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct VerifyReport {
     /// Every violation found, in check order (shape, initial state, per agent and step, bodies,

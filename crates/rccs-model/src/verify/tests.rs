@@ -206,7 +206,14 @@ fn grazing_line_of_sight_is_clear_crossing_is_blocked() {
     );
     // With zero tolerance the touching face blocks too.
     s.obstacles[0] = ConvexPolygon::from_box(2.4, 0.5, 2.6, 1.5).unwrap();
-    let r = verify_plan(&s, &far, &VerifyOptions { tolerance: 0.0 });
+    let r = verify_plan(
+        &s,
+        &far,
+        &VerifyOptions {
+            tolerance: 0.0,
+            ..VerifyOptions::default()
+        },
+    );
     assert!(r.has(|k| matches!(k, ViolationKind::LinkBlocked { .. })));
 }
 
@@ -218,11 +225,25 @@ fn tolerance_applies() {
         st.position[0] += 1e-8;
     }
     assert!(verify(&s, &p).is_valid());
-    let strict = verify_plan(&s, &p, &VerifyOptions { tolerance: 1e-10 });
+    let strict = verify_plan(
+        &s,
+        &p,
+        &VerifyOptions {
+            tolerance: 1e-10,
+            ..VerifyOptions::default()
+        },
+    );
     only(&strict, &["initial_state"]);
     // A negative or NaN tolerance behaves as 0.
     for tolerance in [-1.0, f64::NAN] {
-        let r = verify_plan(&s, &p, &VerifyOptions { tolerance });
+        let r = verify_plan(
+            &s,
+            &p,
+            &VerifyOptions {
+                tolerance,
+                ..VerifyOptions::default()
+            },
+        );
         assert!(r.has(|k| *k == ViolationKind::InitialState));
     }
 }
@@ -356,4 +377,50 @@ fn base_rules() {
     let r = verify(&s, &p);
     only(&r, &["base_moved"]);
     assert_eq!(r.violations[0].step, Some(1));
+}
+
+#[test]
+fn continuous_kinds_are_named_and_switchable() {
+    let kinds = [
+        (
+            ViolationKind::SweptObstacleCollision { obstacle: 1 },
+            "swept_obstacle_collision(obstacle 1)",
+        ),
+        (
+            ViolationKind::SweptRobotCollision { other: 2 },
+            "swept_robot_collision(other 2)",
+        ),
+        (
+            ViolationKind::LinkOutOfConeAfterRotation { to: 2 },
+            "link_out_of_cone_after_rotation(to 2)",
+        ),
+        (
+            ViolationKind::LinkBlockedAfterRotation { to: 2, obstacle: 0 },
+            "link_blocked_after_rotation(to 2, obstacle 0)",
+        ),
+        (
+            ViolationKind::LinkFacingAfterRotation { to: 1 },
+            "link_facing_after_rotation(to 1)",
+        ),
+    ];
+    for (kind, text) in kinds {
+        assert_eq!(kind.to_string(), text);
+        assert!(kind.is_continuous());
+    }
+    assert!(!ViolationKind::RobotCollision { other: 1 }.is_continuous());
+    assert!(!ViolationKind::LinkBlocked { to: 1, obstacle: 0 }.is_continuous());
+    // The tiny plan (everyone idle, the leader turning) is clear with and without them.
+    let s = tiny();
+    let p = tiny_plan(&s);
+    for continuous in [true, false] {
+        let r = verify_plan(
+            &s,
+            &p,
+            &VerifyOptions {
+                continuous,
+                ..VerifyOptions::default()
+            },
+        );
+        assert!(r.is_valid(), "{r}");
+    }
 }
