@@ -1,4 +1,4 @@
-//! `rccs`: the facade crate — re-exports the model (scenario, geometry, IR) and, behind features, the solver backends.
+//! `rccs`: the facade crate — re-exports the model (scenario, geometry, IR), the closed-loop simulation and, behind features, the solver backends.
 //!
 //! Plans trajectories for a Robot Chain Control System (a static base, relay robots and a leader
 //! that talk over visible light) as one mixed-integer linear program. See the README.
@@ -11,6 +11,7 @@ pub mod render;
 pub use rccs_backends as backends;
 pub use rccs_model as model;
 pub use rccs_model::{formulation, geometry, ir, plan, scenario, verify};
+pub use rccs_sim as sim;
 
 /// The README's Rust examples, compiled and run as doc tests so that they stay true.
 #[cfg(doctest)]

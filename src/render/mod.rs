@@ -1,6 +1,6 @@
-//! Figures of a plan for people, as SVG text: trajectories, per-step snapshots, headings, solve traces.
+//! Figures of a plan for people, as SVG text: trajectories, per-step snapshots, headings, solve traces, and the closed-loop simulation's tracking, chain and error histogram.
 //!
-//! Four functions, each returning the SVG document as a `String`:
+//! Functions each returning the SVG document as a `String`:
 //!
 //! | function | figure | like the paper's |
 //! |---|---|---|
@@ -8,6 +8,9 @@
 //! | [`snapshots_svg`] | one panel per step k = 0..=N̄ (grid layout, titled `k = …, t = … s`): robots as oriented squares, every transmitter's light-cone polytope and its shrunk polytope, the step's links, obstacles, targets | Fig. 3 |
 //! | [`headings_svg`] | the commanded heading of every robot over time (degrees, step lines), one chart per robot | Fig. 4 |
 //! | [`trace_svg`], [`trace_svg_with_axis`] | incumbent and dual bound of a solve over time | — |
+//! | [`tracking_svg`] | a closed-loop simulation (`rccs_sim`): planned (dashed) against simulated (solid) paths, obstacles, targets, collision and margin rings, the max tracking error beside the paper's 0.078 m | Fig. 2a (commanded and followed) |
+//! | [`chain_svg`] | each planned link's state over time in the simulation (held, failed, not planned) and the chain's, with the sample instants and rotation windows | Fig. 3 (kT + Δt) |
+//! | [`error_histogram_svg`] | the Monte-Carlo runs' maximum tracking errors, the paper's 0.078 m marked | — |
 //!
 //! The geometric figures have equal scales on x and y (one metre is the same number of pixels
 //! both ways) and y pointing up, as in the scenario's coordinates.
@@ -84,10 +87,12 @@
 
 mod charts;
 mod scene;
+mod simulation;
 mod snapshots;
 mod trajectories;
 
 pub use charts::{headings_svg, trace_svg, trace_svg_with_axis, TimeAxis};
+pub use simulation::{chain_svg, error_histogram_svg, tracking_svg};
 pub use snapshots::snapshots_svg;
 pub use trajectories::trajectories_svg;
 
@@ -157,6 +162,12 @@ pub enum RenderError {
     /// The chart library reported an error.
     #[error("chart drawing failed: {0}")]
     Chart(String),
+    /// A simulation figure needs the recorded trace of the first run, and the report has none.
+    #[error("the simulation report has no recorded trace to draw")]
+    NoSimulationTrace,
+    /// The error histogram needs a Monte-Carlo series (more than one run).
+    #[error("the simulation report has a single run: no error histogram to draw")]
+    SingleRun,
 }
 
 /// A plan checked against its scenario, with the derived geometry every figure needs.

@@ -8,6 +8,10 @@
 //!   (or `--out DIR`). A plan that fails verification is written as `plan.rejected.json`, never
 //!   as `plan.json`.
 //! - `rccs verify SCENARIO PLAN.json`: checks a plan and prints every violation.
+//! - `rccs simulate SCENARIO PLAN.json`: drives the plan with closed-loop unicycles (heading
+//!   P-control, speed feed-forward, optional noise and Monte-Carlo runs) and writes `sim.json`,
+//!   `sim.md`, `tracking.svg`, `chain.svg` (and `error_histogram.svg` for `--runs N > 1`);
+//!   `rccs plan --simulate` does the same for the plan it just made.
 //! - `rccs inspect SCENARIO [--json]`: scenario summary, initial-chain check, model statistics
 //!   per constraint family.
 //! - `rccs export SCENARIO --mps FILE`: the MILP as free MPS.
@@ -17,9 +21,9 @@
 //!
 //! | code | meaning |
 //! |---|---|
-//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect` and `export` done |
+//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect`, `export` and `simulate` done (a simulation that shows collisions still succeeds: it reports them) |
 //! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
-//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts |
+//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts, simulation settings out of range or a plan of another scenario (`simulate`, naming the flag or field) |
 //! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
 //! | 141 | stdout closed by its reader (`rccs inspect … \| head`): the command stops at its next print, quietly, as one killed by SIGPIPE would (128 + 13) |
 //!
@@ -77,6 +81,9 @@ enum Command {
     /// Check a plan against its scenario and print every violation.
     #[command(after_help = EXIT_CODES)]
     Verify(commands::verify::VerifyArgs),
+    /// Drive a plan with closed-loop unicycles; write tracking errors, collisions and the chain over time.
+    #[command(after_help = EXIT_CODES)]
+    Simulate(commands::simulate::SimulateArgs),
     /// Summarise a scenario, check its initial chain and show the model statistics per family.
     #[command(after_help = EXIT_CODES)]
     Inspect(commands::inspect::InspectArgs),
@@ -139,6 +146,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Plan(a) => commands::plan::run(a),
         Command::Verify(a) => commands::verify::run(a),
+        Command::Simulate(a) => commands::simulate::run(a),
         Command::Inspect(a) => commands::inspect::run(a),
         Command::Export(a) => commands::export::run(a),
         Command::SolveMps(a) => commands::solve_mps::run(a),

@@ -33,6 +33,7 @@
 
 #![warn(missing_docs)]
 
+mod markdown;
 mod monitor;
 mod options;
 pub mod reference;

@@ -3,6 +3,7 @@
 pub mod export;
 pub mod inspect;
 pub mod plan;
+pub mod simulate;
 pub mod solve_mps;
 pub mod verify;
 

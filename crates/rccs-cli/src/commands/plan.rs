@@ -56,6 +56,10 @@ pub struct PlanArgs {
     /// Print only the final summary (no live progress).
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Also simulate the verified plan (`rccs simulate` with its defaults: K_p = 6.5, dt = 5 ms,
+    /// no noise) and write its files into the same directory.
+    #[arg(long)]
+    pub simulate: bool,
     /// Seconds between progress lines when stdout is not a terminal.
     #[arg(long, value_name = "S", default_value_t = 5.0, hide = true)]
     pub progress_interval: f64,
@@ -139,7 +143,10 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     std::fs::create_dir_all(&out).or_exit_with(Exit::BadInput, || {
         format!("cannot create the output directory {}", out.display())
     })?;
-    for f in OUTPUT_FILES {
+    for f in OUTPUT_FILES
+        .iter()
+        .chain(&crate::commands::simulate::OUTPUT_FILES)
+    {
         let p = out.join(f);
         if p.is_file() {
             std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
@@ -189,7 +196,12 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         formulation,
         sampling_period: scenario.params.sampling_period,
     };
-    write_outputs(&scenario, &outcome, &inputs, &out)
+    let exit = write_outputs(&scenario, &outcome, &inputs, &out)?;
+    if let (true, Some(plan)) = (args.simulate, &outcome.plan) {
+        let options = rccs::sim::SimOptions::default();
+        crate::commands::simulate::simulate_into(&scenario, plan, "plan.json", &options, &out)?;
+    }
+    Ok(exit)
 }
 
 /// Writes every output file, prints the summary and picks the exit code.
