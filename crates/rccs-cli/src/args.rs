@@ -3,7 +3,8 @@
 use clap::Args;
 use rccs::backends::{BackendKind, Verbosity};
 use rccs::formulation::{
-    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
+    ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
+    NoFacingEncoding,
 };
 use std::time::Duration;
 
@@ -161,6 +162,15 @@ pub struct FormulationArgs {
     /// No-facing rule: compact (default) or paper (one set of binaries per heading).
     #[arg(long = "no-facing", value_name = "ENC", value_parser = parse_no_facing, default_value = "compact")]
     pub no_facing: NoFacingEncoding,
+    /// Collision rows: segments (default: every step's segment and every pair over the whole step
+    /// kept clear), segment_lines (the same with more separating directions per obstacle) or
+    /// samples (the paper's: positions at kT only; plans may cut through thin walls).
+    #[arg(long, value_name = "ENC", default_value = "segments")]
+    pub collision: CollisionEncoding,
+    /// When the light links must hold: rotation (default: at kT and at kT + Δt, after the
+    /// rotation window, with both robots moved) or samples (the paper's: at kT only).
+    #[arg(long, value_name = "WHEN", default_value = "rotation")]
+    pub links: LinkWindow,
 }
 
 impl FormulationArgs {
@@ -171,6 +181,8 @@ impl FormulationArgs {
             no_facing: self.no_facing,
             chain: self.chain,
             heading: self.heading,
+            collision: self.collision,
+            links: self.links,
         }
     }
 }
@@ -194,7 +206,10 @@ pub fn describe_formulation(o: &FormulationOptions) -> String {
         NoFacingEncoding::Compact => "compact",
         NoFacingEncoding::Paper => "paper",
     };
-    format!("los {los}, chain {chain}, heading {heading}, no-facing {facing}")
+    format!(
+        "los {los}, chain {chain}, heading {heading}, no-facing {facing}, collision {}, links {}",
+        o.collision, o.links
+    )
 }
 
 /// A number for people: up to `decimals` decimals, no trailing zeros (`8`, `0.5`, `2.25`).

@@ -331,3 +331,45 @@ fn the_first_showcase_plan_drives_relay_1_through_relay_2() {
         v.message
     );
 }
+
+/// The optimal plans of issue 20's three cases with the rows of the sample instants only (the
+/// paper's formulation, `collision = "samples"`, `links = "samples"`, HiGHS): valid at every kT,
+/// and each drives its leader through the obstacle between two samples.
+#[test]
+fn the_sample_only_plans_of_the_issue_cases_drive_through_their_obstacles() {
+    for (name, leader, step, segment, crossing) in [
+        ("thin_wall", 1, 1, "step 1 → 2", "bare obstacle over 16 %"),
+        ("triangle", 1, 2, "step 2 → 3", "bare obstacle over 0 %"),
+        ("corner", 2, 1, "step 1 → 2", "bare obstacle over 0 %"),
+    ] {
+        let s = Scenario::from_file(format!(
+            "{}/../../scenarios/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap_or_else(|e| panic!("{e}"));
+        let plan = Plan::from_file(format!(
+            "{}/tests/data/{name}_sample_only_plan.json",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap_or_else(|e| panic!("{e}"));
+        let at_samples = sample_only(&s, &plan);
+        assert!(at_samples.is_valid(), "{name}: {at_samples}");
+        let r = verify_plan(&s, &plan, &VerifyOptions::default());
+        assert_eq!(r.violations.len(), 1, "{name}: {r}");
+        let v = &r.violations[0];
+        assert_eq!(
+            v.kind,
+            ViolationKind::SweptObstacleCollision { obstacle: 0 },
+            "{name}: {r}"
+        );
+        assert_eq!((v.agent, v.step), (Some(leader), Some(step)), "{name}");
+        // The message names the robot, the segment and the obstacle.
+        for part in ["leader", segment, "obstacles[0]", crossing] {
+            assert!(
+                v.message.contains(part),
+                "{name}: {part} not in {}",
+                v.message
+            );
+        }
+    }
+}

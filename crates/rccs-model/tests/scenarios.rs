@@ -13,7 +13,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use rccs_model::plan::Plan;
 use rccs_model::scenario::{Scenario, ScenarioError, PAPER_4X3_TOML};
+use rccs_model::verify::{verify_plan, VerifyOptions};
 
 fn scenarios_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios")
@@ -111,6 +113,36 @@ fn expected_list_matches_the_folder() {
         let basis = entry.get("basis").and_then(|v| v.as_str()).unwrap_or("");
         match (feasible, basis) {
             (true, "witness" | "paper") => {}
+            (true, "plan") => {
+                // The claimed proof: a plan file the verifier accepts, continuous checks included.
+                let stem = name.trim_end_matches(".toml");
+                let plan_path = scenarios_dir()
+                    .join("plans")
+                    .join(format!("{stem}.plan.json"));
+                let s = Scenario::from_file(scenarios_dir().join(name));
+                let plan = Plan::from_file(&plan_path);
+                match (s, plan) {
+                    (Ok(s), Ok(plan)) => {
+                        let r = verify_plan(&s, &plan, &VerifyOptions::default());
+                        if !r.is_valid() {
+                            failures.push(format!(
+                                "{name}: its plan {} is invalid: {r}",
+                                plan_path.display()
+                            ));
+                        }
+                        if let Some(o) = entry.get("optimal_objective").and_then(|v| v.as_float()) {
+                            if (r.recomputed_objective - o).abs() > 1e-6 * o.abs() {
+                                failures.push(format!(
+                                    "{name}: its plan has objective {}, expected.toml says {o}",
+                                    r.recomputed_objective
+                                ));
+                            }
+                        }
+                    }
+                    (Err(e), _) => failures.push(format!("{name}: {e}")),
+                    (_, Err(e)) => failures.push(format!("{name}: {e}")),
+                }
+            }
             (false, "distance") => {
                 // The claimed proof: some target is farther from the leader's start than the
                 // leader can travel in max_horizon steps.

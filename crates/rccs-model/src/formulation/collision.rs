@@ -1,5 +1,9 @@
 //! Family `collision`: bodies avoid obstacles, each other and the region's edge (`eq:freeSpace`, `const:freeSpace`).
 //!
+//! With [`CollisionEncoding::Segments`] (the default) and [`CollisionEncoding::SegmentLines`] the
+//! family adds the rows of [`super::segments`], which hold over every step's motion. With
+//! [`CollisionEncoding::Samples`] it adds the paper's rows at the sample instants only, below.
+//!
 //! Bodies are the axis-aligned square of side `robot_size` padded by `safety_margin`
 //! (side s = robot_size + 2ε). For steps k ≥ 1 (k = 0 is fixed data, checked by validation):
 //! - obstacles grown by the padded square (Minkowski sum): for each mobile robot and grown obstacle, one
@@ -10,7 +14,8 @@
 //! Faces that no position within the bounds can be beyond are not created.
 
 use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
-use super::{ConstraintFamily, FormulationContext, FormulationError};
+use super::segments::SweptCollision;
+use super::{CollisionEncoding, ConstraintFamily, FormulationContext, FormulationError};
 use crate::ir::VarKind;
 
 /// The `collision` family.
@@ -23,6 +28,12 @@ impl ConstraintFamily for Collision {
     }
 
     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+        if ctx.options.collision != CollisionEncoding::Samples {
+            return SweptCollision {
+                encoding: ctx.options.collision,
+            }
+            .add_to(ctx);
+        }
         let s = ctx.scenario;
         let side = s.body_side();
         let f = ctx.builder.family(self.name());

@@ -5,9 +5,17 @@
 //! d = ξ_max·Δt; see [`crate::geometry::LightCone::shrunk_polytope`]) gives the row
 //! `P_s·(r_j − r_i) ≤ q_s`, enforced when `b_ori(i,k,g) = 1` and `b_con(i→j,k) = 1`, each with its own
 //! smallest M from the region bounds.
+//!
+//! The shrink by d covers the receiver's motion during the rotation window [kT, kT + Δt], not the
+//! transmitter's. With [`LinkWindow::Rotation`] (the default) every link of step k < N̄ also gets the
+//! rows of the **unshrunk** polytope C_g at the positions both robots reach at kT + Δt
+//! ([`super::segments::window_point`], exact through the step's lead), under the same indicators:
+//! `P_s·(r_j(kT + Δt) − r_i(kT + Δt)) ≤ q_s` (rows `cone_dt_*`). The polytope is inscribed in the
+//! true sector, so the receiver is in the transmitter's cone after the turn.
 
 use super::bigm::{add_indicator_le, clean, Indicator};
-use super::{ConstraintFamily, FormulationContext, FormulationError, InitialCheck};
+use super::segments::{combine, window_fraction, window_point};
+use super::{ConstraintFamily, FormulationContext, FormulationError, InitialCheck, LinkWindow};
 use crate::geometry::HalfSpace;
 use crate::scenario::Scenario;
 
@@ -86,6 +94,41 @@ impl ConstraintFamily for LightConeFamily {
                             h.offset,
                             &ind,
                         )?;
+                    }
+                }
+            }
+        }
+        if ctx.options.links == LinkWindow::Rotation && v.lead.len() == v.n_agents {
+            // At kT + Δt: the receiver in the transmitter's unshrunk polytope, both at the
+            // positions reached by then, with the heading ψ(k).
+            let s = ctx.scenario;
+            let lambda = window_fraction(s);
+            let cone = s.light_cone();
+            let full: Vec<Vec<HalfSpace>> = (0..s.params.orientations)
+                .map(|g| cone.polytope(s.heading_angle(g)).half_spaces())
+                .collect();
+            for (&(i, j), links) in &v.link {
+                for (k, &l) in links.iter().enumerate().take(v.steps) {
+                    let (pix, piy) = window_point(v, i, k, lambda);
+                    let (pjx, pjy) = window_point(v, j, k, lambda);
+                    for (g, sides) in full.iter().enumerate() {
+                        let ind = [Indicator::on(v.heading[i][k][g]), Indicator::on(l)];
+                        for (si, h) in sides.iter().enumerate() {
+                            let terms = combine(&[
+                                (&pjx, h.normal.x),
+                                (&pix, -h.normal.x),
+                                (&pjy, h.normal.y),
+                                (&piy, -h.normal.y),
+                            ]);
+                            add_indicator_le(
+                                b,
+                                format!("cone_dt_{i}_{j}_{k}_{g}_{si}"),
+                                f,
+                                &terms,
+                                h.offset,
+                                &ind,
+                            )?;
+                        }
                     }
                 }
             }

@@ -14,6 +14,10 @@
 //!
 //! The base is static: its position, speed and acceleration are fixed (no dynamics rows); it may turn
 //! in place when `base.rotates` (its headings stay free), otherwise its heading is fixed too.
+//!
+//! When the options need them ([`super::FormulationOptions::needs_leads`]: rows between the samples
+//! or at kT + Δt), the family also adds every step's lead ℓ(k) = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)),
+//! the middle Bézier control point of the step's motion ([`super::segments::add_leads`]).
 
 use super::bigm::{add_indicator_le, Indicator};
 use super::{
@@ -128,6 +132,7 @@ impl ConstraintFamily for Dynamics {
                 out.set(v.dy[i][k], next.position[1] - s.position[1]);
             }
         }
+        super::segments::encode_leads(plan, out);
         Ok(())
     }
 
@@ -263,6 +268,9 @@ impl ConstraintFamily for Dynamics {
             v.disp.push(disp);
             v.dx.push(dx);
             v.dy.push(dy);
+        }
+        if ctx.options.needs_leads() {
+            super::segments::add_leads(b, f, v, s)?;
         }
         Ok(())
     }

@@ -9,10 +9,16 @@
 //! - [`NoFacingEncoding::Compact`] (default): n_s binaries per pair and step; the side row for (g, s)
 //!   is enforced when `b_fro(s) = 1` **and** `b_ori(j,k,g) = 1`, and `Σ_s b_fro(s) ≥ b_con`. For the
 //!   active heading this is exactly the paper's condition, with n_ψ times fewer binaries.
+//!
+//! With [`LinkWindow::Rotation`] (the default) the side chosen at step k < N̄ must also separate the
+//! two robots at the positions they reach at kT + Δt, with the receiver's heading ψ(k) (rows
+//! `front_dt_*`, same indicators).
 
 use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::segments::{combine, window_fraction, window_point};
 use super::{
-    ConstraintFamily, FormulationContext, FormulationError, InitialCheck, NoFacingEncoding,
+    ConstraintFamily, FormulationContext, FormulationError, InitialCheck, LinkWindow,
+    NoFacingEncoding,
 };
 use crate::geometry::HalfSpace;
 use crate::ir::{VarId, VarKind};
@@ -49,6 +55,25 @@ fn side_terms(
     .collect()
 }
 
+/// [`side_terms`] with both robots at their positions of kT + λT.
+fn window_side_terms(
+    v: &super::Variables,
+    i: usize,
+    j: usize,
+    k: usize,
+    lambda: f64,
+    h: &HalfSpace,
+) -> Vec<(VarId, f64)> {
+    let (pix, piy) = window_point(v, i, k, lambda);
+    let (pjx, pjy) = window_point(v, j, k, lambda);
+    combine(&[
+        (&pix, h.normal.x),
+        (&pjx, -h.normal.x),
+        (&piy, h.normal.y),
+        (&pjy, -h.normal.y),
+    ])
+}
+
 impl ConstraintFamily for NoFacing {
     fn name(&self) -> &str {
         "no_facing"
@@ -82,6 +107,8 @@ impl ConstraintFamily for NoFacing {
         let f = ctx.builder.family(self.name());
         let b = &mut *ctx.builder;
         let v = &*ctx.vars;
+        let window = ctx.options.links == LinkWindow::Rotation && v.lead.len() == v.n_agents;
+        let lambda = window_fraction(s);
         for (&(i, j), links) in &v.link {
             if !relays.contains(&j) {
                 continue;
@@ -115,6 +142,16 @@ impl ConstraintFamily for NoFacing {
                                     h.offset,
                                     &[Indicator::on(fr), Indicator::on(v.heading[j][k][g])],
                                 )?;
+                                if window && k < v.steps {
+                                    add_indicator_ge(
+                                        b,
+                                        format!("front_dt_{tag}_{g}_{si}"),
+                                        f,
+                                        &window_side_terms(v, i, j, k, lambda, h),
+                                        h.offset,
+                                        &[Indicator::on(fr), Indicator::on(v.heading[j][k][g])],
+                                    )?;
+                                }
                             }
                             chosen.push((fr, 1.0));
                         }
@@ -147,6 +184,16 @@ impl ConstraintFamily for NoFacing {
                                     h.offset,
                                     &[Indicator::on(fr)],
                                 )?;
+                                if window && k < v.steps {
+                                    add_indicator_ge(
+                                        b,
+                                        format!("front_dt_{tag}_{g}_{si}"),
+                                        f,
+                                        &window_side_terms(v, i, j, k, lambda, h),
+                                        h.offset,
+                                        &[Indicator::on(fr)],
+                                    )?;
+                                }
                                 chosen.push((fr, 1.0));
                             }
                             // const:front_2: b_con − Σ_s b_fro(g,s) + b_ori(j,k,g) ≤ 1

@@ -12,11 +12,17 @@
 //!   segment, each outside the obstacle through one of its faces (one binary per point and face).
 //!
 //! Directions that no position in the endpoints' bounds can satisfy are not created.
+//!
+//! With [`LinkWindow::Rotation`] (the default) the separating line a safe encoding picks for a pair
+//! at step k < N̄ must also have both ends beyond it at kT + Δt, after the rotation window (rows
+//! `los_dt_*`, the positions from [`super::segments::window_point`]): the link's line of sight
+//! stays clear through the turn. `sampled` (unsafe) gets no such rows.
 
 use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::segments::{combine, window_fraction, window_point};
 use super::{
     grid_directions, ConstraintFamily, FormulationContext, FormulationError, InitialCheck,
-    LosEncoding,
+    LinkWindow, LosEncoding,
 };
 use crate::geometry::{ConvexPolygon, Vec2};
 use crate::ir::{VarId, VarKind};
@@ -114,6 +120,8 @@ impl ConstraintFamily for LineOfSight {
         let b = &mut *ctx.builder;
         let v = &*ctx.vars;
         let pairs = linkable_pairs(v.link.keys().copied());
+        let window = ctx.options.links == LinkWindow::Rotation && v.lead.len() == v.n_agents;
+        let lambda = window_fraction(s);
         for (c, obstacle) in s.obstacles.iter().enumerate() {
             let dirs = separating_directions(s, obstacle, enc);
             for &(pa, pb) in &pairs {
@@ -154,6 +162,20 @@ impl ConstraintFamily for LineOfSight {
                                         h,
                                         &[Indicator::on(lam)],
                                     )?;
+                                }
+                                if window && k < v.steps {
+                                    // The same line separates the ends reached at kT + Δt.
+                                    for (e, &agent) in [pa, pb].iter().enumerate() {
+                                        let (px, py) = window_point(v, agent, k, lambda);
+                                        add_indicator_ge(
+                                            b,
+                                            format!("los_dt_{tag}_{ui}_{e}"),
+                                            f,
+                                            &combine(&[(&px, u.x), (&py, u.y)]),
+                                            h,
+                                            &[Indicator::on(lam)],
+                                        )?;
+                                    }
                                 }
                                 chosen.push((lam, 1.0));
                             }

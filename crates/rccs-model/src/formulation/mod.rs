@@ -12,7 +12,7 @@
 //! | `light_cone` | [`cone`] | `const:cone` + rotation compensation |
 //! | `line_of_sight` | [`los`] | `const:LOS` |
 //! | `no_facing` | [`facing`] | `const:front_1`, `const:front_2` |
-//! | `collision` | [`collision`] | `eq:freeSpace`, `const:freeSpace` |
+//! | `collision` | [`collision`], [`segments`] | `eq:freeSpace`, `const:freeSpace`; by default over every step's segment, not only at kT (issue 20) |
 //! | `targets` | [`targets`] | `const:target_1`, `const:target_2` |
 //! | `cost` | [`cost`] | `eq:cost` |
 //!
@@ -89,6 +89,7 @@ pub mod facing;
 mod family;
 pub mod heading;
 pub mod los;
+pub mod segments;
 pub mod targets;
 
 pub use decode::EncodeError;
@@ -155,6 +156,122 @@ pub enum HeadingEncoding {
     Adjacency,
 }
 
+/// How bodies are kept clear of obstacles and of each other (see [`collision`] and [`segments`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CollisionEncoding {
+    /// The paper's `eq:freeSpace`: positions at the sample instants kT only. A robot drives up to
+    /// ξ_max·T between them, so such plans can cut through thin walls, across corners and through
+    /// each other (the verifier's continuous checks reject them).
+    Samples,
+    /// Safe between the samples (default): both ends of every step's segment beyond one face of
+    /// each grown obstacle, and every pair apart over the whole step (see [`segments`]).
+    #[default]
+    Segments,
+    /// Like `segments` with more separating directions per obstacle (the n_ψ grid directions and
+    /// the grown obstacle's face normals): safe, fewer segments refused near corners, more binaries.
+    SegmentLines,
+}
+
+impl CollisionEncoding {
+    /// Every encoding, in the order of [`CollisionEncoding::as_str`]'s names.
+    pub const ALL: [CollisionEncoding; 3] = [
+        CollisionEncoding::Samples,
+        CollisionEncoding::Segments,
+        CollisionEncoding::SegmentLines,
+    ];
+
+    /// The name serde, `FromStr` and `Display` use: `samples`, `segments`, `segment_lines`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CollisionEncoding::Samples => "samples",
+            CollisionEncoding::Segments => "segments",
+            CollisionEncoding::SegmentLines => "segment_lines",
+        }
+    }
+}
+
+impl std::fmt::Display for CollisionEncoding {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for CollisionEncoding {
+    type Err = String;
+    /// Parses a name of [`CollisionEncoding::as_str`] (`-` may stand for `_`, any case).
+    ///
+    /// ```
+    /// use rccs_model::formulation::CollisionEncoding;
+    /// assert_eq!("segment-lines".parse(), Ok(CollisionEncoding::SegmentLines));
+    /// assert!("swept".parse::<CollisionEncoding>().unwrap_err().contains("samples, segments or segment_lines"));
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let t = s.trim().to_ascii_lowercase().replace('-', "_");
+        CollisionEncoding::ALL
+            .into_iter()
+            .find(|e| e.as_str() == t)
+            .ok_or_else(|| {
+                format!(
+                    "unknown collision encoding '{s}' (expected samples, segments or segment_lines)"
+                )
+            })
+    }
+}
+
+/// When the light links must hold (see [`cone`], [`los`], [`facing`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum LinkWindow {
+    /// The paper's: at the sample instants kT, with the cones shrunk by d = ξ_max·Δt for the
+    /// receiver's motion during the rotation window. The transmitter moves too, so a link can fail
+    /// at kT + Δt (the verifier's continuous checks reject such plans).
+    Samples,
+    /// Also at kT + Δt, after the rotation window (default): the receiver in the transmitter's
+    /// unshrunk cone polytope, the line of sight beyond the link's separating line and the no-facing
+    /// side, all at the positions reached at kT + Δt (exact through the step's Bézier lead, see
+    /// [`segments`]) with the headings ψ(k).
+    #[default]
+    Rotation,
+}
+
+impl LinkWindow {
+    /// Both windows, in the order of [`LinkWindow::as_str`]'s names.
+    pub const ALL: [LinkWindow; 2] = [LinkWindow::Samples, LinkWindow::Rotation];
+
+    /// The name serde, `FromStr` and `Display` use: `samples`, `rotation`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            LinkWindow::Samples => "samples",
+            LinkWindow::Rotation => "rotation",
+        }
+    }
+}
+
+impl std::fmt::Display for LinkWindow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for LinkWindow {
+    type Err = String;
+    /// Parses `samples` or `rotation` (any case).
+    ///
+    /// ```
+    /// use rccs_model::formulation::LinkWindow;
+    /// assert_eq!("Rotation".parse(), Ok(LinkWindow::Rotation));
+    /// assert!("always".parse::<LinkWindow>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let t = s.trim().to_ascii_lowercase();
+        LinkWindow::ALL
+            .into_iter()
+            .find(|e| e.as_str() == t)
+            .ok_or_else(|| format!("unknown link window '{s}' (expected samples or rotation)"))
+    }
+}
+
 /// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
 ///
 /// ```
@@ -174,9 +291,19 @@ pub struct FormulationOptions {
     pub chain: ChainMode,
     /// Heading-increment encoding.
     pub heading: HeadingEncoding,
+    /// Collision encoding: at the samples only, or safe between them (default).
+    pub collision: CollisionEncoding,
+    /// When the links must hold: at kT only, or at kT + Δt too (default).
+    pub links: LinkWindow,
 }
 
 impl FormulationOptions {
+    /// Whether these options need the leads of every step ([`Variables::lead`]): the rows that
+    /// hold between the samples and those at kT + Δt use them.
+    pub fn needs_leads(&self) -> bool {
+        self.collision != CollisionEncoding::Samples || self.links == LinkWindow::Rotation
+    }
+
     /// Checks the options (e.g. `sampled` needs at least one point).
     pub fn validate(&self) -> Result<(), FormulationError> {
         if let LosEncoding::Sampled { points } = self.los {
@@ -255,6 +382,10 @@ pub struct Variables {
     pub accel_abs: Vec<Vec<Option<VarId>>>,
     /// |Δψ̄|, `[i][k]` (cost auxiliaries; `None` where the heading cannot change).
     pub dpsi_abs: Vec<Vec<Option<VarId>>>,
+    /// Leads ℓ = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)) as `(x, y)`, `[i][k]` for k in 0..N̄: r(k) + ℓ(k) is
+    /// the middle Bézier control point of step k (created by `dynamics` when
+    /// [`FormulationOptions::needs_leads`], see [`segments`]; empty otherwise).
+    pub lead: Vec<Vec<(VarId, VarId)>>,
 }
 
 impl Variables {

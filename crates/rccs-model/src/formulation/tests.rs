@@ -186,7 +186,12 @@ fn collision_rows_by_hand() {
         "[[obstacles]]\nbox = [1.0, 0.0, 1.3, 0.5]\n[[targets]]",
     );
     let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
-    let f = formulate(&s, &FormulationOptions::default()).unwrap();
+    // The paper's rows at the sample instants (no longer the default, see segment_rows_by_hand).
+    let samples = FormulationOptions {
+        collision: CollisionEncoding::Samples,
+        ..FormulationOptions::default()
+    };
+    let f = formulate(&s, &samples).unwrap();
     let m = &f.model;
     // Pairwise separation: rx_1 − rx_0 ≥ s = 0.338 when the binary is 1.
     let (c, _, hi) = row(m, "sep_0_1_1_xn");
@@ -209,6 +214,103 @@ fn collision_rows_by_hand() {
     );
     let (_, lo, _) = row(m, "obs_any_1_0_1");
     assert_eq!(lo, 1.0);
+}
+
+#[test]
+fn segment_rows_by_hand() {
+    let text = TWO_AGENTS.replace(
+        "[[targets]]",
+        "[[obstacles]]\nbox = [1.0, 0.0, 1.3, 0.5]\n[[targets]]",
+    );
+    let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+    let f = formulate(&s, &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    assert_eq!(f.options.collision, CollisionEncoding::Segments);
+    // No sample rows: the segment rows imply them.
+    assert!(m
+        .rows()
+        .iter()
+        .all(|r| !r.name.starts_with("obs_") && !r.name.starts_with("sep_")));
+    // The leader's step 1 segment beyond the grown obstacle's left face x ≤ 0.831 (outward normal
+    // −x): −rx(1) ≥ −0.831 and −rx(2) ≥ −0.831 when the binary is 1. Faces are in the grown box's
+    // order (bottom, right, top, left); the bottom face cannot be chosen (below the floor).
+    let faces: Vec<_> = m
+        .vars()
+        .iter()
+        .filter(|v| v.name.starts_with("bseg_1_0_1_"))
+        .map(|v| v.name.clone())
+        .collect();
+    assert_eq!(faces, ["bseg_1_0_1_1", "bseg_1_0_1_2", "bseg_1_0_1_3"]);
+    for (e, var) in [(0, "rx_1_1"), (1, "rx_1_2")] {
+        let (c, _, hi) = row(m, &format!("seg_1_0_1_3_{e}"));
+        // Written as rx + M b ≤ 0.831 + M, M = max rx − 0.831 = (3 − 0.169) − 0.831.
+        let mm = c["bseg_1_0_1_3"];
+        assert!(close(c[var], 1.0) && close(mm, 2.831 - 0.831), "{c:?}");
+        assert!(close(hi, 0.831 + mm));
+    }
+    let (c, lo, _) = row(m, "seg_any_1_0_1");
+    assert_eq!(lo, 1.0);
+    assert_eq!(c.len(), 3);
+    // Leads of step 1: lead_x − (T/2)·cos ψ_g·ξ(1) = 0 when b_ori(1,1,g) = 1; heading g = 0:
+    // lead_x − 2 ξ ≤ 0 with M = max(lead_x − 2ξ) = 0.44 (|lead| ≤ (T/2)·ξ_max = 0.44).
+    let (c, _, hi) = row(m, "lead_x_up_1_1_0");
+    assert!(close(c["lead_x_1_1"], 1.0) && close(c["xi_1_1"], -2.0));
+    assert!(close(c["bori_1_1_0"], 0.44) && close(hi, 0.44));
+    let lead = m.vars().iter().find(|v| v.name == "lead_x_1_0").unwrap();
+    assert_eq!((lead.lower, lead.upper), (0.0, 0.0), "at rest at k = 0");
+    // The pair base–leader over step 1, side "xn" (rx_1 − rx_0 ≥ s): at k = 1, at the middle
+    // control point rx_1(1) + lead_x_1(1) (the base's lead is 0) and at k = 2.
+    let (c, _, _) = row(m, "sweep_0_1_1_xn_1");
+    assert!(
+        close(c["rx_1_1"], -1.0) && close(c["lead_x_1_1"], -1.0),
+        "{c:?}"
+    );
+    assert!(close(c["lead_x_0_1"], 1.0), "{c:?}");
+    let base_lead = m.vars().iter().find(|v| v.name == "lead_x_0_1").unwrap();
+    assert_eq!(
+        (base_lead.lower, base_lead.upper),
+        (0.0, 0.0),
+        "the base never moves"
+    );
+    let (c, _, _) = row(m, "sweep_0_1_1_xn_2");
+    assert!(close(c["rx_1_2"], -1.0));
+    let (_, lo, _) = row(m, "sweep_any_0_1_1");
+    assert_eq!(lo, 1.0);
+}
+
+#[test]
+fn rotation_window_rows_by_hand() {
+    let f = formulate(&two_agents(), &FormulationOptions::default()).unwrap();
+    let m = &f.model;
+    assert_eq!(f.options.links, LinkWindow::Rotation);
+    // λ = Δt/T = 1/4: the leader's position at 1T + Δt is
+    // (1 − λ²)·r(1) + 2λ(1 − λ)·lead(1) + λ²·r(2) = 0.9375 r(1) + 0.375 lead(1) + 0.0625 r(2).
+    // Cone of the base (heading 0, unshrunk) at k = 1, its right radial side (outward normal
+    // (sin(−30°), −cos(−30°)) = (−0.5, −0.866)): −0.5·x_rel − 0.866·y_rel ≤ 0.
+    let (c, _, _) = row(m, "cone_dt_0_1_1_0_0");
+    assert!(close(c["rx_1_1"], -0.5 * 0.9375), "{c:?}");
+    assert!(close(c["lead_x_1_1"], -0.5 * 0.375), "{c:?}");
+    assert!(close(c["rx_1_2"], -0.5 * 0.0625), "{c:?}");
+    assert!(close(c["ry_1_1"], -(3f64.sqrt() / 2.0) * 0.9375), "{c:?}");
+    // The base's terms, with the opposite signs, on columns fixed at its position.
+    assert!(close(c["rx_0_1"], 0.5 * 0.9375), "{c:?}");
+    let base_x = m.vars().iter().find(|v| v.name == "rx_0_1").unwrap();
+    assert_eq!(base_x.lower, base_x.upper);
+    // None at k = N̄ (no step after it).
+    assert!(m
+        .rows()
+        .iter()
+        .all(|r| !r.name.starts_with("cone_dt_0_1_2_")));
+    // With the paper's window none at all.
+    let paper_links = FormulationOptions {
+        links: LinkWindow::Samples,
+        collision: CollisionEncoding::Samples,
+        ..FormulationOptions::default()
+    };
+    let g = formulate(&two_agents(), &paper_links).unwrap();
+    assert!(g.model.rows().iter().all(|r| !r.name.contains("_dt_")));
+    assert!(g.vars.lead.is_empty());
+    assert!(g.model.var_by_name("lead_x_1_1").is_none());
 }
 
 /// Every indicator row of the paper mission: M valid (redundant when that binary is off) and tight.
