@@ -1,6 +1,7 @@
 //! End-to-end tests of issue 20's cases: scenarios that tempt a plan to cut through an obstacle get, from the default formulation, optimal plans that keep clear over every step; the rows of the sample instants alone give cheaper plans that the verifier rejects.
-// HiGHS only: the tests need a solver that proves these models within seconds.
-#![cfg(feature = "highs")]
+
+// Without HiGHS only the closed-loop test runs; the helpers of the other are then unused.
+#![cfg_attr(not(feature = "highs"), allow(unused_imports, dead_code))]
 
 use rccs::backends::{BackendKind, SolveStatus};
 use rccs::formulation::{CollisionEncoding, FormulationOptions, LinkWindow};
@@ -23,6 +24,7 @@ fn expected_optimum(name: &str) -> f64 {
         .expect("expected.toml records the optimum")
 }
 
+#[cfg(feature = "highs")]
 fn solve(
     s: &Scenario,
     formulation: FormulationOptions,
@@ -39,6 +41,8 @@ fn solve(
     run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
 }
 
+// HiGHS only: the test needs a solver that proves these models within seconds.
+#[cfg(feature = "highs")]
 #[test]
 fn corner_tempting_scenarios_get_optimal_plans_that_keep_clear() {
     // (file, N with the default rows, N with the sample rows only)
@@ -84,4 +88,33 @@ fn corner_tempting_scenarios_get_optimal_plans_that_keep_clear() {
             "{name}: {r}"
         );
     }
+}
+
+/// The paper mission's default showcase plan (a fixture of rccs-model's tests) in closed loop:
+/// no collision of the physical bodies, the chain at every kT + Δt, every turn within Δt, and the
+/// maximum tracking error reported beside the paper's 0.078 m.
+#[test]
+fn the_default_paper_plan_is_tracked_in_closed_loop() {
+    let s = scenario("paper_4x3.toml");
+    let plan = rccs::plan::Plan::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/crates/rccs-model/tests/data/paper_4x3_default_plan.json"
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    let r = rccs::sim::simulate(&s, &plan, &rccs::sim::SimOptions::default()).expect("simulate");
+    let run = &r.first;
+    assert!(run.collisions.is_empty(), "{:?}", run.collisions);
+    assert!(
+        run.chain.held_at_every_kt_plus_dt,
+        "{:?}",
+        run.chain.at_kt_plus_dt
+    );
+    assert!(run.rotations.iter().all(|t| t.within_delay));
+    assert!(run.max_error_m > 0.0 && run.max_error_m < s.params.safety_margin + 0.05);
+    assert_eq!(r.paper_max_tracking_error_m, 0.078);
+    let md = r.to_markdown(&s);
+    assert!(
+        md.contains("(paper, Gazebo with Turtlebot3: 0.078 m)"),
+        "{md}"
+    );
 }

@@ -373,3 +373,23 @@ fn the_sample_only_plans_of_the_issue_cases_drive_through_their_obstacles() {
         }
     }
 }
+
+/// The paper mission's showcase plan of the default formulation (`docs/paper-4x3/plan.json` when
+/// this fixture was copied: `rccs plan scenarios/paper_4x3.toml --time-limit 170 --portfolio 2`)
+/// passes every check, the continuous ones included.
+#[test]
+fn the_default_showcase_plan_passes_the_continuous_checks() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/paper_4x3.toml"
+    );
+    let s = Scenario::from_file(path).unwrap_or_else(|e| panic!("{e}"));
+    let plan = Plan::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/paper_4x3_default_plan.json"
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    let r = verify_plan(&s, &plan, &VerifyOptions::default());
+    assert!(r.is_valid(), "{r}");
+    assert_eq!(plan.horizon, 8);
+}
