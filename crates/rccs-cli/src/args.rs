@@ -6,6 +6,7 @@ use rccs::formulation::{
     ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
     NoFacingEncoding,
 };
+use rccs::scenario::Scenario;
 use std::time::Duration;
 
 /// The compiled-in backend names, for help texts.
@@ -20,11 +21,6 @@ pub fn backend_names() -> String {
 /// Help text of `--backend`.
 fn backend_help() -> String {
     format!("Solver backend; this build has: {}", backend_names())
-}
-
-/// Parses a backend name; the error lists the compiled-in choices.
-fn parse_backend(s: &str) -> Result<BackendKind, String> {
-    s.parse::<BackendKind>().map_err(|e| e.to_string())
 }
 
 /// Parses a time limit in seconds (finite, > 0).
@@ -57,8 +53,7 @@ fn parse_gap(s: &str) -> Result<f64, String> {
 #[derive(Debug, Clone, Args)]
 pub struct SolverArgs {
     // Help text from `backend_help` (it lists the compiled-in backends).
-    #[arg(long, short = 'b', value_name = "B", value_parser = parse_backend,
-          default_value_t = BackendKind::default(), help = backend_help())]
+    #[arg(long, short = 'b', value_name = "B", default_value_t = BackendKind::default(), help = backend_help())]
     pub backend: BackendKind,
     /// Wall-clock limit in seconds (the whole run, all phases).
     #[arg(long, short = 't', value_name = "S", value_parser = parse_seconds, default_value = "60")]
@@ -75,141 +70,64 @@ pub struct SolverArgs {
     pub seed: u64,
     /// The solver's own log, in its own format on stdout/stderr: quiet, normal or verbose (HiGHS
     /// and CBC; microlp and bnb print none).
-    #[arg(long, value_name = "LEVEL", value_parser = parse_verbosity, default_value = "quiet")]
+    #[arg(long, value_name = "LEVEL", default_value = "quiet")]
     pub solver_log: Verbosity,
 }
 
-/// Parses `quiet`, `normal` or `verbose`.
-fn parse_verbosity(s: &str) -> Result<Verbosity, String> {
-    match s.trim().to_ascii_lowercase().as_str() {
-        "quiet" => Ok(Verbosity::Quiet),
-        "normal" => Ok(Verbosity::Normal),
-        "verbose" => Ok(Verbosity::Verbose),
-        other => Err(format!(
-            "unknown solver log level '{other}' (expected quiet, normal or verbose)"
-        )),
-    }
-}
-
-/// Parses `separating_lines`, `faces` or `sampled:N` (N ≥ 1).
-fn parse_los(s: &str) -> Result<LosEncoding, String> {
-    let t = s.trim().to_ascii_lowercase().replace('-', "_");
-    match t.as_str() {
-        "separating_lines" => Ok(LosEncoding::SeparatingLines),
-        "faces" => Ok(LosEncoding::Faces),
-        _ => {
-            if let Some(n) = t.strip_prefix("sampled:") {
-                let points: usize = n.trim().parse().map_err(|_| {
-                    format!("'{s}': the number of points after 'sampled:' must be an integer >= 1")
-                })?;
-                if points == 0 {
-                    return Err(format!("'{s}': sampled needs at least 1 point"));
-                }
-                Ok(LosEncoding::Sampled { points })
-            } else {
-                Err(format!(
-                    "unknown line-of-sight encoding '{s}' (expected separating_lines, faces or sampled:N)"
-                ))
-            }
-        }
-    }
-}
-
-/// Parses `free` or `fixed`.
-fn parse_chain(s: &str) -> Result<ChainMode, String> {
-    match s.trim().to_ascii_lowercase().as_str() {
-        "free" => Ok(ChainMode::Free),
-        "fixed" => Ok(ChainMode::Fixed),
-        _ => Err(format!("unknown chain mode '{s}' (expected free or fixed)")),
-    }
-}
-
-/// Parses `wrap` or `adjacency`.
-fn parse_heading(s: &str) -> Result<HeadingEncoding, String> {
-    match s.trim().to_ascii_lowercase().as_str() {
-        "wrap" => Ok(HeadingEncoding::Wrap),
-        "adjacency" => Ok(HeadingEncoding::Adjacency),
-        _ => Err(format!(
-            "unknown heading encoding '{s}' (expected wrap or adjacency)"
-        )),
-    }
-}
-
-/// Parses `compact` or `paper`.
-fn parse_no_facing(s: &str) -> Result<NoFacingEncoding, String> {
-    match s.trim().to_ascii_lowercase().as_str() {
-        "compact" => Ok(NoFacingEncoding::Compact),
-        "paper" => Ok(NoFacingEncoding::Paper),
-        _ => Err(format!(
-            "unknown no-facing encoding '{s}' (expected compact or paper)"
-        )),
-    }
-}
-
-/// Formulation choices (one per swappable constraint family encoding).
+/// Formulation choices (one per swappable constraint family encoding). A flag that is not given
+/// takes the scenario file's `[formulation]` entry, else the default encoding.
 #[derive(Debug, Clone, Args)]
 pub struct FormulationArgs {
     /// Line-of-sight encoding: separating_lines (safe, default), faces (safe, fewest binaries)
-    /// or sampled:N (N points along each link; unsafe, the verifier judges).
-    #[arg(long, value_name = "ENC", value_parser = parse_los, default_value = "separating_lines")]
-    pub los: LosEncoding,
+    /// or sampled:N (N points along each link; unsafe, the verifier judges). Default: the
+    /// scenario's `[formulation]`, else separating_lines.
+    #[arg(long, value_name = "ENC")]
+    pub los: Option<LosEncoding>,
     /// Chain: free (any relay order at any step) or fixed (the file order at every step).
-    #[arg(long, value_name = "MODE", value_parser = parse_chain, default_value = "free")]
-    pub chain: ChainMode,
+    /// Default: the scenario's `[formulation]`, else free.
+    #[arg(long, value_name = "MODE")]
+    pub chain: Option<ChainMode>,
     /// Heading increments: wrap (the paper's) or adjacency (tighter, no wrap binaries).
-    #[arg(long, value_name = "ENC", value_parser = parse_heading, default_value = "wrap")]
-    pub heading: HeadingEncoding,
+    /// Default: the scenario's `[formulation]`, else wrap.
+    #[arg(long, value_name = "ENC")]
+    pub heading: Option<HeadingEncoding>,
     /// No-facing rule: compact (default) or paper (one set of binaries per heading).
-    #[arg(long = "no-facing", value_name = "ENC", value_parser = parse_no_facing, default_value = "compact")]
-    pub no_facing: NoFacingEncoding,
-    /// Collision rows: segments (default: every step's segment and every pair over the whole step
-    /// kept clear), segment_lines (the same with more separating directions per obstacle) or
-    /// samples (the paper's: positions at kT only; plans may cut through thin walls).
-    #[arg(long, value_name = "ENC", default_value = "segments")]
-    pub collision: CollisionEncoding,
-    /// When the light links must hold: rotation (default: at kT and at kT + Δt, after the
-    /// rotation window, with both robots moved) or samples (the paper's: at kT only).
-    #[arg(long, value_name = "WHEN", default_value = "rotation")]
-    pub links: LinkWindow,
+    /// Default: the scenario's `[formulation]`, else compact.
+    #[arg(long = "no-facing", value_name = "ENC")]
+    pub no_facing: Option<NoFacingEncoding>,
+    /// Collision rows: segments (every step's segment and every pair over the whole step kept
+    /// clear), segment_lines (the same with more separating directions per obstacle) or samples
+    /// (the paper's: positions at kT only; plans may cut through thin walls). Default: the
+    /// scenario's `[formulation]`, else segments.
+    #[arg(long, value_name = "ENC")]
+    pub collision: Option<CollisionEncoding>,
+    /// When the light links must hold: rotation (at kT and at kT + Δt, after the rotation window,
+    /// with both robots moved) or samples (the paper's: at kT only). Default: the scenario's
+    /// `[formulation]`, else rotation.
+    #[arg(long, value_name = "WHEN")]
+    pub links: Option<LinkWindow>,
 }
 
 impl FormulationArgs {
-    /// The formulation options these flags select.
-    pub fn options(&self) -> FormulationOptions {
+    /// The formulation options for `scenario`: its `[formulation]` table (or the defaults), with
+    /// every flag that was given overriding its entry.
+    pub fn options(&self, scenario: &Scenario) -> FormulationOptions {
+        let file = scenario.formulation_options();
         FormulationOptions {
-            los: self.los,
-            no_facing: self.no_facing,
-            chain: self.chain,
-            heading: self.heading,
-            collision: self.collision,
-            links: self.links,
+            los: self.los.unwrap_or(file.los),
+            no_facing: self.no_facing.unwrap_or(file.no_facing),
+            chain: self.chain.unwrap_or(file.chain),
+            heading: self.heading.unwrap_or(file.heading),
+            collision: self.collision.unwrap_or(file.collision),
+            links: self.links.unwrap_or(file.links),
         }
     }
 }
 
-/// A short human description of formulation options (`los separating_lines, chain free, ...`).
+/// A short human description of formulation options (`los separating_lines, chain free, ...`):
+/// their `Display`.
 pub fn describe_formulation(o: &FormulationOptions) -> String {
-    let los = match o.los {
-        LosEncoding::SeparatingLines => "separating_lines".to_string(),
-        LosEncoding::Faces => "faces".to_string(),
-        LosEncoding::Sampled { points } => format!("sampled:{points}"),
-    };
-    let chain = match o.chain {
-        ChainMode::Free => "free",
-        ChainMode::Fixed => "fixed",
-    };
-    let heading = match o.heading {
-        HeadingEncoding::Wrap => "wrap",
-        HeadingEncoding::Adjacency => "adjacency",
-    };
-    let facing = match o.no_facing {
-        NoFacingEncoding::Compact => "compact",
-        NoFacingEncoding::Paper => "paper",
-    };
-    format!(
-        "los {los}, chain {chain}, heading {heading}, no-facing {facing}, collision {}, links {}",
-        o.collision, o.links
-    )
+    o.to_string()
 }
 
 /// A number for people: up to `decimals` decimals, no trailing zeros (`8`, `0.5`, `2.25`).
@@ -247,19 +165,63 @@ mod tests {
     use super::*;
 
     #[test]
-    fn parses_los() {
-        assert_eq!(parse_los("faces"), Ok(LosEncoding::Faces));
+    fn formulation_flags_parse_through_from_str() {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Cli {
+            #[command(flatten)]
+            f: FormulationArgs,
+        }
+        let cli = Cli::try_parse_from([
+            "rccs",
+            "--los",
+            "separating-lines",
+            "--chain",
+            "FIXED",
+            "--heading",
+            "adjacency",
+            "--no-facing",
+            "paper",
+        ])
+        .expect("valid flags");
+        let paper = Scenario::paper_4x3();
+        assert_eq!(cli.f.los, Some(LosEncoding::SeparatingLines));
         assert_eq!(
-            parse_los("separating-lines"),
-            Ok(LosEncoding::SeparatingLines)
+            describe_formulation(&cli.f.options(&paper)),
+            "los separating_lines, chain fixed, heading adjacency, no-facing paper"
         );
+        let cli = Cli::try_parse_from(["rccs", "--los", "sampled:3"]).expect("sampled:3");
+        assert_eq!(cli.f.los, Some(LosEncoding::Sampled { points: 3 }));
+        // Flags override the scenario's [formulation] entry by entry.
+        let mut carrying = paper.clone();
+        carrying.formulation = Some(FormulationOptions {
+            los: LosEncoding::Faces,
+            chain: ChainMode::Fixed,
+            ..FormulationOptions::default()
+        });
         assert_eq!(
-            parse_los("sampled:3"),
-            Ok(LosEncoding::Sampled { points: 3 })
+            cli.f.options(&carrying).to_string(),
+            "los sampled:3, chain fixed, heading wrap, no-facing compact"
         );
-        assert!(parse_los("sampled:0").is_err());
-        assert!(parse_los("sampled:x").is_err());
-        assert!(parse_los("rays").is_err());
+        let none = Cli::try_parse_from(["rccs"]).expect("no flags");
+        assert_eq!(none.f.options(&carrying), carrying.formulation.unwrap());
+        assert_eq!(none.f.options(&paper), FormulationOptions::default());
+        for (flag, value, message) in [
+            ("--los", "sampled:0", "sampled needs at least 1 point"),
+            (
+                "--los",
+                "rays",
+                "(expected separating_lines, faces or sampled:N)",
+            ),
+            ("--chain", "loose", "(expected free or fixed)"),
+            ("--heading", "north", "(expected wrap or adjacency)"),
+            ("--no-facing", "front", "(expected compact or paper)"),
+        ] {
+            let err = Cli::try_parse_from(["rccs", flag, value])
+                .err()
+                .expect(value);
+            assert!(err.to_string().contains(message), "{flag} {value}: {err}");
+        }
     }
 
     #[test]
