@@ -188,8 +188,18 @@ mod tests {
         assert_eq!(cli.f.los, Some(LosEncoding::SeparatingLines));
         assert_eq!(
             describe_formulation(&cli.f.options(&paper)),
-            "los separating_lines, chain fixed, heading adjacency, no-facing paper"
+            "los separating_lines, chain fixed, heading adjacency, no-facing paper, collision segments, links rotation"
         );
+        // The paper's rows at the sample instants only.
+        let cli = Cli::try_parse_from(["rccs", "--collision", "samples", "--links", "Samples"])
+            .expect("valid flags");
+        let o = cli.f.options(&paper);
+        assert_eq!(
+            (o.collision, o.links),
+            (CollisionEncoding::Samples, LinkWindow::Samples)
+        );
+        assert!(Cli::try_parse_from(["rccs", "--collision", "swept"]).is_err());
+        assert!(Cli::try_parse_from(["rccs", "--links", "always"]).is_err());
         let cli = Cli::try_parse_from(["rccs", "--los", "sampled:3"]).expect("sampled:3");
         assert_eq!(cli.f.los, Some(LosEncoding::Sampled { points: 3 }));
         // Flags override the scenario's [formulation] entry by entry.
@@ -201,7 +211,7 @@ mod tests {
         });
         assert_eq!(
             cli.f.options(&carrying).to_string(),
-            "los sampled:3, chain fixed, heading wrap, no-facing compact"
+            "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation"
         );
         let none = Cli::try_parse_from(["rccs"]).expect("no flags");
         assert_eq!(none.f.options(&carrying), carrying.formulation.unwrap());

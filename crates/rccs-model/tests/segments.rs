@@ -20,7 +20,8 @@
 //! - links at kT + Δt (rows `cone_dt_*`, `los_dt_*` with their pick rows): for a moving relay and
 //!   leader with random motions, the cone rows accept ⇒ the leader is in the relay's true sector at
 //!   kT + Δt, and the line-of-sight rows accept ⇒ the moved segment misses the post; and a link the
-//!   rows at kT accept is refused by the rows at kT + Δt (the case of `continuous.rs`).
+//!   rows at kT accept is refused by the rows at kT + Δt (the case of `continuous.rs`); the
+//!   no-facing rows accept ⇒ the base is outside the moved relay's own cone polytope.
 //!
 //! The runners have a fixed seed, so the counts that keep each property from being vacuous are the
 //! same on every run.
@@ -491,6 +492,8 @@ struct WindowCounts {
     cases: usize,
     cone_accepted: usize,
     los_accepted: usize,
+    facing_accepted: usize,
+    facing_refused: usize,
 }
 
 #[test]
@@ -503,6 +506,12 @@ fn window_rows_imply_the_link_holds_at_kt_plus_dt() {
         &f.model,
         &["los_1_2_0_1_", "los_dt_1_2_0_1_", "los_pick_1_2_0_1_"],
     );
+    // No facing for the relay receiving from the (static) base, at kT and at kT + Δt.
+    let facing_rows = Rows::new(
+        &f.model,
+        &["front_0_1_1_", "front_dt_0_1_1_", "front_pick_0_1_1"],
+    );
+    let base_at = s.agents[0].position;
     let base_plan = idle_plan(&s);
     let p = &s.params;
     let t = p.sampling_period;
@@ -556,8 +565,20 @@ fn window_rows_imply_the_link_holds_at_kt_plus_dt() {
         if los_ok && blocked {
             prop_assert!(!deep, "LOS rows accept a line of sight blocked at kT + Δt");
         }
+        // The relay's own cone polytope at kT + Δt (its heading ψ(1), apex where it has driven).
+        let facing_ok = facing_rows.admits(&x);
+        if facing_ok {
+            let own = cone.polytope(psi_t).translate(at_dt[0]);
+            prop_assert!(
+                own.signed_distance(base_at) >= -BAND,
+                "facing rows accept, the base is {} m inside the relay's cone at kT + Δt",
+                -own.signed_distance(base_at)
+            );
+        }
         let mut c = counts.borrow_mut();
         c.cases += 1;
+        c.facing_accepted += usize::from(facing_ok);
+        c.facing_refused += usize::from(!facing_ok);
         c.cone_accepted += usize::from(cone_ok);
         c.los_accepted += usize::from(los_ok);
         Ok(())
@@ -568,6 +589,7 @@ fn window_rows_imply_the_link_holds_at_kt_plus_dt() {
     let c = counts.into_inner();
     println!("{c:?}");
     assert!(c.cone_accepted > 20 && c.los_accepted > 20, "{c:?}");
+    assert!(c.facing_accepted > 20 && c.facing_refused > 20, "{c:?}");
     // Random motions rarely put a receiver right at the edge of the shrunk cone; the case of
     // tests/continuous.rs does: the relay drives at 0.22 m/s along +x (braking), the leader,
     // (1.2, 0.4041) from it at k = 1, at 0.22 m/s along +y. The rows at kT accept it, the rows at
