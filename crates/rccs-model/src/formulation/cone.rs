@@ -11,7 +11,10 @@
 //! rows of the **unshrunk** polytope C_g at the positions both robots reach at kT + Δt
 //! ([`super::segments::window_point`], exact through the step's lead), under the same indicators:
 //! `P_s·(r_j(kT + Δt) − r_i(kT + Δt)) ≤ q_s` (rows `cone_dt_*`). The polytope is inscribed in the
-//! true sector, so the receiver is in the transmitter's cone after the turn.
+//! true sector, so the receiver is in the transmitter's cone after the turn. They are not written
+//! where the rows at kT already imply them: for the base (it does not move; the receiver moves at
+//! most ξ_max·Δt = d) and at k = 0 when the two robots, starting from rest, move at most d together
+//! (2·a_max·Δt²/2 ≤ d; 0.1 m against 0.22 m with the paper's values).
 
 use super::bigm::{add_indicator_le, clean, Indicator};
 use super::segments::{combine, window_fraction, window_point};
@@ -106,8 +109,21 @@ impl ConstraintFamily for LightConeFamily {
             let full: Vec<Vec<HalfSpace>> = (0..s.params.orientations)
                 .map(|g| cone.polytope(s.heading_angle(g)).half_spaces())
                 .collect();
+            // Where the shrink by d already covers both motions the rows at kT imply these: a
+            // static transmitter (the base) with a receiver that moves at most ξ_max·Δt = d, and
+            // the first step, from rest, when both together move at most d.
+            let p = &s.params;
+            let dt = p.rotation_delay.min(p.sampling_period);
+            let from_rest = (p.accel_max.max(-p.accel_min) * dt * dt / 2.0).min(p.speed_max * dt);
+            let covered_at_rest = 2.0 * from_rest <= s.shrink_distance();
             for (&(i, j), links) in &v.link {
+                if i == s.base_index() {
+                    continue;
+                }
                 for (k, &l) in links.iter().enumerate().take(v.steps) {
+                    if k == 0 && covered_at_rest {
+                        continue;
+                    }
                     let (pix, piy) = window_point(v, i, k, lambda);
                     let (pjx, pjy) = window_point(v, j, k, lambda);
                     for (g, sides) in full.iter().enumerate() {
