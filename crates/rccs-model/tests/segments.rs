@@ -466,8 +466,8 @@ fn sweep_rows_imply_two_moving_bodies_stay_apart() {
 // Links at kT + Δt
 // ---------------------------------------------------------------------------------------------
 
-/// Base, a relay and the leader; a small post in the middle of the area. N̄ = 2: the link
-/// relay → leader of step 1 is the one under test.
+/// Base, a relay and the leader; a small post in the middle of the area. N̄ = 2: the links
+/// relay → leader and base → relay of step 1 are the ones under test.
 const WINDOW: &str = r#"
 name = "window-probe"
 [region]
@@ -476,11 +476,11 @@ max = [6.0, 6.0]
 [params]
 max_horizon = 2
 [base]
-position = [0.3, 0.3]
+position = [1.8, 2.0]
 [[relays]]
-position = [0.9, 0.3]
+position = [2.4, 2.0]
 [leader]
-position = [1.5, 0.3]
+position = [3.0, 2.0]
 [[obstacles]]
 box = [3.2, 3.1, 3.4, 3.4]
 [[targets]]
@@ -507,10 +507,7 @@ fn window_rows_imply_the_link_holds_at_kt_plus_dt() {
         &["los_1_2_0_1_", "los_dt_1_2_0_1_", "los_pick_1_2_0_1_"],
     );
     // No facing for the relay receiving from the (static) base, at kT and at kT + Δt.
-    let facing_rows = Rows::new(
-        &f.model,
-        &["front_0_1_1_", "front_dt_0_1_1_", "front_pick_0_1_1"],
-    );
+    let facing_rows = Rows::new(&f.model, &["front_0_1_1_", "front_pick_0_1_1"]);
     let base_at = s.agents[0].position;
     let base_plan = idle_plan(&s);
     let p = &s.params;

@@ -10,12 +10,15 @@
 //!   is enforced when `b_fro(s) = 1` **and** `b_ori(j,k,g) = 1`, and `Σ_s b_fro(s) ≥ b_con`. For the
 //!   active heading this is exactly the paper's condition, with n_ψ times fewer binaries.
 //!
-//! With [`LinkWindow::Rotation`] (the default) the side chosen at step k < N̄ must also separate the
-//! two robots at the positions they reach at kT + Δt, with the receiver's heading ψ(k) (rows
-//! `front_dt_*`, same indicators).
+//! With [`LinkWindow::Rotation`] (the default) the side chosen at step k must also separate the two
+//! robots at kT + Δt, after the rotation window, with the receiver's heading ψ(k): each side row
+//! asks for the margin [`window_margin`] = m_i + m_j·max(0, n_s·u_g), where m is how far a robot
+//! moves in the window ([`window_reach`]: ξ_max·Δt, a_max·Δt²/2 from rest at k = 0, nothing for the
+//! base or after N̄) and u_g the receiver's heading (its cone moves forward with it). No rows are
+//! added; the transmitters of a chain sit behind their receivers, far beyond a radial side, so the
+//! margin seldom binds (measured: no optimum of the scenarios changed).
 
 use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
-use super::segments::{combine, window_fraction, window_point};
 use super::{
     ConstraintFamily, FormulationContext, FormulationError, InitialCheck, LinkWindow,
     NoFacingEncoding,
@@ -56,23 +59,29 @@ fn side_terms(
     .collect()
 }
 
-/// [`side_terms`] with both robots at their positions of kT + λT.
-fn window_side_terms(
-    v: &super::Variables,
-    i: usize,
-    j: usize,
-    k: usize,
-    lambda: f64,
-    h: &HalfSpace,
-) -> Vec<(VarId, f64)> {
-    let (pix, piy) = window_point(v, i, k, lambda);
-    let (pjx, pjy) = window_point(v, j, k, lambda);
-    combine(&[
-        (&pix, h.normal.x),
-        (&pjx, -h.normal.x),
-        (&piy, h.normal.y),
-        (&pjy, -h.normal.y),
-    ])
+/// How far a robot moves at most during the rotation window of step k, [kT, kT + Δt]: nothing
+/// for the base or after the last step, a_max·Δt²/2 (at most ξ_max·Δt) from rest at k = 0,
+/// ξ_max·Δt after that (Δt at most T).
+pub fn window_reach(s: &Scenario, i: usize, k: usize) -> f64 {
+    let p = &s.params;
+    let dt = p.rotation_delay.min(p.sampling_period).max(0.0);
+    if i == s.base_index() || k >= p.max_horizon {
+        0.0
+    } else if k == 0 {
+        (p.accel_max.max(-p.accel_min) * dt * dt / 2.0).min(p.speed_max * dt)
+    } else {
+        p.speed_max * dt
+    }
+}
+
+/// The margin a side s of the receiver j's polytope (heading g) needs at step k so that the side
+/// still separates the two robots at kT + Δt: the transmitter may move m_i in any direction and
+/// the receiver's apex m_j forward along its heading u_g, which moves the side by m_j·(n_s·u_g)
+/// when that is positive: `m_i + m_j·max(0, n_s·u_g)`.
+pub fn window_margin(s: &Scenario, i: usize, j: usize, k: usize, g: usize, h: &HalfSpace) -> f64 {
+    let psi = s.heading_angle(g);
+    let along = h.normal.x * psi.cos() + h.normal.y * psi.sin();
+    window_reach(s, i, k) + window_reach(s, j, k) * along.max(0.0)
 }
 
 impl ConstraintFamily for NoFacing {
@@ -95,6 +104,22 @@ impl ConstraintFamily for NoFacing {
                 "the transmitter is inside the receiver's cone polytope (facing)".to_string(),
             );
         }
+        if check.options.links == LinkWindow::Rotation && s.relay_indices().contains(&to) {
+            // The rows at k = 0 ask for the margin of the rotation window on some side.
+            let rel = s.agents[from].position - s.agents[to].position;
+            let gi = s.agents[to].heading_index;
+            let sides = s.light_cone().polytope(s.heading_angle(gi)).half_spaces();
+            let best = sides
+                .iter()
+                .map(|h| h.normal.dot(&rel) - h.offset - window_margin(s, from, to, 0, gi, h))
+                .fold(f64::NEG_INFINITY, f64::max);
+            if best < -1e-9 {
+                return Err(format!(
+                    "the transmitter is {:.4} m too close to the receiver's cone polytope to stay outside it while both move during the first rotation window (links = \"rotation\"; \"samples\" checks kT only)",
+                    -best
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -106,8 +131,14 @@ impl ConstraintFamily for NoFacing {
         let f = ctx.builder.family(self.name());
         let b = &mut *ctx.builder;
         let v = &*ctx.vars;
-        let window = ctx.options.links == LinkWindow::Rotation && v.lead.len() == v.n_agents;
-        let lambda = window_fraction(s);
+        let window = ctx.options.links == LinkWindow::Rotation;
+        let margin = |i: usize, j: usize, k: usize, g: usize, h: &HalfSpace| {
+            if window {
+                window_margin(s, i, j, k, g, h)
+            } else {
+                0.0
+            }
+        };
         for (&(i, j), links) in &v.link {
             if !relays.contains(&j) {
                 continue;
@@ -138,19 +169,9 @@ impl ConstraintFamily for NoFacing {
                                     format!("front_{tag}_{g}_{si}"),
                                     f,
                                     &side_terms(v, i, j, k, h),
-                                    h.offset,
+                                    h.offset + margin(i, j, k, g, h),
                                     &[Indicator::on(fr), Indicator::on(v.heading[j][k][g])],
                                 )?;
-                                if window && k < v.steps {
-                                    add_indicator_ge(
-                                        b,
-                                        format!("front_dt_{tag}_{g}_{si}"),
-                                        f,
-                                        &window_side_terms(v, i, j, k, lambda, h),
-                                        h.offset,
-                                        &[Indicator::on(fr), Indicator::on(v.heading[j][k][g])],
-                                    )?;
-                                }
                             }
                             chosen.push((fr, 1.0));
                         }
@@ -180,19 +201,9 @@ impl ConstraintFamily for NoFacing {
                                     format!("front_{tag}_{g}_{si}"),
                                     f,
                                     &terms,
-                                    h.offset,
+                                    h.offset + margin(i, j, k, g, h),
                                     &[Indicator::on(fr)],
                                 )?;
-                                if window && k < v.steps {
-                                    add_indicator_ge(
-                                        b,
-                                        format!("front_dt_{tag}_{g}_{si}"),
-                                        f,
-                                        &window_side_terms(v, i, j, k, lambda, h),
-                                        h.offset,
-                                        &[Indicator::on(fr)],
-                                    )?;
-                                }
                                 chosen.push((fr, 1.0));
                             }
                             // const:front_2: b_con − Σ_s b_fro(g,s) + b_ori(j,k,g) ≤ 1

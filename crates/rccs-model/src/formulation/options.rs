@@ -366,9 +366,11 @@ pub enum LinkWindow {
     /// at kT + Δt (the verifier's continuous checks reject such plans).
     Samples,
     /// Also at kT + Δt, after the rotation window (default): the receiver in the transmitter's
-    /// unshrunk cone polytope, the line of sight beyond the link's separating line and the no-facing
-    /// side, all at the positions reached at kT + Δt (exact through the step's Bézier lead, see
-    /// [`segments`](super::segments)) with the headings ψ(k).
+    /// unshrunk cone polytope and the line of sight beyond the link's separating line, at the
+    /// positions reached at kT + Δt (exact through the step's Bézier lead, see
+    /// [`segments`](super::segments)), and the no-facing side with the margin of both robots'
+    /// motion in the window ([`window_margin`](super::facing::window_margin)), all with the
+    /// headings ψ(k).
     #[default]
     Rotation,
 }

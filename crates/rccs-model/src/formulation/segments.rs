@@ -25,7 +25,8 @@
 //!   continuous, |ℓ| ≤ (T/2)·ξ_max, with `ℓ_x − (T/2)cos ψ_g·ξ(k) = 0` and
 //!   `ℓ_y − (T/2)sin ψ_g·ξ(k) = 0` when `b_ori(i,k,g) = 1` (like the dynamics rows); 0 for the base
 //!   and at k = 0 (every robot starts at rest). They also give the positions at kT + Δt exactly
-//!   ([`window_point`]), which the link rows of [`super::LinkWindow::Rotation`] use.
+//!   ([`window_point`]), which the light-cone and line-of-sight rows of
+//!   [`super::LinkWindow::Rotation`] use.
 //! - the region: the free region is convex, so a segment whose ends are inside lies inside; the
 //!   bounds of the position variables (set by `dynamics`) are enough.
 //!

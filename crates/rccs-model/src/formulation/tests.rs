@@ -280,37 +280,78 @@ fn segment_rows_by_hand() {
 
 #[test]
 fn rotation_window_rows_by_hand() {
-    let f = formulate(&two_agents(), &FormulationOptions::default()).unwrap();
+    // Base, a relay and the leader in a row, facing +x.
+    let text = TWO_AGENTS
+        .replace(
+            "[leader]\nposition = [1.2, 1.0]",
+            "[[relays]]\nposition = [1.1, 1.0]\nheading_deg = 0.0\n[leader]\nposition = [1.7, 1.0]",
+        )
+        .replace("box = [1.8, 0.8, 2.2, 1.2]", "box = [2.2, 0.8, 2.6, 1.2]");
+    let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+    let f = formulate(&s, &FormulationOptions::default()).unwrap();
     let m = &f.model;
     assert_eq!(f.options.links, LinkWindow::Rotation);
-    // λ = Δt/T = 1/4: the leader's position at 1T + Δt is
+    // λ = Δt/T = 1/4: a robot's position at 1T + Δt is
     // (1 − λ²)·r(1) + 2λ(1 − λ)·lead(1) + λ²·r(2) = 0.9375 r(1) + 0.375 lead(1) + 0.0625 r(2).
-    // Cone of the base (heading 0, unshrunk) at k = 1, its right radial side (outward normal
-    // (sin(−30°), −cos(−30°)) = (−0.5, −0.866)): −0.5·x_rel − 0.866·y_rel ≤ 0.
-    let (c, _, _) = row(m, "cone_dt_0_1_1_0_0");
-    assert!(close(c["rx_1_1"], -0.5 * 0.9375), "{c:?}");
-    assert!(close(c["lead_x_1_1"], -0.5 * 0.375), "{c:?}");
-    assert!(close(c["rx_1_2"], -0.5 * 0.0625), "{c:?}");
-    assert!(close(c["ry_1_1"], -(3f64.sqrt() / 2.0) * 0.9375), "{c:?}");
-    // The base's terms, with the opposite signs, on columns fixed at its position.
-    assert!(close(c["rx_0_1"], 0.5 * 0.9375), "{c:?}");
-    let base_x = m.vars().iter().find(|v| v.name == "rx_0_1").unwrap();
-    assert_eq!(base_x.lower, base_x.upper);
-    // None at k = N̄ (no step after it).
-    assert!(m
+    // Cone of the relay (heading 0, unshrunk) at k = 1, its right radial side (outward normal
+    // (sin(−30°), −cos(−30°)) = (−0.5, −0.866)): −0.5·x_rel − 0.866·y_rel ≤ 0, with
+    // rel = leader − relay.
+    let (c, _, _) = row(m, "cone_dt_1_2_1_0_0");
+    assert!(close(c["rx_2_1"], -0.5 * 0.9375), "{c:?}");
+    assert!(close(c["lead_x_2_1"], -0.5 * 0.375), "{c:?}");
+    assert!(close(c["rx_2_2"], -0.5 * 0.0625), "{c:?}");
+    assert!(close(c["ry_2_1"], -(3f64.sqrt() / 2.0) * 0.9375), "{c:?}");
+    assert!(close(c["rx_1_1"], 0.5 * 0.9375), "{c:?}");
+    assert!(close(c["lead_x_1_1"], 0.5 * 0.375), "{c:?}");
+    // None where the shrunk cone at kT implies them: the base's links (it does not move) and
+    // k = 0 (from rest both move at most 0.1 m < d); none at k = N̄ (no step after it).
+    let dt_rows: Vec<&str> = m
         .rows()
         .iter()
-        .all(|r| !r.name.starts_with("cone_dt_0_1_2_")));
-    // With the paper's window none at all.
+        .map(|r| r.name.as_str())
+        .filter(|n| n.starts_with("cone_dt_"))
+        .collect();
+    assert!(!dt_rows.is_empty());
+    assert!(
+        dt_rows.iter().all(|n| !n.starts_with("cone_dt_0_")),
+        "{dt_rows:?}"
+    );
+    assert!(dt_rows.iter().all(|n| !n.starts_with("cone_dt_1_2_0_")));
+    assert!(dt_rows.iter().all(|n| !n.starts_with("cone_dt_1_2_2_")));
+    // No facing of the relay receiving from the base at k = 1, its right radial side: the margin
+    // of the window is the base's reach (0) plus the relay's (ξ_max·Δt = 0.22) times
+    // max(0, n·u) = max(0, −0.5) = 0, so the row asks n·(r_0 − r_1) ≥ 0 as at kT; a chord side
+    // (normal at 0° − 30° + 30°/4·… with n·u > 0) asks 0.22·(n·u) more.
+    let cone = s.light_cone().polytope(0.0).half_spaces();
+    let radial = &cone[0];
+    assert!(close(facing::window_margin(&s, 0, 1, 1, 0, radial), 0.0));
+    let chord = &cone[2];
+    let along = chord.normal.x; // heading 0: u = (1, 0)
+    assert!(along > 0.0);
+    assert!(close(
+        facing::window_margin(&s, 0, 1, 1, 0, chord),
+        0.22 * along
+    ));
+    // From rest (k = 0) a relay moves at most a_max·Δt²/2 = 0.05 m; the base never.
+    assert!(close(facing::window_reach(&s, 1, 0), 0.05));
+    assert!(close(facing::window_reach(&s, 1, 1), 0.22));
+    assert!(close(facing::window_reach(&s, 0, 1), 0.0));
+    // The rows: the base behind the relay can only be beyond a radial side of the relay's cone
+    // (the chords are not created), whose margin is the base's reach, 0: the same row as at kT.
+    let (c2, _, hi) = row(m, "front_0_1_1_0_0");
+    assert!(c2.contains_key("bfro_0_1_1_0"), "{c2:?}");
+    // With the paper's window none of this.
     let paper_links = FormulationOptions {
         links: LinkWindow::Samples,
         collision: CollisionEncoding::Samples,
         ..FormulationOptions::default()
     };
-    let g = formulate(&two_agents(), &paper_links).unwrap();
+    let g = formulate(&s, &paper_links).unwrap();
     assert!(g.model.rows().iter().all(|r| !r.name.contains("_dt_")));
     assert!(g.vars.lead.is_empty());
     assert!(g.model.var_by_name("lead_x_1_1").is_none());
+    let (_, _, hi3) = row(&g.model, "front_0_1_1_0_0");
+    assert!(close(hi3, hi), "{hi3} {hi}");
 }
 
 /// Every indicator row of the paper mission: M valid (redundant when that binary is off) and tight.
