@@ -555,7 +555,7 @@ fn window_rows_imply_the_link_holds_at_kt_plus_dt() {
         }
         let blocked =
             rccs_model::geometry::segment_intersects_polygon(at_dt[0], at_dt[1], &s.obstacles[0]);
-        let deep = s.obstacles[0].pontryagin_ball(BAND).map_or(false, |e| {
+        let deep = s.obstacles[0].pontryagin_ball(BAND).is_ok_and(|e| {
             rccs_model::geometry::segment_intersects_polygon(at_dt[0], at_dt[1], &e)
         });
         let los_ok = los_rows.admits(&x);
