@@ -3,7 +3,8 @@
 use clap::Args;
 use rccs::backends::{BackendKind, Verbosity};
 use rccs::formulation::{
-    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
+    ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
+    NoFacingEncoding,
 };
 use rccs::scenario::Scenario;
 use std::time::Duration;
@@ -94,6 +95,17 @@ pub struct FormulationArgs {
     /// Default: the scenario's `[formulation]`, else compact.
     #[arg(long = "no-facing", value_name = "ENC")]
     pub no_facing: Option<NoFacingEncoding>,
+    /// Collision rows: segments (every step's segment and every pair over the whole step kept
+    /// clear), segment_lines (the same with more separating directions per obstacle) or samples
+    /// (the paper's: positions at kT only; plans may cut through thin walls). Default: the
+    /// scenario's `[formulation]`, else segments.
+    #[arg(long, value_name = "ENC")]
+    pub collision: Option<CollisionEncoding>,
+    /// When the light links must hold: rotation (at kT and at kT + Δt, after the rotation window,
+    /// with both robots moved) or samples (the paper's: at kT only). Default: the scenario's
+    /// `[formulation]`, else rotation.
+    #[arg(long, value_name = "WHEN")]
+    pub links: Option<LinkWindow>,
 }
 
 impl FormulationArgs {
@@ -106,6 +118,8 @@ impl FormulationArgs {
             no_facing: self.no_facing.unwrap_or(file.no_facing),
             chain: self.chain.unwrap_or(file.chain),
             heading: self.heading.unwrap_or(file.heading),
+            collision: self.collision.unwrap_or(file.collision),
+            links: self.links.unwrap_or(file.links),
         }
     }
 }
@@ -144,8 +158,18 @@ mod tests {
         assert_eq!(cli.f.los, Some(LosEncoding::SeparatingLines));
         assert_eq!(
             describe_formulation(&cli.f.options(&paper)),
-            "los separating_lines, chain fixed, heading adjacency, no-facing paper"
+            "los separating_lines, chain fixed, heading adjacency, no-facing paper, collision segments, links rotation"
         );
+        // The paper's rows at the sample instants only.
+        let cli = Cli::try_parse_from(["rccs", "--collision", "samples", "--links", "Samples"])
+            .expect("valid flags");
+        let o = cli.f.options(&paper);
+        assert_eq!(
+            (o.collision, o.links),
+            (CollisionEncoding::Samples, LinkWindow::Samples)
+        );
+        assert!(Cli::try_parse_from(["rccs", "--collision", "swept"]).is_err());
+        assert!(Cli::try_parse_from(["rccs", "--links", "always"]).is_err());
         let cli = Cli::try_parse_from(["rccs", "--los", "sampled:3"]).expect("sampled:3");
         assert_eq!(cli.f.los, Some(LosEncoding::Sampled { points: 3 }));
         // Flags override the scenario's [formulation] entry by entry.
@@ -157,7 +181,7 @@ mod tests {
         });
         assert_eq!(
             cli.f.options(&carrying).to_string(),
-            "los sampled:3, chain fixed, heading wrap, no-facing compact"
+            "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation"
         );
         let none = Cli::try_parse_from(["rccs"]).expect("no flags");
         assert_eq!(none.f.options(&carrying), carrying.formulation.unwrap());

@@ -4,6 +4,7 @@ pub mod backends;
 pub mod export;
 pub mod inspect;
 pub mod plan;
+pub mod simulate;
 pub mod solve_mps;
 pub mod verify;
 

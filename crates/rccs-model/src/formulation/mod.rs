@@ -12,7 +12,7 @@
 //! | `light_cone` | [`cone`] | `const:cone` + rotation compensation |
 //! | `line_of_sight` | [`los`] | `const:LOS` |
 //! | `no_facing` | [`facing`] | `const:front_1`, `const:front_2` |
-//! | `collision` | [`collision`] | `eq:freeSpace`, `const:freeSpace` |
+//! | `collision` | [`collision`], [`segments`] | `eq:freeSpace`, `const:freeSpace`; by default over every step's segment, not only at kT (issue 20) |
 //! | `targets` | [`targets`] | `const:target_1`, `const:target_2` |
 //! | `cost` | [`cost`] | `eq:cost` |
 //!
@@ -90,6 +90,7 @@ mod family;
 pub mod heading;
 pub mod los;
 mod options;
+pub mod segments;
 pub mod targets;
 
 pub use decode::EncodeError;
@@ -98,7 +99,8 @@ pub use family::{
     InitialCheck,
 };
 pub use options::{
-    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding, ParseOptionError,
+    ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
+    NoFacingEncoding, ParseOptionError,
 };
 
 use crate::ir::{IrError, MilpModel, ModelStatistics, VarId};
@@ -170,6 +172,10 @@ pub struct Variables {
     pub accel_abs: Vec<Vec<Option<VarId>>>,
     /// |Δψ̄|, `[i][k]` (cost auxiliaries; `None` where the heading cannot change).
     pub dpsi_abs: Vec<Vec<Option<VarId>>>,
+    /// Leads ℓ = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)) as `(x, y)`, `[i][k]` for k in 0..N̄: r(k) + ℓ(k) is
+    /// the middle Bézier control point of step k (created by `dynamics` when
+    /// [`FormulationOptions::needs_leads`], see [`segments`]; empty otherwise).
+    pub lead: Vec<Vec<(VarId, VarId)>>,
 }
 
 impl Variables {

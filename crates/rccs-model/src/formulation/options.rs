@@ -7,9 +7,11 @@
 //! | `no_facing` ([`NoFacingEncoding`]) | `compact` (default), `paper` |
 //! | `chain` ([`ChainMode`]) | `free` (default), `fixed` |
 //! | `heading` ([`HeadingEncoding`]) | `wrap` (default), `adjacency` |
+//! | `collision` ([`CollisionEncoding`]) | `segments` (default), `segment_lines`, `samples` |
+//! | `links` ([`LinkWindow`]) | `rotation` (default), `samples` |
 //!
-//! Parsing ignores surrounding blanks and case; in a line-of-sight name `-` may stand for `_`
-//! (`separating-lines`). An unknown name is an error that lists the valid choices.
+//! Parsing ignores surrounding blanks and case; in a line-of-sight or collision name `-` may stand
+//! for `_` (`separating-lines`, `segment-lines`). An unknown name is an error that lists the valid choices.
 //!
 //! ```
 //! use rccs_model::formulation::{ChainMode, LosEncoding};
@@ -302,9 +304,109 @@ impl FromStr for HeadingEncoding {
 display_as_str!(HeadingEncoding);
 deserialize_from_str!(HeadingEncoding, "a heading encoding: wrap or adjacency");
 
+/// How bodies are kept clear of obstacles and of each other (see [`collision`](super::collision)
+/// and [`segments`](super::segments)): `segments`, `segment_lines` or `samples`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CollisionEncoding {
+    /// The paper's `eq:freeSpace`: positions at the sample instants kT only. A robot drives up to
+    /// ξ_max·T between them, so such plans can cut through thin walls, across corners and through
+    /// each other (the verifier's continuous checks reject them).
+    Samples,
+    /// Safe between the samples (default): both ends of every step's segment beyond one face of
+    /// each grown obstacle, and every pair apart over the whole step (see
+    /// [`segments`](super::segments)).
+    #[default]
+    Segments,
+    /// Like `segments` with more separating directions per obstacle (the n_ψ grid directions and
+    /// the grown obstacle's face normals): safe, fewer segments refused near corners, more binaries.
+    SegmentLines,
+}
+
+impl CollisionEncoding {
+    /// The name `FromStr` accepts and `Display` prints.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CollisionEncoding::Samples => "samples",
+            CollisionEncoding::Segments => "segments",
+            CollisionEncoding::SegmentLines => "segment_lines",
+        }
+    }
+}
+
+impl FromStr for CollisionEncoding {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().replace('-', "_").as_str() {
+            "samples" => Ok(CollisionEncoding::Samples),
+            "segments" => Ok(CollisionEncoding::Segments),
+            "segment_lines" => Ok(CollisionEncoding::SegmentLines),
+            _ => Err(ParseOptionError::Unknown {
+                what: "collision encoding",
+                given: s.to_string(),
+                expected: "segments, segment_lines or samples",
+            }),
+        }
+    }
+}
+
+display_as_str!(CollisionEncoding);
+deserialize_from_str!(
+    CollisionEncoding,
+    "a collision encoding: segments, segment_lines or samples"
+);
+
+/// When the light links must hold (see [`cone`](super::cone), [`los`](super::los),
+/// [`facing`](super::facing)): `rotation` or `samples`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum LinkWindow {
+    /// The paper's: at the sample instants kT, with the cones shrunk by d = ξ_max·Δt for the
+    /// receiver's motion during the rotation window. The transmitter moves too, so a link can fail
+    /// at kT + Δt (the verifier's continuous checks reject such plans).
+    Samples,
+    /// Also at kT + Δt, after the rotation window (default): the receiver in the transmitter's
+    /// unshrunk cone polytope and the line of sight beyond the link's separating line, at the
+    /// positions reached at kT + Δt (exact through the step's Bézier lead, see
+    /// [`segments`](super::segments)), and the no-facing side with the margin of both robots'
+    /// motion in the window ([`window_margin`](super::facing::window_margin)), all with the
+    /// headings ψ(k).
+    #[default]
+    Rotation,
+}
+
+impl LinkWindow {
+    /// The name `FromStr` accepts and `Display` prints.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            LinkWindow::Samples => "samples",
+            LinkWindow::Rotation => "rotation",
+        }
+    }
+}
+
+impl FromStr for LinkWindow {
+    type Err = ParseOptionError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "samples" => Ok(LinkWindow::Samples),
+            "rotation" => Ok(LinkWindow::Rotation),
+            _ => Err(ParseOptionError::Unknown {
+                what: "link window",
+                given: s.to_string(),
+                expected: "rotation or samples",
+            }),
+        }
+    }
+}
+
+display_as_str!(LinkWindow);
+deserialize_from_str!(LinkWindow, "a link window: rotation or samples");
+
 /// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
 ///
-/// `Display` is a short description: `los separating_lines, chain free, heading wrap, no-facing compact`.
+/// `Display` is a short description: `los separating_lines, chain free, heading wrap, no-facing
+/// compact, collision segments, links rotation`.
 ///
 /// ```
 /// use rccs_model::formulation::{FormulationOptions, LosEncoding};
@@ -313,7 +415,7 @@ deserialize_from_str!(HeadingEncoding, "a heading encoding: wrap or adjacency");
 /// o.validate().unwrap();
 /// let same: FormulationOptions = toml::from_str("los = \"sampled:3\"\nchain = \"fixed\"").unwrap();
 /// assert_eq!(o, same);
-/// assert_eq!(o.to_string(), "los sampled:3, chain fixed, heading wrap, no-facing compact");
+/// assert_eq!(o.to_string(), "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation");
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
@@ -326,9 +428,20 @@ pub struct FormulationOptions {
     pub chain: ChainMode,
     /// Heading-increment encoding.
     pub heading: HeadingEncoding,
+    /// Collision rows: safe between the samples (default) or at the samples only.
+    pub collision: CollisionEncoding,
+    /// When the links must hold: at kT and at kT + Δt (default), or at kT only.
+    pub links: LinkWindow,
 }
 
 impl FormulationOptions {
+    /// Whether these options need the leads of every step
+    /// ([`Variables::lead`](super::Variables::lead)): the rows that hold between the samples and
+    /// those at kT + Δt use them.
+    pub fn needs_leads(&self) -> bool {
+        self.collision != CollisionEncoding::Samples || self.links == LinkWindow::Rotation
+    }
+
     /// Checks the options (e.g. `sampled` needs at least one point).
     pub fn validate(&self) -> Result<(), FormulationError> {
         if let LosEncoding::Sampled { points } = self.los {
@@ -346,8 +459,8 @@ impl fmt::Display for FormulationOptions {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "los {}, chain {}, heading {}, no-facing {}",
-            self.los, self.chain, self.heading, self.no_facing
+            "los {}, chain {}, heading {}, no-facing {}, collision {}, links {}",
+            self.los, self.chain, self.heading, self.no_facing, self.collision, self.links
         )
     }
 }
@@ -374,6 +487,32 @@ mod tests {
         for n in [NoFacingEncoding::Compact, NoFacingEncoding::Paper] {
             assert_eq!(n.to_string().parse::<NoFacingEncoding>(), Ok(n));
         }
+        for c in [
+            CollisionEncoding::Samples,
+            CollisionEncoding::Segments,
+            CollisionEncoding::SegmentLines,
+        ] {
+            assert_eq!(c.to_string().parse::<CollisionEncoding>(), Ok(c));
+        }
+        for w in [LinkWindow::Samples, LinkWindow::Rotation] {
+            assert_eq!(w.to_string().parse::<LinkWindow>(), Ok(w));
+        }
+        assert_eq!("Segment-Lines".parse(), Ok(CollisionEncoding::SegmentLines));
+        assert_eq!(
+            "swept"
+                .parse::<CollisionEncoding>()
+                .unwrap_err()
+                .to_string(),
+            "unknown collision encoding 'swept' (expected segments, segment_lines or samples)"
+        );
+        let o: FormulationOptions =
+            toml::from_str("collision = \"samples\"\nlinks = \"samples\"").unwrap();
+        assert_eq!(
+            (o.collision, o.links),
+            (CollisionEncoding::Samples, LinkWindow::Samples)
+        );
+        assert!(!o.needs_leads());
+        assert!(FormulationOptions::default().needs_leads());
     }
 
     #[test]

@@ -11,7 +11,9 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use super::ScenarioError;
-use crate::formulation::{ChainMode, HeadingEncoding, LosEncoding, NoFacingEncoding};
+use crate::formulation::{
+    ChainMode, CollisionEncoding, HeadingEncoding, LinkWindow, LosEncoding, NoFacingEncoding,
+};
 
 /// A whole scenario file, as written (the format: `docs/design.md`, "Scenario file (TOML)";
 /// [`PAPER_4X3_TOML`](super::PAPER_4X3_TOML) shows every table and key).
@@ -57,6 +59,8 @@ pub struct ScenarioFile {
 /// chain = "fixed"           # free | fixed
 /// heading = "adjacency"     # wrap | adjacency
 /// no_facing = "compact"     # compact | paper
+/// collision = "segments"    # segments | segment_lines | samples
+/// links = "rotation"        # rotation | samples
 /// ```
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -73,6 +77,12 @@ pub struct FormulationFile {
     /// Heading-increment encoding (default `wrap`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading: Option<Spanned<HeadingEncoding>>,
+    /// Collision rows (default `segments`: safe between the samples).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<Spanned<CollisionEncoding>>,
+    /// When the links must hold (default `rotation`: at kT and at kT + Δt).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub links: Option<Spanned<LinkWindow>>,
 }
 
 /// `[region]`: an axis-aligned box.
