@@ -340,6 +340,44 @@ pub(crate) fn robot(
         )
 }
 
+/// The figure's white page of `width` × `height` pixels, drawn first.
+pub(crate) fn page(width: f64, height: f64) -> Rectangle {
+    Rectangle::new()
+        .set("width", width)
+        .set("height", height)
+        .set("fill", "#fff")
+}
+
+/// The region as the white ground of the world (`class="region"`, `id="region"`).
+pub(crate) fn region_ground(frame: &Frame) -> Rectangle {
+    frame
+        .region_rect()
+        .set("class", "region")
+        .set("id", "region")
+        .set("fill", "#fff")
+        .set("stroke", "none")
+}
+
+/// The world group, clipped to the region (`clip_id` names the clip path), holding every grown
+/// obstacle's dashed outline and then every obstacle: what each figure of a scenario draws first.
+pub(crate) fn world_with_obstacles(
+    frame: &Frame,
+    clip_id: &str,
+    grown: &[ConvexPolygon],
+    obstacles: &[ConvexPolygon],
+) -> Group {
+    let mut world = Group::new()
+        .set("class", "world")
+        .set("clip-path", format!("url(#{clip_id})"));
+    for (j, g) in grown.iter().enumerate() {
+        world = world.add(grown_obstacle(frame, g, format!("obstacle-grown-{j}")));
+    }
+    for (j, o) in obstacles.iter().enumerate() {
+        world = world.add(obstacle(frame, o, format!("obstacle-{j}")));
+    }
+    world
+}
+
 /// An obstacle, filled dark.
 pub(crate) fn obstacle(frame: &Frame, poly: &ConvexPolygon, id: String) -> Polygon {
     frame

@@ -93,12 +93,7 @@ pub fn tracking_svg(
             scenario.name
         )))
         .add(scene::arrow_markers(scenario).add(scene::region_clip(&frame, "clip-region")))
-        .add(
-            Rectangle::new()
-                .set("width", width)
-                .set("height", height)
-                .set("fill", "#fff"),
-        )
+        .add(scene::page(width, height))
         .add(
             scene::text(
                 format!(
@@ -130,29 +125,11 @@ pub fn tracking_svg(
             )
             .set("class", "figure-subtitle"),
         )
-        .add(
-            frame
-                .region_rect()
-                .set("class", "region")
-                .set("id", "region")
-                .set("fill", "#fff")
-                .set("stroke", "none"),
-        )
+        .add(scene::region_ground(&frame))
         .add(scene::axes(&frame, region, FONT - 1.0, true));
 
-    let mut world = Group::new()
-        .set("class", "world")
-        .set("clip-path", "url(#clip-region)");
-    for (j, g) in c.grown.iter().enumerate() {
-        world = world.add(scene::grown_obstacle(
-            &frame,
-            g,
-            format!("obstacle-grown-{j}"),
-        ));
-    }
-    for (j, o) in scenario.obstacles.iter().enumerate() {
-        world = world.add(scene::obstacle(&frame, o, format!("obstacle-{j}")));
-    }
+    let mut world =
+        scene::world_with_obstacles(&frame, "clip-region", &c.grown, &scenario.obstacles);
     for (e, t) in scenario.targets.iter().enumerate() {
         world = world.add(scene::target(
             &frame,
@@ -442,12 +419,7 @@ pub fn chain_svg(scenario: &Scenario, report: &SimReport) -> Result<String, Rend
             "{}: light links over time",
             scenario.name
         )))
-        .add(
-            Rectangle::new()
-                .set("width", width)
-                .set("height", height)
-                .set("fill", "#fff"),
-        )
+        .add(scene::page(width, height))
         .add(
             scene::text(
                 format!(

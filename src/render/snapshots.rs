@@ -51,12 +51,7 @@ pub fn snapshots_svg(scenario: &Scenario, plan: &Plan) -> Result<String, RenderE
         .set("font-family", "sans-serif")
         .set("class", "rccs-snapshots")
         .add(Title::new(format!("{}: snapshots", scenario.name)))
-        .add(
-            Rectangle::new()
-                .set("width", width)
-                .set("height", height)
-                .set("fill", "#fff"),
-        )
+        .add(scene::page(width, height))
         .add(
             scene::text(
                 format!(

@@ -45,12 +45,7 @@ pub fn trajectories_svg(scenario: &Scenario, plan: &Plan) -> Result<String, Rend
         .set("class", "rccs-trajectories")
         .add(Title::new(format!("{}: trajectories", scenario.name)))
         .add(scene::arrow_markers(scenario).add(scene::region_clip(&frame, "clip-region")))
-        .add(
-            Rectangle::new()
-                .set("width", width)
-                .set("height", height)
-                .set("fill", "#fff"),
-        )
+        .add(scene::page(width, height))
         .add(
             scene::text(
                 format!(
@@ -67,30 +62,12 @@ pub fn trajectories_svg(scenario: &Scenario, plan: &Plan) -> Result<String, Rend
             .set("class", "figure-title")
             .set("font-weight", "bold"),
         )
-        .add(
-            frame
-                .region_rect()
-                .set("class", "region")
-                .set("id", "region")
-                .set("fill", "#fff")
-                .set("stroke", "none"),
-        )
+        .add(scene::region_ground(&frame))
         .add(scene::axes(&frame, region, FONT - 1.0, true));
 
     // Obstacles, grown outlines and targets, clipped to the region.
-    let mut world = Group::new()
-        .set("class", "world")
-        .set("clip-path", "url(#clip-region)");
-    for (j, g) in c.grown.iter().enumerate() {
-        world = world.add(scene::grown_obstacle(
-            &frame,
-            g,
-            format!("obstacle-grown-{j}"),
-        ));
-    }
-    for (j, o) in scenario.obstacles.iter().enumerate() {
-        world = world.add(scene::obstacle(&frame, o, format!("obstacle-{j}")));
-    }
+    let mut world =
+        scene::world_with_obstacles(&frame, "clip-region", &c.grown, &scenario.obstacles);
     for (e, t) in scenario.targets.iter().enumerate() {
         let label = match plan.target_visits.get(e) {
             Some(k) => format!("target {e} (k = {k})"),

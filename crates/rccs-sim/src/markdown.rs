@@ -6,20 +6,12 @@ use rccs_model::scenario::Scenario;
 
 use crate::report::{Contact, ContactEvent, SimReport};
 
+/// `v` as [`rccs_model::fmt::num`] prints it, with `–` for a value that is not finite.
 fn num(v: f64, decimals: usize) -> String {
-    if !v.is_finite() {
-        return "–".to_string();
-    }
-    let s = format!("{v:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    if v.is_finite() {
+        rccs_model::fmt::num(v, decimals)
     } else {
-        s
-    };
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s
+        "–".to_string()
     }
 }
 
