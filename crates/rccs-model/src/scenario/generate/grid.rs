@@ -18,7 +18,7 @@ pub const MAX_CELL: f64 = 0.25;
 /// Smallest cell side (m).
 pub const MIN_CELL: f64 = 0.05;
 /// About this many cells in the region (the side adapts between [`MIN_CELL`] and [`MAX_CELL`]).
-const TARGET_CELLS: f64 = 4_000.0;
+const TARGET_CELLS: f64 = 1_200.0;
 
 /// The free-space grid.
 #[derive(Debug, Clone)]

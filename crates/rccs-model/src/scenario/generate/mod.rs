@@ -31,8 +31,10 @@
 //! bound needs.
 //!
 //! Finally the text is parsed and validated like any scenario file
-//! ([`Scenario::from_toml_str`]); a failure there is a bug of the generator
-//! ([`GenerateError::Internal`]), never retried.
+//! ([`Scenario::from_toml_str`]), and the formulation's own checks of the k = 0 data run on it
+//! for the default options and for the most conservative ones ([`checked_options`]; this covers
+//! the margins the rotation window asks of the initial links); a failure there is a bug of the
+//! generator ([`GenerateError::Internal`]), never retried.
 //!
 //! **Reproducible:** the random numbers come from [`rng::SplitMix64`], fixed by its algorithm,
 //! and every coordinate is rounded to centimetres, so a seed gives the same file in every version
@@ -74,6 +76,10 @@ use self::rng::SplitMix64;
 use self::tour::{best_order, max_distance, polygon_distance, steps_to_cover, straight_line_bound};
 use super::links::{link_geometry, LinkEnd};
 use super::{Agent, Params, Region, Role, Scenario};
+use crate::formulation::{
+    formulate, ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow,
+    LosEncoding, NoFacingEncoding,
+};
 use crate::geometry::{padded_square, segment_polygon_distance, ConvexPolygon, Vec2};
 
 /// The version of the generator's algorithm: a file records it, and the same spec gives the same
@@ -1016,6 +1022,39 @@ impl<'a> Gen<'a> {
     }
 }
 
+/// The formulation options whose initial-data checks a generated scenario must pass: the
+/// defaults, and every other safe choice at once (the `faces` line of sight, the paper's
+/// no-facing rule, the fixed chain, links at the samples only).
+pub fn checked_options() -> [FormulationOptions; 2] {
+    [
+        FormulationOptions::default(),
+        FormulationOptions {
+            los: LosEncoding::Faces,
+            no_facing: NoFacingEncoding::Paper,
+            chain: ChainMode::Fixed,
+            heading: HeadingEncoding::Adjacency,
+            collision: CollisionEncoding::SegmentLines,
+            links: LinkWindow::Samples,
+        },
+    ]
+}
+
+/// Runs the formulation's checks of the k = 0 data (every family's, [`crate::formulation`]) for
+/// each of [`checked_options`]: the model of `scenario` cut to N̄ = 1, which the initial checks do
+/// not depend on beyond k = 0, is built and dropped. A refusal is a bug of the generator.
+fn check_initial_data(scenario: &Scenario) -> Result<(), GenerateError> {
+    let mut short = scenario.clone();
+    short.params.max_horizon = 1;
+    for options in checked_options() {
+        formulate(&short, &options).map_err(|e| {
+            GenerateError::Internal(format!(
+                "the formulation ({options}) refuses the generated initial data: {e}"
+            ))
+        })?;
+    }
+    Ok(())
+}
+
 /// The horizon chosen for a tour of `steps` steps: ⌈1.5·steps⌉ + 2.
 pub fn default_horizon(steps: usize) -> usize {
     let limit = super::validate::MAX_HORIZON_LIMIT as usize;
@@ -1066,6 +1105,7 @@ pub fn generate(spec: &GenerateSpec) -> Result<Generated, GenerateError> {
         let scenario = Scenario::from_toml_str(&text, &origin).map_err(|e| {
             GenerateError::Internal(format!("the generated file does not validate: {e}"))
         })?;
+        check_initial_data(&scenario)?;
         return Ok(Generated {
             spec: spec.clone(),
             toml: text,
