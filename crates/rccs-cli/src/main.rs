@@ -15,6 +15,8 @@
 //! - `rccs inspect SCENARIO [--json]`: scenario summary, initial-chain check, model statistics
 //!   per constraint family.
 //! - `rccs export SCENARIO --mps FILE`: the MILP as free MPS.
+//! - `rccs generate --relays R --targets M --obstacles O --region WxH --seed S [--max-horizon N]
+//!   [--out FILE]`: a random scenario, valid by construction; the same seed gives the same file.
 //! - `rccs solve-mps FILE [--json]`: solves any free-MPS model with a compiled-in backend.
 //! - `rccs backends [--json]`: every registered backend, whether this build has it, its capabilities.
 //!
@@ -22,9 +24,9 @@
 //!
 //! | code | meaning |
 //! |---|---|
-//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect`, `export` and `simulate` done (a simulation that shows collisions still succeeds: it reports them) |
+//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect`, `export`, `generate` and `simulate` done (a simulation that shows collisions still succeeds: it reports them) |
 //! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
-//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts, simulation settings out of range or a plan of another scenario (`simulate`, naming the flag or field) |
+//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export` or `generate`, a `generate` request that cannot be met (naming its flag), formulation options the scenario's initial data contradicts, simulation settings out of range or a plan of another scenario (`simulate`, naming the flag or field) |
 //! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
 //! | 141 | stdout closed by its reader (`rccs inspect … \| head`): the command stops at its next print, quietly, as one killed by SIGPIPE would (128 + 13) |
 //!
@@ -91,6 +93,9 @@ enum Command {
     /// Write the scenario's MILP as a free-MPS file.
     #[command(after_help = EXIT_CODES)]
     Export(commands::export::ExportArgs),
+    /// Write a random scenario of R relays, M targets and O obstacles, valid by construction.
+    #[command(after_help = EXIT_CODES)]
+    Generate(commands::generate::GenerateArgs),
     /// Solve any free-MPS model with a compiled-in backend.
     #[command(name = "solve-mps", after_help = EXIT_CODES)]
     SolveMps(commands::solve_mps::SolveMpsArgs),
@@ -152,6 +157,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Inspect(a) => commands::inspect::run(a),
         Command::Export(a) => commands::export::run(a),
+        Command::Generate(a) => commands::generate::run(a),
         Command::SolveMps(a) => commands::solve_mps::run(a),
         Command::Backends(a) => commands::backends::run(a),
     };

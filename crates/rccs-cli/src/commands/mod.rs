@@ -2,6 +2,7 @@
 
 pub mod backends;
 pub mod export;
+pub mod generate;
 pub mod inspect;
 pub mod plan;
 pub mod simulate;
