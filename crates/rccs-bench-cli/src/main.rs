@@ -5,7 +5,11 @@
 //! rccs-bench run [EXPERIMENT.toml] [--out DIR]   # default: benches/experiments/default.toml → bench-out/<name>/
 //! rccs-bench list [EXPERIMENT.toml]              # validate and print the runs, no solving
 //! rccs-bench report RESULTS.json [--out DIR]      # re-write summary.md, results.csv and charts from results.json
+//! rccs-bench run EXPERIMENT.toml --shard K/N --out DIR   # only the runs with id mod N = K − 1
+//! rccs-bench merge DIR... --out DIR                # shards' results → one results.json, summary, charts
 //! ```
+//!
+//! Sweeps over several machines or processes (Slurm job arrays, GNU parallel): `docs/sweeps.md`.
 
 mod progress;
 
@@ -14,6 +18,7 @@ use clap::{Parser, Subcommand};
 use progress::{ProgressMode, ProgressObserver};
 use rccs_bench::experiment::strategy_name;
 use rccs_bench::output::charts::safe_name;
+use rccs_bench::shard::{self, Part, Shard, ShardManifest};
 use rccs_bench::{output, CheckpointObserver, Executor, Experiment, ExperimentPlan, ObserverMode};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -47,6 +52,20 @@ enum Command {
         /// Seconds between progress lines when stdout is not a terminal.
         #[arg(long, value_name = "S", default_value_t = 10.0)]
         progress_interval: f64,
+        /// Run shard K of N only: the runs whose id mod N is K − 1 (K from 1); writes shard.json
+        /// beside results.json for `rccs-bench merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<Shard>,
+    },
+    /// Merge the output directories of an experiment's shards (or of runs of disjoint ids) into
+    /// one results.json, results.csv, summary.md, charts/ and plans/.
+    Merge {
+        /// The shards' output directories (each with results.json and shard.json).
+        #[arg(value_name = "DIR", required = true, num_args = 1..)]
+        dirs: Vec<PathBuf>,
+        /// Output directory of the merged results.
+        #[arg(long, short = 'o', value_name = "DIR")]
+        out: PathBuf,
     },
     /// Validate an experiment and list its runs without solving.
     List {
@@ -104,10 +123,42 @@ fn init_logging(verbose: u8) {
         .try_init();
 }
 
+/// Prints the points of `[[generated]]` groups the generator refused (left out).
+fn print_refused(plan: &ExperimentPlan) {
+    if !plan.refused_points.is_empty() {
+        println!(
+            "{} generated point(s) refused by the generator, left out:",
+            plan.refused_points.len()
+        );
+        for p in &plan.refused_points {
+            println!("  {p}");
+        }
+    }
+}
+
 fn main() -> Result<()> {
     let cli = Cli::parse();
     init_logging(cli.verbose);
     match cli.command {
+        Command::Merge { dirs, out } => {
+            if dirs.iter().any(|d| d == &out) {
+                anyhow::bail!(
+                    "--out {} is one of the shards: merge into another directory",
+                    out.display()
+                );
+            }
+            let parts = dirs
+                .iter()
+                .map(|d| Part::read(d))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mut merged = shard::merge(parts)?;
+            let stale = out.join(shard::MANIFEST_FILE);
+            if stale.is_file() {
+                std::fs::remove_file(&stale)
+                    .with_context(|| format!("cannot remove {}", stale.display()))?;
+            }
+            write(&mut merged, &out)?;
+        }
         Command::Report { results, out } => {
             // The plans are not part of results.json: they are read back from the files it lists
             // (writing the outputs replaces plans/).
@@ -121,6 +172,7 @@ fn main() -> Result<()> {
         }
         Command::List { experiment } => {
             let plan = load(experiment)?;
+            print_refused(&plan);
             for r in &plan.runs {
                 println!(
                     "{:>4}  group {:<2} rep {:<2} {:<22} {:<8} {:<7} {:<12} {:>6} s",
@@ -146,8 +198,15 @@ fn main() -> Result<()> {
             out,
             quiet,
             progress_interval,
+            shard,
         } => {
-            let plan = load(experiment)?;
+            let mut plan = load(experiment)?;
+            print_refused(&plan);
+            let total_runs = plan.runs.len();
+            if let Some(s) = shard {
+                plan = plan.shard(s);
+            }
+            let manifest = shard.map(|s| ShardManifest::new(s, &plan, total_runs));
             if !(progress_interval.is_finite() && progress_interval > 0.0) {
                 anyhow::bail!(
                     "--progress-interval must be a positive number of seconds, got {progress_interval}"
@@ -159,6 +218,11 @@ fn main() -> Result<()> {
             // Fail before solving if the results could not be written.
             output::prepare_dir(&dir)
                 .with_context(|| format!("cannot use output directory {}", dir.display()))?;
+            let stale = dir.join(shard::MANIFEST_FILE);
+            if stale.is_file() {
+                std::fs::remove_file(&stale)
+                    .with_context(|| format!("cannot remove {}", stale.display()))?;
+            }
             let checkpoint = dir.join(output::CHECKPOINT_FILE);
             let mut executor = Executor::new(plan)
                 .add_observer(CheckpointObserver::new(&checkpoint), ObserverMode::Always);
@@ -173,6 +237,17 @@ fn main() -> Result<()> {
             }
             let mut results = executor.run();
             write(&mut results, &dir)?;
+            if let Some(m) = &manifest {
+                let path = m.write(&dir)?;
+                println!(
+                    "shard {} of experiment '{}': {} of its {} runs; {} written",
+                    m.shard,
+                    m.experiment,
+                    m.run_ids.len(),
+                    m.total_runs,
+                    path.display()
+                );
+            }
             let failed = results.runs.iter().filter(|r| r.error.is_some()).count();
             if failed > 0 {
                 anyhow::bail!("{failed} run(s) failed; see summary.md");

@@ -30,6 +30,25 @@
 //! repetitions = 1                                  # optional override
 //! ```
 //!
+//! Generated missions (`rccs generate`, [`rccs::scenario::generate`]) are a second source of
+//! cases: each `[[generated]]` group is the cross product of its lists of relays, targets,
+//! obstacles, horizons and seeds, one generated scenario per point, run like a `[[runs]]` group
+//! (its groups are numbered after the `[[runs]]` groups):
+//!
+//! ```toml
+//! [[generated]]
+//! relays = [0, 2, 4]         # R values
+//! targets = [1, 3]           # M values
+//! obstacles = [0, 4]         # O values (default [0])
+//! max_horizon = [8, 16]      # N̄ values (default []: the generator chooses N̄ from the tour)
+//! seeds = [1, 2, 3]          # one mission per seed at every point
+//! region = "6x4"             # optional; default: 4 + 0.75 R by 3 + 0.5 R metres
+//! refused = "skip"           # a point the generator refuses: "skip" (default, listed) or "error"
+//! backends = ["highs"]
+//! variants = ["plain", "probe_first"]   # any strategy the pipeline knows
+//! time_limit_s = 10
+//! ```
+//!
 //! [`Experiment::from_toml_str`] parses (unknown keys are errors), [`Experiment::resolve`] checks
 //! every value, loads every scenario and expands the runs into an [`ExperimentPlan`]. Runs are
 //! ordered repetition-major (every cell once, then every cell again, ...) so that slow drifts of
@@ -39,6 +58,7 @@ use rccs::backends::{registry, BackendKind};
 use rccs::formulation::FormulationOptions;
 use rccs::model::toml_error::locate;
 use rccs::pipeline::{check_share, PipelineOptions, Strategy};
+use rccs::scenario::generate::{generate, GenerateSpec, RegionSize};
 use rccs::scenario::{Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -132,8 +152,120 @@ pub struct Experiment {
     /// Named formulation options; `default` is [`FormulationOptions::default`] unless redefined.
     #[serde(default)]
     pub formulations: BTreeMap<String, FormulationOptions>,
-    /// The run groups.
+    /// The run groups of scenario files.
+    #[serde(default)]
     pub runs: Vec<RunGroup>,
+    /// The run groups of generated missions (`[[generated]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub generated: Vec<GeneratedGroup>,
+}
+
+/// What to do with a point of a `[[generated]]` group that the generator refuses (a region too
+/// small for the robots, a horizon too short for the targets, ...).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RefusedPoints {
+    /// Leave it out (listed in [`ExperimentPlan::refused_points`]).
+    #[default]
+    Skip,
+    /// Refuse the experiment with the generator's message.
+    Error,
+}
+
+fn default_obstacles() -> Vec<usize> {
+    vec![0]
+}
+
+/// A `[[generated]]` group: generated missions, the cross product of its lists (one mission per
+/// relays × targets × obstacles × horizon × seed), each run on every backend × variant ×
+/// formulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneratedGroup {
+    /// Relay counts R.
+    pub relays: Vec<usize>,
+    /// Target counts M.
+    pub targets: Vec<usize>,
+    /// Obstacle counts O. Default `[0]`.
+    #[serde(default = "default_obstacles")]
+    pub obstacles: Vec<usize>,
+    /// Horizons N̄; empty (the default): the generator chooses N̄ from the leader's tour.
+    #[serde(default)]
+    pub max_horizon: Vec<usize>,
+    /// Generator seeds: one mission per seed at every point.
+    pub seeds: Vec<u64>,
+    /// The region of every mission; default [`default_region`] of the point's relays.
+    #[serde(default)]
+    pub region: Option<RegionSize>,
+    /// What to do with a point the generator refuses. Default `skip`.
+    #[serde(default)]
+    pub refused: RefusedPoints,
+    /// Backend names or `all`, as in `[[runs]]`.
+    pub backends: Vec<String>,
+    /// Pipeline strategies, as in `[[runs]]`. Default `["probe_first"]`.
+    #[serde(default = "default_variants")]
+    pub variants: Vec<Strategy>,
+    /// Formulation names, as in `[[runs]]`. Default `["default"]`.
+    #[serde(default = "default_formulation_names")]
+    pub formulations: Vec<String>,
+    /// Wall-clock limit of every run of the group, in seconds.
+    pub time_limit_s: f64,
+    /// Overrides the experiment's repetitions.
+    #[serde(default)]
+    pub repetitions: Option<usize>,
+}
+
+/// The region of a generated mission with `relays` relays when the group names none:
+/// (4 + 0.75 R) × (3 + 0.5 R) metres, room for the chain to unfold.
+pub fn default_region(relays: usize) -> RegionSize {
+    RegionSize {
+        width: 4.0 + 0.75 * relays as f64,
+        height: 3.0 + 0.5 * relays as f64,
+    }
+}
+
+impl GeneratedGroup {
+    /// The generator specs of the group, in the order relays, targets, obstacles, horizon, seed
+    /// (the last varies fastest).
+    pub fn specs(&self) -> Vec<GenerateSpec> {
+        let horizons: Vec<Option<usize>> = if self.max_horizon.is_empty() {
+            vec![None]
+        } else {
+            self.max_horizon.iter().map(|&n| Some(n)).collect()
+        };
+        let mut out = Vec::new();
+        for &relays in &self.relays {
+            for &targets in &self.targets {
+                for &obstacles in &self.obstacles {
+                    for &max_horizon in &horizons {
+                        for &seed in &self.seeds {
+                            out.push(GenerateSpec {
+                                relays,
+                                targets,
+                                obstacles,
+                                region: self.region.unwrap_or_else(|| default_region(relays)),
+                                seed,
+                                max_horizon,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The group as a `[[runs]]` group without scenario files (its scenarios are generated).
+    fn as_run_group(&self) -> RunGroup {
+        RunGroup {
+            scenarios: Vec::new(),
+            backends: self.backends.clone(),
+            variants: self.variants.clone(),
+            formulations: self.formulations.clone(),
+            time_limit_s: self.time_limit_s,
+            repetitions: self.repetitions,
+        }
+    }
 }
 
 /// What to do with a known backend that is not compiled into this build.
@@ -330,6 +462,9 @@ pub struct ExperimentPlan {
     pub runs: Vec<RunSpec>,
     /// Backends named by the experiment but not compiled in, left out (`missing_backends = "skip"`).
     pub skipped_backends: Vec<String>,
+    /// Points of `[[generated]]` groups the generator refused, left out (`refused = "skip"`): the
+    /// `rccs generate` command line and the generator's message.
+    pub refused_points: Vec<String>,
 }
 
 impl ExperimentPlan {
@@ -391,10 +526,14 @@ impl Experiment {
         for (g, group) in experiment.runs.iter().enumerate() {
             resolver.add_group(g, group)?;
         }
+        for (i, group) in experiment.generated.iter().enumerate() {
+            resolver.add_generated(experiment.runs.len() + i, i, group)?;
+        }
         let Resolver {
             scenarios,
             cells,
             skipped,
+            refused,
             ..
         } = resolver;
         if cells.is_empty() {
@@ -415,6 +554,7 @@ impl Experiment {
             scenarios,
             runs,
             skipped_backends: skipped,
+            refused_points: refused,
         })
     }
 
@@ -473,8 +613,8 @@ impl Experiment {
             f.validate()
                 .map_err(|e| fail.invalid(&format!("formulations.{name}"), e.to_string()))?;
         }
-        if experiment.runs.is_empty() {
-            return Err(fail.invalid("runs", "needs at least one [[runs]] group"));
+        if experiment.runs.is_empty() && experiment.generated.is_empty() {
+            return Err(fail.invalid("runs", "needs at least one [[runs]] or [[generated]] group"));
         }
         Ok(experiment)
     }
@@ -521,6 +661,7 @@ struct Resolver<'e> {
     scenario_by_path: HashMap<PathBuf, usize>,
     cells: Vec<Cell>,
     skipped: Vec<String>,
+    refused: Vec<String>,
     /// Each (scenario, backend, variant, formulation) and the group that has it.
     seen: HashMap<(usize, &'static str, &'static str, String), usize>,
 }
@@ -535,6 +676,7 @@ impl<'e> Resolver<'e> {
             scenario_by_path: HashMap::new(),
             cells: Vec::new(),
             skipped: Vec::new(),
+            refused: Vec::new(),
             seen: HashMap::new(),
         }
     }
@@ -542,15 +684,95 @@ impl<'e> Resolver<'e> {
     /// Checks group `g` and adds its cells.
     fn add_group(&mut self, g: usize, group: &RunGroup) -> Result<(), ExperimentError> {
         let field = |f: &str| format!("runs[{g}].{f}");
-        let repetitions = self.check_group_shape(group, &field)?;
-        let backends = self.group_backends(group, &field)?;
-        self.check_formulation_names(group, &field)?;
-        check_variants(group, &field, &self.fail)?;
+        if group.scenarios.is_empty() {
+            return Err(self.fail.invalid(&field("scenarios"), "must not be empty"));
+        }
+        let (repetitions, backends) = self.check_group(group, &field)?;
         let scenarios = self.group_scenarios(group, &field)?;
-        for &scenario in &scenarios {
+        self.add_cells(g, group, repetitions, &backends, &scenarios)
+    }
+
+    /// Checks `[[generated]]` group `i` (run group `g`), generates its missions and adds its
+    /// cells.
+    fn add_generated(
+        &mut self,
+        g: usize,
+        i: usize,
+        generated: &GeneratedGroup,
+    ) -> Result<(), ExperimentError> {
+        let field = |f: &str| format!("generated[{i}].{f}");
+        for (name, empty) in [
+            ("relays", generated.relays.is_empty()),
+            ("targets", generated.targets.is_empty()),
+            ("obstacles", generated.obstacles.is_empty()),
+            ("seeds", generated.seeds.is_empty()),
+        ] {
+            if empty {
+                return Err(self.fail.invalid(&field(name), "must not be empty"));
+            }
+        }
+        let group = generated.as_run_group();
+        let (repetitions, backends) = self.check_group(&group, &field)?;
+        let mut scenarios = Vec::new();
+        for spec in generated.specs() {
+            let made = match generate(&spec) {
+                Ok(made) => made,
+                Err(e) if e.parameter().is_some() && generated.refused == RefusedPoints::Skip => {
+                    self.refused.push(format!("{}: {e}", spec.command_line()));
+                    continue;
+                }
+                Err(e) => {
+                    let key = e.parameter().map_or("seeds", |p| p.key());
+                    return Err(self.fail.invalid(
+                        &field(key),
+                        format!("`{}` is refused: {e}", spec.command_line()),
+                    ));
+                }
+            };
+            let file = PathBuf::from(format!("generated/{}.toml", made.scenario.name));
+            scenarios.push(self.add_scenario(
+                file.clone(),
+                file,
+                made.scenario,
+                &field("seeds"),
+            )?);
+        }
+        if scenarios.is_empty() {
+            return Err(self.fail.invalid(
+                &format!("generated[{i}]"),
+                "the generator refused every point of the group (see the refusals with `rccs generate`)",
+            ));
+        }
+        self.add_cells(g, &group, repetitions, &backends, &scenarios)
+    }
+
+    /// The checks every group gets: limit, repetitions (returned), lists, backends (returned),
+    /// formulation names, variants.
+    fn check_group(
+        &mut self,
+        group: &RunGroup,
+        field: &dyn Fn(&str) -> String,
+    ) -> Result<(usize, Vec<BackendKind>), ExperimentError> {
+        let repetitions = self.check_group_shape(group, field)?;
+        let backends = self.group_backends(group, field)?;
+        self.check_formulation_names(group, field)?;
+        check_variants(group, field, &self.fail)?;
+        Ok((repetitions, backends))
+    }
+
+    /// Adds the cells of group `g` over `scenarios`.
+    fn add_cells(
+        &mut self,
+        g: usize,
+        group: &RunGroup,
+        repetitions: usize,
+        backends: &[BackendKind],
+        scenarios: &[usize],
+    ) -> Result<(), ExperimentError> {
+        for &scenario in scenarios {
             for formulation in &group.formulations {
                 for &variant in &group.variants {
-                    for &backend in &backends {
+                    for &backend in backends {
                         self.add_cell(Cell {
                             group: g,
                             scenario,
@@ -589,7 +811,6 @@ impl<'e> Resolver<'e> {
                 .invalid(&field("repetitions"), "must be at least 1"));
         }
         for (name, list_empty) in [
-            ("scenarios", group.scenarios.is_empty()),
             ("backends", group.backends.is_empty()),
             ("variants", group.variants.is_empty()),
             ("formulations", group.formulations.is_empty()),
@@ -711,6 +932,17 @@ impl<'e> Resolver<'e> {
             field: entry.to_string(),
             source: Box::new(source),
         })?;
+        self.add_scenario(file.to_path_buf(), path, scenario, entry)
+    }
+
+    /// Adds a loaded scenario (its name must be new) and returns its index.
+    fn add_scenario(
+        &mut self,
+        file: PathBuf,
+        path: PathBuf,
+        scenario: Scenario,
+        entry: &str,
+    ) -> Result<usize, ExperimentError> {
         if let Some(other) = self
             .scenarios
             .iter()
@@ -727,7 +959,7 @@ impl<'e> Resolver<'e> {
             ));
         }
         self.scenarios.push(LoadedScenario {
-            file: file.to_path_buf(),
+            file,
             path: path.clone(),
             scenario,
         });

@@ -33,12 +33,14 @@ pub mod experiment;
 pub mod observers;
 pub mod output;
 pub mod record;
+pub mod shard;
 
 pub use environment::{Build, Environment, Machine};
 pub use executor::Executor;
 pub use experiment::{Experiment, ExperimentError, ExperimentPlan, RunGroup, RunSpec};
 pub use observers::{CheckpointObserver, Observe, ObserverMode, Observers, RunProgress};
 pub use record::{GapAt, Results, ResultsError, RunRecord};
+pub use shard::{merge, MergeError, Part, Shard, ShardManifest};
 
 /// The default experiment shipped with the workspace (`benches/experiments/default.toml`).
 pub const DEFAULT_EXPERIMENT: &str = concat!(

@@ -364,6 +364,9 @@ fn quick_experiment_writes_consistent_outputs() {
                     c.path
                 );
             }
+            ChartKind::Scaling => {
+                panic!("{}: the quick experiment has no generated missions", c.path)
+            }
         }
     }
     assert_eq!(traces, 2 * VARIANTS, "per scenario and variant");

@@ -30,6 +30,9 @@ pub enum ChartKind {
     Gap,
     /// Median time to the first verified plan per backend × variant, with min–max whiskers.
     TimeToFirstPlan,
+    /// Experiments with generated missions: time to the first verified plan against model size,
+    /// log–log, every run a point ([`super::scaling`]; `scenario` is empty).
+    Scaling,
 }
 
 /// A chart written to the output directory.
@@ -696,6 +699,9 @@ pub fn charts(results: &Results) -> Result<Vec<ChartFile>, ChartError> {
             backends: b,
             svg,
         });
+    }
+    if !results.experiment.generated.is_empty() {
+        out.extend(super::scaling::scaling_chart(results)?);
     }
     Ok(out)
 }

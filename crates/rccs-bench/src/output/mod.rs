@@ -7,6 +7,7 @@
 
 pub mod charts;
 pub mod csv;
+pub mod scaling;
 pub mod summary;
 
 use crate::record::{Results, ResultsError};

@@ -399,6 +399,9 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
             }
         }
     }
+    if !results.experiment.generated.is_empty() {
+        md.push_str(&crate::output::scaling::scaling_markdown(results, charts));
+    }
     md
 }
 
