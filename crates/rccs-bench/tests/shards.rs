@@ -212,6 +212,24 @@ fn sharded_then_merged_equals_one_run() {
         "{summary}"
     );
     assert!(whole_dir.join(&chart.path).is_file());
+    // results.csv carries the model size and the objective by 10 s and 60 s of every run.
+    let csv = std::fs::read_to_string(merged_dir.join("results.csv")).expect("results.csv");
+    let rows = output::csv::parse_csv(&csv);
+    let col = |name: &str| rows[0].iter().position(|h| h == name).expect(name);
+    for (cells, r) in rows[1..].iter().zip(&back.runs) {
+        let model = r.model().expect("a model");
+        assert_eq!(cells[col("binaries")], model.binaries.to_string());
+        assert_eq!(cells[col("rows")], model.rows.to_string());
+        assert_eq!(cells[col("nonzeros")], model.nonzeros.to_string());
+        let by_10 = rccs_bench::record::state_at(r.trace(), 10.0).0;
+        assert_eq!(
+            cells[col("objective_at_10s")],
+            by_10.map(|v| v.to_string()).unwrap_or_default()
+        );
+        assert!(by_10.is_some(), "run {}: a plan by 10 s", r.id);
+        // Beyond the run's 10 s limit: no figure.
+        assert!(cells[col("objective_at_60s")].is_empty());
+    }
 
     // Refusals: a shard missing, given twice, or of another experiment.
     let one = || Part::read(&dirs[0]).expect("reads");

@@ -2,7 +2,9 @@
 //!
 //! Numbers are written in Rust's shortest round-trip form, so a cell parses back to exactly the
 //! value in `results.json`. The `gap_at_*` columns are read off the trace ([`RunRecord::gap_at`]);
-//! they are empty beyond the run's limit and where there is no gap yet.
+//! they are empty beyond the run's limit and where there is no gap yet. The `objective_at_*`
+//! columns are the best incumbent of the trace by then (empty beyond the limit and before the
+//! first), and `binaries`, `rows`, `nonzeros` the size of the full model (empty for a failed run).
 
 use crate::experiment::strategy_name;
 use crate::record::RunRecord;
@@ -44,10 +46,20 @@ pub fn header() -> Vec<String> {
         h.push(format!("gap_at_{t}s"));
     }
     h.extend(
-        ["phases", "trace_points", "plan_file"]
-            .iter()
-            .map(|s| s.to_string()),
+        [
+            "phases",
+            "trace_points",
+            "plan_file",
+            "binaries",
+            "rows",
+            "nonzeros",
+        ]
+        .iter()
+        .map(|s| s.to_string()),
     );
+    for t in GAP_TIMES_S {
+        h.push(format!("objective_at_{t}s"));
+    }
     h
 }
 
@@ -94,6 +106,17 @@ pub fn row(r: &RunRecord) -> Vec<String> {
     );
     cells.push(r.trace().len().to_string());
     cells.push(r.plan_file.clone().unwrap_or_default());
+    let model = r.model();
+    cells.push(opt(model.map(|m| m.binaries)));
+    cells.push(opt(model.map(|m| m.rows)));
+    cells.push(opt(model.map(|m| m.nonzeros)));
+    for t in GAP_TIMES_S {
+        // The best incumbent by t (none beyond the run's limit), as gap_at reads it.
+        let within = t <= r.time_limit_s() * (1.0 + 1e-9);
+        cells.push(opt(within
+            .then(|| crate::record::state_at(r.trace(), t).0)
+            .flatten()));
+    }
     cells
 }
 
