@@ -1,5 +1,5 @@
 //! `rccs-bench run --shard K/N` and `rccs-bench merge` on the command line: bad shard values are
-//! refused before anything runs, two shards of a two-run experiment merge into the outputs of
+//! refused before anything runs, two shards of a small experiment merge into the outputs of
 //! both runs, and merging into a shard's own directory is refused.
 
 use std::path::{Path, PathBuf};
@@ -27,7 +27,7 @@ fn s(p: &Path) -> &str {
     p.to_str().expect("UTF-8 path")
 }
 
-/// no_relay on the default backend, plain, two repetitions: two runs.
+/// no_relay on every compiled-in backend, plain, two repetitions.
 fn two_run_experiment(dir: &Path) -> PathBuf {
     let scenario = PathBuf::from(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -78,7 +78,8 @@ fn two_shards_merge_into_both_runs() {
     let dir = scratch("merge");
     let experiment = two_run_experiment(&dir);
     let mut shard_dirs = Vec::new();
-    for k in 1..=2 {
+    let mut totals = Vec::new();
+    for k in 1..=2u64 {
         let out = dir.join(format!("shard-{k}"));
         let shard = format!("{k}/2");
         let o = bench(&[
@@ -100,8 +101,16 @@ fn two_shards_merge_into_both_runs() {
             &std::fs::read_to_string(out.join("shard.json")).expect("shard.json"),
         )
         .expect("JSON");
-        assert_eq!(manifest["run_ids"], serde_json::json!([k - 1]));
-        assert_eq!(manifest["total_runs"], 2);
+        // Two repetitions on every compiled-in backend: the shard holds every other run id.
+        let total = manifest["total_runs"].as_u64().expect("total_runs");
+        assert!(total >= 2 && total % 2 == 0, "{manifest}");
+        let expected: Vec<u64> = (0..total).filter(|i| i % 2 == k - 1).collect();
+        assert_eq!(
+            manifest["run_ids"],
+            serde_json::json!(expected),
+            "{manifest}"
+        );
+        totals.push(total);
         shard_dirs.push(out);
     }
     let merged = dir.join("merged");
@@ -123,7 +132,7 @@ fn two_shards_merge_into_both_runs() {
         .iter()
         .map(|r| r["id"].as_u64().expect("id"))
         .collect();
-    assert_eq!(ids, [0, 1]);
+    assert_eq!(ids, (0..totals[0]).collect::<Vec<u64>>());
     assert!(merged.join("summary.md").is_file());
     assert!(
         !merged.join("shard.json").exists(),
