@@ -537,15 +537,16 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 
 /// bnb proves one_relay_wall's optimum with the plain solve, deterministically: one worker and a
 /// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
-/// machine, and its bound and gap are checked. The tree of this test (incumbents from the root
-/// pump, root RINS, restarts with objective-cutoff probing, the tree's RINS; proven after 20 nodes)
-/// is described in `docs/measurements.md`. Before root probing, cuts and restarts the bound stalled
-/// 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified here as the
-/// pipeline does.
+/// machine, and its bound and gap are checked. The tree of the paper's sample-only formulation
+/// (incumbents from the root pump, root RINS, restarts with objective-cutoff probing, the tree's
+/// RINS; proven after 20 nodes) is described in `docs/measurements.md`; the default formulation,
+/// safe between the samples, needs 216 nodes. Before root probing, cuts and restarts the bound
+/// stalled 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified
+/// here as the pipeline does.
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
-    bnb_proves_one_relay_wall(FormulationOptions::default(), 200);
+    bnb_proves_one_relay_wall(FormulationOptions::default(), 1000);
 }
 
 /// The same with the adjacency heading encoding, whose tree sat on a dual-degenerate LP plateau
