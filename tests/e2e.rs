@@ -64,6 +64,10 @@ fn assert_expected_optimum(who: &str, name: &str, obj: f64) {
     );
 }
 
+/// Runs the pipeline with a 180 s limit. The tests ask for proven optima, so the limit is a
+/// safety net, not a budget: microlp (no cuts) proves one_relay_wall in the default formulation
+/// (safe between the samples) after about 20 s in a debug build, and more when the machine is
+/// loaded (`docs/measurements.md`).
 fn solve(
     s: &Scenario,
     kind: BackendKind,
@@ -72,7 +76,7 @@ fn solve(
 ) -> rccs::pipeline::PlanOutcome {
     let options = PipelineOptions {
         backend: kind,
-        time_limit: Duration::from_secs(60),
+        time_limit: Duration::from_secs(180),
         formulation,
         strategy,
         ..PipelineOptions::default()
