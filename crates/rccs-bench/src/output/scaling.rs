@@ -219,8 +219,8 @@ pub fn scaling_chart(results: &Results) -> Result<Option<ChartFile>, ChartError>
 pub const SCALING_BUDGETS_S: [f64; 2] = [10.0, 60.0];
 
 /// The summary's section on generated missions: per backend × strategy, how many runs got a
-/// verified plan within each of [`SCALING_BUDGETS_S`] (budgets beyond a run's limit count only
-/// runs whose limit reaches them) and the largest model (binaries, rows) that did, then the chart.
+/// verified plan within each of [`SCALING_BUDGETS_S`] (of the runs whose limit reaches the budget;
+/// "—" when none does) and the largest model (binaries, rows) that did, then the chart.
 pub fn scaling_markdown(results: &Results, charts: &[ChartFile]) -> String {
     use std::fmt::Write as _;
     let mut md = String::new();
@@ -251,8 +251,12 @@ pub fn scaling_markdown(results: &Results, charts: &[ChartFile]) -> String {
             let eligible: Vec<&ScalingPoint> = s
                 .points
                 .iter()
-                .filter(|p| p.time_limit_s + 1e-9 >= b || p.time_to_first_verified_s.is_some())
+                .filter(|p| p.time_limit_s + 1e-9 >= b)
                 .collect();
+            if eligible.is_empty() {
+                let _ = write!(row, " — | — |");
+                continue;
+            }
             let within: Vec<&ScalingPoint> = eligible
                 .iter()
                 .copied()
@@ -270,7 +274,7 @@ pub fn scaling_markdown(results: &Results, charts: &[ChartFile]) -> String {
     }
     let _ = writeln!(
         md,
-        "\nA run counts for a budget when its limit reaches the budget or it found a plan before; the model size is the full model's (its binaries and rows), whatever the strategy solved."
+        "\nA budget counts the runs whose time limit reaches it (\"—\": no run's limit does); the model size is the full model's (its binaries and rows), whatever the strategy solved."
     );
     for c in charts.iter().filter(|c| c.kind == ChartKind::Scaling) {
         let _ = writeln!(md, "\n![{}]({})", c.title, c.path);
