@@ -103,7 +103,7 @@ fn two_shards_merge_into_both_runs() {
         .expect("JSON");
         // Two repetitions on every compiled-in backend: the shard holds every other run id.
         let total = manifest["total_runs"].as_u64().expect("total_runs");
-        assert!(total >= 2 && total % 2 == 0, "{manifest}");
+        assert!(total >= 2 && total.is_multiple_of(2), "{manifest}");
         let expected: Vec<u64> = (0..total).filter(|i| i % 2 == k - 1).collect();
         assert_eq!(
             manifest["run_ids"],
