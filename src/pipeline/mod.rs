@@ -81,6 +81,7 @@ pub mod observer;
 pub mod options;
 pub mod outcome;
 pub mod planner;
+pub mod receding;
 mod runner;
 
 pub use observer::PipelineObserver;

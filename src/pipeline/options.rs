@@ -1,6 +1,7 @@
 //! The pipeline's options: the [`Strategy`], the [`PipelineOptions`] and their validation, and
 //! the [`PipelineError`] of a run.
 
+use super::receding::RecedingOptions;
 use rccs_backends::{BackendError, BackendKind, Verbosity};
 use rccs_model::formulation::{FormulationError, FormulationOptions};
 use rccs_model::verify::VerifyOptions;
@@ -21,36 +22,56 @@ pub enum Strategy {
     /// not help ([`rccs_backends::Backend::zero_objective_speeds_feasibility`]).
     FeasibilityFirst,
     /// The full model first (phase `probe`); only if it has no plan after
-    /// [`PipelineOptions::probe_share`] of the limit, the phases of `feasibility_first` (default).
+    /// [`PipelineOptions::probe_share`] of the limit, the phases of `feasibility_first`.
     /// On backends that cannot be stopped while solving
     /// ([`rccs_backends::Backend::honours_stop_requests`]) it is `feasibility_first`.
-    #[default]
     ProbeFirst,
+    /// The receding-horizon planner alone (phase `receding`, see [`super::receding`]): windows of
+    /// a few steps of the full model's families, the first steps of each committed; it ends with
+    /// its plan. No bound.
+    Receding,
+    /// The default: the receding-horizon planner first, then the full model warm-started with its
+    /// plan for the rest of the time. A full model with at most
+    /// [`PipelineOptions::probe_max_binaries`] binaries is first given the probe of
+    /// `probe_first` (on backends that can stop it): such a model is usually solved at once, and
+    /// then costs what `plain` costs. Without a receding plan, the restricted phases of
+    /// `feasibility_first` follow before the full model.
+    #[default]
+    RecedingFirst,
 }
 
 impl Strategy {
     /// Every strategy, in the order of [`Strategy::as_str`]'s list.
-    pub const ALL: [Strategy; 4] = [
+    pub const ALL: [Strategy; 6] = [
         Strategy::Plain,
         Strategy::Staged,
         Strategy::FeasibilityFirst,
         Strategy::ProbeFirst,
+        Strategy::Receding,
+        Strategy::RecedingFirst,
     ];
 
     /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`,
-    /// `probe_first`).
+    /// `probe_first`, `receding`, `receding_first`).
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Plain => "plain",
             Strategy::Staged => "staged",
             Strategy::FeasibilityFirst => "feasibility_first",
             Strategy::ProbeFirst => "probe_first",
+            Strategy::Receding => "receding",
+            Strategy::RecedingFirst => "receding_first",
         }
     }
 
-    /// Whether the strategy runs restricted (fixed-chain) phases before the full model.
+    /// Whether the strategy may run restricted (fixed-chain) phases before the full model.
     pub fn is_staged(self) -> bool {
-        self != Strategy::Plain
+        !matches!(self, Strategy::Plain | Strategy::Receding)
+    }
+
+    /// Whether the strategy runs the receding-horizon planner.
+    pub fn is_receding(self) -> bool {
+        matches!(self, Strategy::Receding | Strategy::RecedingFirst)
     }
 }
 
@@ -68,8 +89,9 @@ impl std::str::FromStr for Strategy {
     /// use rccs::pipeline::Strategy;
     /// assert_eq!("feasibility-first".parse::<Strategy>(), Ok(Strategy::FeasibilityFirst));
     /// assert_eq!("probe_first".parse::<Strategy>(), Ok(Strategy::ProbeFirst));
+    /// assert_eq!("receding-first".parse::<Strategy>(), Ok(Strategy::RecedingFirst));
     /// let err = "fast".parse::<Strategy>().unwrap_err();
-    /// assert!(err.contains("plain, staged, feasibility_first or probe_first"));
+    /// assert!(err.contains("plain, staged, feasibility_first, probe_first, receding or receding_first"));
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
@@ -77,8 +99,10 @@ impl std::str::FromStr for Strategy {
             "staged" => Ok(Strategy::Staged),
             "feasibility_first" | "feasibility-first" => Ok(Strategy::FeasibilityFirst),
             "probe_first" | "probe-first" => Ok(Strategy::ProbeFirst),
+            "receding" => Ok(Strategy::Receding),
+            "receding_first" | "receding-first" => Ok(Strategy::RecedingFirst),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain, staged, feasibility_first or probe_first)"
+                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first, receding or receding_first)"
             )),
         }
     }
@@ -99,8 +123,15 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain, staged, feasibility_first or probe_first (default).
+    /// Plain, staged, feasibility_first, probe_first, receding or receding_first (default).
     pub strategy: Strategy,
+    /// The receding-horizon planner's options (`receding`, `receding_first`).
+    pub receding: RecedingOptions,
+    /// `receding_first` gives the probe (the full model, see [`PipelineOptions::probe_share`])
+    /// the first try only when the full model has at most this many binaries; larger models go
+    /// to the receding-horizon planner at once. Default 1000 (the small scenarios of
+    /// `scenarios/` have 91–678, the paper mission 1895).
+    pub probe_max_binaries: usize,
     /// Share of the budget the `probe` phase (the full model, `probe_first` only) may run without
     /// a plan before it gives way to the restricted phases, in (0, 1); the probe gets at least
     /// [`PipelineOptions::probe_at_least`]. Default 0.02: on a model the full solve cannot crack
@@ -137,7 +168,9 @@ impl Default for PipelineOptions {
             threads: 1,
             seed: 0,
             formulation: FormulationOptions::default(),
-            strategy: Strategy::ProbeFirst,
+            strategy: Strategy::RecedingFirst,
+            receding: RecedingOptions::default(),
+            probe_max_binaries: 1000,
             probe_share: 0.02,
             probe_at_least: Duration::from_secs(1),
             restricted_share: 0.15,
@@ -168,6 +201,7 @@ impl PipelineOptions {
         ] {
             check_share(value).map_err(|e| PipelineError::Options(format!("{name} {e}")))?;
         }
+        self.receding.validate().map_err(PipelineError::Options)?;
         if self.restricted_portfolio == 0 {
             return Err(PipelineError::Options(
                 "restricted_portfolio must be at least 1".to_string(),

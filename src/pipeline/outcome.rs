@@ -9,6 +9,7 @@
 //! [`PlanOutcome::plan`], [`PlanOutcome::verification`] and [`PlanOutcome::rejected`] are skipped
 //! by serde; [`PlanOutcome::take_plan`] moves them out of an outcome that is kept as a record.
 
+use super::receding::RecedingSummary;
 use super::{PipelineOptions, Strategy};
 use rccs_backends::{SolveReport, SolveStatus};
 use rccs_model::formulation::FormulationOptions;
@@ -252,6 +253,9 @@ pub struct PlanOutcome {
     /// report (not serialised; [`PlanOutcome::violations`] lists its violations).
     #[serde(skip)]
     pub rejected: Option<(Plan, VerifyReport)>,
+    /// The receding-horizon phase's windows, when the strategy ran it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub receding: Option<RecedingSummary>,
 }
 
 impl PlanOutcome {
@@ -352,6 +356,7 @@ mod tests {
             plan: None,
             verification: None,
             rejected: None,
+            receding: None,
         }
     }
 

@@ -53,12 +53,16 @@ pub enum PhaseKind {
     Restricted,
     /// The requested formulation.
     Full,
+    /// The receding-horizon planner ([`super::receding`]): windows of the requested formulation's
+    /// families, not one model.
+    Receding,
 }
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 4] = [
+    pub const ALL: [PhaseKind; 5] = [
         PhaseKind::Probe,
+        PhaseKind::Receding,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
         PhaseKind::Full,
@@ -71,6 +75,7 @@ impl PhaseKind {
             PhaseKind::Feasibility => "feasibility",
             PhaseKind::Restricted => "fixed-chain",
             PhaseKind::Full => "full",
+            PhaseKind::Receding => "receding",
         }
     }
 
@@ -90,7 +95,7 @@ impl PhaseKind {
     pub fn mip_start(self) -> MipStartRule {
         match self {
             PhaseKind::Restricted | PhaseKind::Full => MipStartRule::BestPlan,
-            PhaseKind::Probe | PhaseKind::Feasibility => MipStartRule::None,
+            PhaseKind::Probe | PhaseKind::Feasibility | PhaseKind::Receding => MipStartRule::None,
         }
     }
 }
@@ -220,6 +225,8 @@ pub struct PhaseSpec {
     pub seed: u64,
     /// What it is warm-started with.
     pub mip_start: MipStartRule,
+    /// The phase runs only when the full model has at most this many binaries (`None`: always).
+    pub max_binaries: Option<usize>,
 }
 
 impl PhaseSpec {
@@ -257,7 +264,12 @@ impl PhasePlan {
     /// - `feasibility_first`: `feasibility`, `fixed-chain`, `full` where a zero objective helps
     ///   the backend, `staged` elsewhere;
     /// - `probe_first`: `probe`, then `feasibility_first`'s phases, where the backend can be
-    ///   stopped while it solves; `feasibility_first` elsewhere.
+    ///   stopped while it solves; `feasibility_first` elsewhere;
+    /// - `receding`: `receding`;
+    /// - `receding_first`: `probe` (where the backend can be stopped, and only for a full model
+    ///   of at most [`PipelineOptions::probe_max_binaries`] binaries: [`PhaseSpec::max_binaries`]),
+    ///   `receding`, then `feasibility_first`'s phases, which a receding plan skips to `full`
+    ///   ([`next_after`]).
     ///
     /// A requested fixed chain is its own restriction: there is no `fixed-chain` phase, and the
     /// feasibility phase (where it runs) solves the requested model with a zero objective.
@@ -276,27 +288,51 @@ impl PhasePlan {
             },
             seed: options.seed,
             mip_start: kind.mip_start(),
+            max_binaries: None,
         };
         let feasibility_budget = Budget::Shares {
             end_share: options.feasibility_share.min(1.0 - options.full_reserve),
             soft_share: 0.0,
         };
         let mut phases = Vec::new();
-        if options.strategy == Strategy::ProbeFirst && traits.honours_stop_requests {
+        let probes = matches!(
+            options.strategy,
+            Strategy::ProbeFirst | Strategy::RecedingFirst
+        );
+        if probes && traits.honours_stop_requests {
             let give_up_after = options
                 .time_limit
                 .mul_f64(options.probe_share)
                 .max(options.probe_at_least)
                 .min(options.time_limit);
-            phases.push(spec(
+            let mut probe = spec(
                 PhaseKind::Probe,
                 requested,
                 Budget::GiveUpWithoutPlan { give_up_after },
-            ));
+            );
+            if options.strategy == Strategy::RecedingFirst {
+                probe.max_binaries = Some(options.probe_max_binaries);
+            }
+            phases.push(probe);
+        }
+        match options.strategy {
+            Strategy::Receding => {
+                phases.push(spec(PhaseKind::Receding, requested, Budget::Remaining));
+                return PhasePlan { phases };
+            }
+            Strategy::RecedingFirst => phases.push(spec(
+                PhaseKind::Receding,
+                requested,
+                Budget::Shares {
+                    end_share: 1.0 - options.full_reserve,
+                    soft_share: 0.0,
+                },
+            )),
+            _ => {}
         }
         let feasibility_first = matches!(
             options.strategy,
-            Strategy::FeasibilityFirst | Strategy::ProbeFirst
+            Strategy::FeasibilityFirst | Strategy::ProbeFirst | Strategy::RecedingFirst
         ) && traits.zero_objective_speeds_feasibility;
         if options.strategy.is_staged() && requested.chain == ChainMode::Free {
             let restricted = restricted_formulation(&requested);
@@ -329,8 +365,8 @@ impl PhasePlan {
 pub enum Next {
     /// The next phase of the plan.
     Continue,
-    /// The restriction was proved infeasible: skip the restricted phases, go on with the full
-    /// model.
+    /// Skip the restricted phases, go on with the full model: the restriction was proved
+    /// infeasible, or the receding planner has a plan.
     SkipRestricted,
     /// The plan is done: the phase settled the model or ran as the final one.
     Finish,
@@ -342,7 +378,8 @@ pub enum Next {
 /// A probe that did not give up ran to the end of the budget or settled the model: it was the
 /// final phase; one that gave up but proved something (optimal, infeasible, unbounded) ends the
 /// plan too. A feasibility phase that proves the restriction infeasible skips the other
-/// restricted phases.
+/// restricted phases; so does a receding phase with a plan (status `feasible`): the full model
+/// takes it as its MIP start.
 ///
 /// ```
 /// use rccs::backends::SolveStatus;
@@ -365,7 +402,10 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
             }
         }
         PhaseKind::Feasibility if status == SolveStatus::Infeasible => Next::SkipRestricted,
-        PhaseKind::Feasibility | PhaseKind::Restricted | PhaseKind::Full => Next::Continue,
+        PhaseKind::Receding if status == SolveStatus::Feasible => Next::SkipRestricted,
+        PhaseKind::Feasibility | PhaseKind::Restricted | PhaseKind::Full | PhaseKind::Receding => {
+            Next::Continue
+        }
     }
 }
 

@@ -16,10 +16,13 @@ use super::outcome::{
 use super::planner::{
     next_after, MipStartRule, Next, PhaseKind, PhasePlan, PhaseSolver, PhaseSpec,
 };
+use super::receding::{self, RecedingRun, RecedingSummary};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::portfolio::solve_portfolio;
-use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport};
-use rccs_model::formulation::{formulate, Formulation, FormulationError, FormulationOptions};
+use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, SolveStatus};
+use rccs_model::formulation::{
+    formulate, FamilySet, Formulation, FormulationError, FormulationOptions,
+};
 use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
 use rccs_model::scenario::Scenario;
@@ -39,10 +42,43 @@ pub(super) fn run_plan(
     let mut models = Formulations::new(scenario, options.formulation)?;
     let statistics = models.full.statistics();
     let mut tracker = Tracker::new(models.full.model.objective().sense);
+    let receding_phase = plan.phases.iter().any(|p| p.kind == PhaseKind::Receding);
+    if receding_phase && options.receding.beyond_max_horizon(scenario) {
+        tracker.plans_may_exceed(scenario.params.max_horizon);
+    }
     let mut skip_restricted = false;
     for spec in &plan.phases {
         let solves_full = spec.kind.solves_full_model();
         if !solves_full && skip_restricted {
+            continue;
+        }
+        if spec
+            .max_binaries
+            .is_some_and(|most| statistics.total.binary > most)
+        {
+            continue;
+        }
+        if spec.kind == PhaseKind::Receding {
+            let offset_s = start.elapsed().as_secs_f64();
+            let limits = spec.budget.limits(options.time_limit, start.elapsed());
+            let deadline = Instant::now() + limits.time_limit;
+            let run = receding::run_receding(
+                scenario,
+                options,
+                &FamilySet::builtin(),
+                backend,
+                observer,
+                start,
+                deadline,
+            )?;
+            let (stopped, status) = (run.stopped, run.report.status);
+            tracker.record_receding(spec, run, offset_s);
+            if stopped {
+                break;
+            }
+            if next_after(spec.kind, status, false) == Next::SkipRestricted {
+                skip_restricted = true;
+            }
             continue;
         }
         let Some(formulation) = models.for_phase(spec)? else {
@@ -227,6 +263,10 @@ pub(super) struct Tracker {
     /// The last solve of the full model (the probe's or the full phase's) and whether its plan
     /// passed the verifier.
     final_report: Option<(SolveReport, Option<bool>)>,
+    /// The receding phase's windows.
+    receding: Option<RecedingSummary>,
+    /// `Some(N̄)` when reported plans may have N > N̄ (see [`Tracker::plans_may_exceed`]).
+    beyond: Option<usize>,
 }
 
 impl Tracker {
@@ -247,7 +287,66 @@ impl Tracker {
             }],
             full_bound: None,
             final_report: None,
+            receding: None,
+            beyond: None,
         }
+    }
+
+    /// Plans of this run may have N > `max_horizon` (a receding plan allowed more steps than the
+    /// full model's N̄): the full model's bound and proofs cover only plans with N ≤ N̄, so the
+    /// outcome's bound is min(full bound, N̄ + 1) (any longer plan costs more than N̄ + 1, effort
+    /// being ≥ 0), an infeasible full model proves nothing, and its optimum is the mission's only
+    /// when it costs at most N̄ + 1.
+    pub(super) fn plans_may_exceed(&mut self, max_horizon: usize) {
+        self.beyond = Some(max_horizon);
+    }
+
+    /// Takes in the receding phase: its plan (verified by the planner, against the scenario with
+    /// N̄ = its length when it is longer), its windows and its summary report.
+    pub(super) fn record_receding(&mut self, spec: &PhaseSpec, run: RecedingRun, offset_s: f64) {
+        let name = spec.name();
+        let prior_best = self.best_objective();
+        if let Some(t) = run.verified_at_s {
+            self.time_to_first.get_or_insert(t);
+        }
+        let verified = match (&run.plan, &run.rejected) {
+            (Some(_), _) => Some(true),
+            (None, Some(_)) => Some(false),
+            (None, None) => None,
+        };
+        if let Some((plan, check)) = run.plan {
+            let objective = plan.objective;
+            let time_s = run.verified_at_s.unwrap_or(offset_s + run.report.time_s);
+            self.offer(plan, check);
+            self.incumbents.push(IncumbentRecord {
+                time_s,
+                objective,
+                phase: name.to_string(),
+            });
+            self.trace.push(PipelineTracePoint {
+                time_s,
+                incumbent: Some(prior_best.map_or(objective, |b| b.min(objective))),
+                bound: None,
+                phase: name.to_string(),
+            });
+        }
+        if let Some(r) = run.rejected {
+            self.rejected = Some(r);
+        }
+        self.phases.push(PhaseOutcome {
+            name: name.to_string(),
+            formulation: spec.formulation,
+            start_s: offset_s,
+            mip_start: false,
+            report: run.report,
+            verified,
+            model: run
+                .first_window
+                .as_ref()
+                .map(ModelSummary::new)
+                .unwrap_or_default(),
+        });
+        self.receding = Some(run.summary);
     }
 
     /// The best verified plan so far.
@@ -376,11 +475,15 @@ impl Tracker {
     ) -> PlanOutcome {
         self.trace.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
         let objective = self.best_objective();
-        let bound = self.full_bound;
-        let status = final_status(
+        let mut bound = self.full_bound;
+        let mut status = final_status(
             self.final_report.as_ref().map(|(r, v)| (r.status, *v)),
             self.best.is_some(),
         );
+        if let Some(nbar) = self.beyond {
+            (status, bound) =
+                beyond_max_horizon(status, bound, objective, nbar, self.best.is_some());
+        }
         let nodes = self
             .phases
             .iter()
@@ -417,7 +520,37 @@ impl Tracker {
             plan,
             verification: self.best.map(|(_, v)| v),
             rejected: self.rejected,
+            receding: self.receding,
         }
+    }
+}
+
+/// The status and bound of a run whose plans may have N > `nbar` (see
+/// [`Tracker::plans_may_exceed`]), from the full model's `status` and `bound` (which cover
+/// N ≤ N̄ only) and the best verified `objective`.
+fn beyond_max_horizon(
+    status: SolveStatus,
+    bound: Option<f64>,
+    objective: Option<f64>,
+    nbar: usize,
+    has_plan: bool,
+) -> (SolveStatus, Option<f64>) {
+    let longer = (nbar + 1) as f64;
+    match status {
+        // No plan within N̄: every plan costs at least N̄ + 1.
+        SolveStatus::Infeasible => (
+            if has_plan {
+                SolveStatus::Feasible
+            } else {
+                SolveStatus::NoSolution
+            },
+            Some(longer),
+        ),
+        SolveStatus::Optimal if objective.is_some_and(|o| o <= longer) => {
+            (SolveStatus::Optimal, bound.map(|b| b.min(longer)))
+        }
+        SolveStatus::Optimal => (SolveStatus::Feasible, bound.map(|b| b.min(longer))),
+        other => (other, bound.map(|b| b.min(longer))),
     }
 }
 

@@ -8,6 +8,7 @@ use crate::progress::{Progress, ProgressMode};
 use crate::report::{plan_markdown, PlanReport};
 use clap::Args;
 use rccs::model::fmt::{num, opt_num, opt_pct};
+use rccs::pipeline::receding::RecedingOptions;
 use rccs::pipeline::{
     check_share, run_pipeline, PipelineOptions, PlanOutcome, PlanSettings, Strategy,
     ViolationRecord,
@@ -33,9 +34,26 @@ pub struct PlanArgs {
     /// warm-starts the full model; feasibility_first: staged, preceded by the fixed-chain model
     /// with a zero objective (ends at its first plan, found much sooner), whose plan warm-starts
     /// the fixed-chain phase; probe_first: the full model first, and feasibility_first's phases
-    /// only if it has no plan after the probe share of the limit.
-    #[arg(long, value_name = "S", default_value = "probe_first")]
+    /// only if it has no plan after the probe share of the limit; receding: the receding-horizon
+    /// planner alone (windows of a few steps, the first ones committed); receding_first: the
+    /// receding-horizon plan first (a small full model gets the probe before it), then the full
+    /// model warm-started with it.
+    #[arg(long, value_name = "S", default_value = "receding_first")]
     pub strategy: Strategy,
+    /// Receding horizon: the steps of a window.
+    #[arg(long, value_name = "H", default_value_t = PipelineOptions::default().receding.window,
+          value_parser = clap::value_parser!(u32).range(1..=1000).map(|v| v as usize))]
+    pub receding_window: usize,
+    /// Receding horizon: the steps committed from each window (at most the window's).
+    #[arg(long, value_name = "C", default_value_t = PipelineOptions::default().receding.commit,
+          value_parser = clap::value_parser!(u32).range(1..=1000).map(|v| v as usize))]
+    pub receding_commit: usize,
+    /// Receding horizon: let the plan run to N steps, past the scenario's N̄ (the one-shot MILP's
+    /// size); such a plan is checked over all of its steps (`rccs verify --max-steps N`), and the
+    /// bound reported is then at most N̄ + 1. Default: N̄.
+    #[arg(long, value_name = "N",
+          value_parser = clap::value_parser!(u32).range(1..=100_000).map(|v| v as usize))]
+    pub max_steps: Option<usize>,
     /// probe_first: the share of the time limit (at least 1 s) the full model may run without a
     /// plan before the restricted phases take over. In (0, 1).
     #[arg(long, value_name = "F", default_value_t = PipelineOptions::default().probe_share)]
@@ -112,9 +130,16 @@ fn share_flag(flag: &str, value: f64) -> Result<(), CliError> {
 pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     share_flag("--restricted-share", args.restricted_share)?;
     share_flag("--probe-share", args.probe_share)?;
+    if args.receding_commit > args.receding_window {
+        return Err(CliError::bad_input(format!(
+            "--receding-commit {} exceeds --receding-window {}",
+            args.receding_commit, args.receding_window
+        )));
+    }
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options(&scenario);
     formulation.validate().or_exit(Exit::BadInput)?;
+    let defaults = PipelineOptions::default();
     let options = PipelineOptions {
         backend: args.solver.backend,
         time_limit: args.solver.time_limit,
@@ -127,7 +152,14 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         restricted_share: args.restricted_share,
         probe_share: args.probe_share,
         verbosity: args.solver.solver_log,
-        ..PipelineOptions::default()
+        receding: RecedingOptions {
+            window: args.receding_window,
+            commit: args.receding_commit,
+            longest_window: defaults.receding.longest_window.max(args.receding_window),
+            max_steps: args.max_steps,
+            ..defaults.receding
+        },
+        ..defaults
     };
     let out = args
         .out

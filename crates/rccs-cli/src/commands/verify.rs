@@ -19,6 +19,12 @@ pub struct VerifyArgs {
     /// Absolute tolerance of every comparison.
     #[arg(long, value_name = "TOL", default_value_t = VerifyOptions::default().tolerance)]
     pub tolerance: f64,
+    /// Accept a plan longer than the scenario's N̄, up to N steps (a receding-horizon plan of
+    /// `rccs plan --max-steps N`): it is checked over all of its steps, against the scenario with
+    /// N̄ = its length. Without it, a plan must have the scenario's N̄.
+    #[arg(long, value_name = "N",
+          value_parser = clap::value_parser!(u32).range(1..=100_000).map(|v| v as usize))]
+    pub max_steps: Option<usize>,
 }
 
 /// Runs `rccs verify`: exit 0 if the plan has no violation, 3 if it has any.
@@ -39,6 +45,17 @@ pub fn run(args: &VerifyArgs) -> Result<Exit, CliError> {
             scenario.name
         );
     }
+    let nbar = scenario.params.max_horizon;
+    let longer = plan.max_horizon > nbar && args.max_steps.is_some_and(|n| plan.max_horizon <= n);
+    let scenario = if longer {
+        eprintln!(
+            "note: the plan has {} steps, past N̄ = {nbar}: every one of them is checked",
+            plan.max_horizon
+        );
+        scenario.with_max_horizon(plan.max_horizon)
+    } else {
+        scenario
+    };
     let report = verify_plan(
         &scenario,
         &plan,

@@ -2,7 +2,8 @@
 //!
 //! Per robot `i` and step `k`:
 //! - σ(k) = ξ(k)T + a(k)T²/2 and ξ(k+1) = ξ(k) + a(k)T (`eq:dyn_sigma`, `eq:lin_vel`), k in 0..N̄;
-//! - ξ(k) in [ξ_min, ξ_max] for every k in 0..=N̄, a(k) in [a_min, a_max]; every robot starts at rest;
+//! - ξ(k) in [ξ_min, ξ_max] for every k in 0..=N̄, a(k) in [a_min, a_max]; every robot starts at rest
+//!   (or, in a receding-horizon window, at the speed of its [`InitialState`](super::InitialState));
 //! - one-hot headings Σ_g b_ori(i,k,g) = 1 (`const:ori_binary`), k in 0..=N̄, fixed at k = 0;
 //! - the position update per heading (`const:dyn_1a`–`const:dyn_2b`) as indicator rows on
 //!   `dx(k) = x(k+1) − x(k)` and `dy(k)`: `dx − cos ψ_g σ = 0` when `b_ori(i,k,g) = 1`.
@@ -37,13 +38,32 @@ impl ConstraintFamily for Dynamics {
         true
     }
 
-    /// Every robot starts at rest, so a positive minimum speed makes the MILP infeasible.
+    /// Every robot starts at rest (or at its [`InitialState`](super::InitialState) speed), which
+    /// must lie in [ξ_min, ξ_max]: at rest, a positive minimum speed makes the MILP infeasible.
     fn check_initial_data(&self, check: &InitialCheck<'_>) -> Result<(), FormulationError> {
-        let speed_min = check.scenario.params.speed_min;
-        if speed_min > 0.0 {
-            return Err(FormulationError::InitialDataRejected(format!(
-                "params.speed = [{speed_min}, ..]: every robot starts at rest, so the minimum speed must be 0"
-            )));
+        let p = &check.scenario.params;
+        let (speed_min, speed_max) = (p.speed_min, p.speed_max);
+        if check.initial.is_at_rest() {
+            if speed_min > 0.0 {
+                return Err(FormulationError::InitialDataRejected(format!(
+                    "params.speed = [{speed_min}, ..]: every robot starts at rest, so the minimum speed must be 0"
+                )));
+            }
+            return Ok(());
+        }
+        for i in 0..check.scenario.n_agents() {
+            let v0 = check.initial.speed(i);
+            let allowed = if i == check.scenario.base_index() {
+                v0 == 0.0
+            } else {
+                v0.is_finite() && v0 >= speed_min - 1e-12 && v0 <= speed_max + 1e-12
+            };
+            if !allowed {
+                return Err(FormulationError::InitialDataRejected(format!(
+                    "{} starts at speed {v0} m/s, outside params.speed = [{speed_min}, {speed_max}] (the base never moves)",
+                    check.scenario.agent_label(i)
+                )));
+            }
         }
         Ok(())
     }
@@ -67,7 +87,7 @@ impl ConstraintFamily for Dynamics {
                 })
                 .collect();
             let mut pos = agent.position;
-            let mut speed = 0.0;
+            let mut speed = v.initial_speed.get(i).copied().unwrap_or(0.0);
             let mut states = Vec::with_capacity(n + 1);
             for k in 0..=n {
                 let heading = scenario.heading_angle(headings[k]);
@@ -160,8 +180,11 @@ impl ConstraintFamily for Dynamics {
                 };
                 rx.push(b.add_var(format!("rx_{i}_{k}"), xl, xu, VarKind::Continuous, f));
                 ry.push(b.add_var(format!("ry_{i}_{k}"), yl, yu, VarKind::Continuous, f));
-                let (sl, su) = if is_base || k == 0 {
+                let (sl, su) = if is_base {
                     (0.0, 0.0)
+                } else if k == 0 {
+                    let v0 = v.initial_speed.get(i).copied().unwrap_or(0.0);
+                    (v0, v0)
                 } else {
                     (p.speed_min, p.speed_max)
                 };

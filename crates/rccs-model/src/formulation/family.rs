@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use super::{
     chain, collision, cone, cost, dynamics, facing, heading, los, targets, EncodeError,
-    Formulation, FormulationError, FormulationOptions, Variables,
+    Formulation, FormulationError, FormulationOptions, InitialState, Variables,
 };
 use crate::geometry::ConvexPolygon;
 use crate::ir::{ModelBuilder, VarId};
@@ -43,6 +43,8 @@ pub struct InitialCheck<'a> {
     pub scenario: &'a Scenario,
     /// Formulation options (already validated).
     pub options: &'a FormulationOptions,
+    /// The speeds the agents start with (at rest for a scenario; see [`InitialState`]).
+    pub initial: &'a InitialState,
     families: &'a [Arc<dyn ConstraintFamily>],
 }
 
@@ -296,16 +298,28 @@ impl FamilySet {
     }
 
     /// Formulates `scenario` with these families: validates the options, runs every family's
-    /// initial-data check, then adds every family in order.
+    /// initial-data check, then adds every family in order. Every agent starts at rest.
     pub fn formulate(
         &self,
         scenario: &Scenario,
         options: &FormulationOptions,
     ) -> Result<Formulation, FormulationError> {
+        self.formulate_from(scenario, options, &InitialState::at_rest())
+    }
+
+    /// [`FamilySet::formulate`] from agents that start with the speeds of `initial` (their
+    /// positions and headings are the scenario's): the formulation of a receding-horizon window.
+    pub fn formulate_from(
+        &self,
+        scenario: &Scenario,
+        options: &FormulationOptions,
+        initial: &InitialState,
+    ) -> Result<Formulation, FormulationError> {
         options.validate()?;
         let check = InitialCheck {
             scenario,
             options,
+            initial,
             families: &self.families,
         };
         for family in &self.families {
@@ -315,6 +329,7 @@ impl FamilySet {
         let mut vars = Variables {
             n_agents: scenario.n_agents(),
             steps: scenario.params.max_horizon,
+            initial_speed: (0..scenario.n_agents()).map(|i| initial.speed(i)).collect(),
             ..Variables::default()
         };
         let grown = scenario.grown_obstacles();

@@ -88,15 +88,18 @@ pub mod dynamics;
 pub mod facing;
 mod family;
 pub mod heading;
+mod initial;
 pub mod los;
 mod options;
 pub mod targets;
+pub mod window;
 
 pub use decode::EncodeError;
 pub use family::{
     Assignment, ConstraintFamily, DecodeContext, FamilySet, FamilySetError, FormulationContext,
     InitialCheck,
 };
+pub use initial::InitialState;
 pub use options::{
     ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding, ParseOptionError,
 };
@@ -138,6 +141,9 @@ pub struct Variables {
     pub n_agents: usize,
     /// Maximum horizon N̄.
     pub steps: usize,
+    /// Speed ξ_i(0) of every agent at k = 0, `[i]` (all 0 for a scenario, which starts at rest;
+    /// a receding-horizon window starts from the speeds of an [`InitialState`]).
+    pub initial_speed: Vec<f64>,
     /// Positions x, `[i][k]`.
     pub rx: Vec<Vec<VarId>>,
     /// Positions y, `[i][k]`.

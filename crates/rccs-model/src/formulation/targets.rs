@@ -5,7 +5,8 @@
 //! [0, N̄].
 //!
 //! Valid pruning (no feasible plan is cut): a visit at step k is impossible when the target is farther
-//! from the leader's start than the longest distance a robot starting at rest can cover in k steps
+//! from the leader's start than the longest distance a robot starting at rest (or at its initial
+//! speed, [`InitialState`](super::InitialState)) can cover in k steps
 //! (accelerating at a_max up to ξ_max: Σ_m T(ξ(m) + ξ(m+1))/2); those b_tar columns are not created,
 //! and N's lower bound is the earliest possible visit of the farthest target. A target no step can reach
 //! leaves `Σ_k b_tar(e,k) = 1` with no columns: the MILP is infeasible, as it should be.
@@ -24,10 +25,15 @@ pub struct Targets;
 
 /// Longest distance a robot starting at rest can cover in `k` steps, for k = 0..=N̄.
 pub fn reach_by_step(scenario: &Scenario) -> Vec<f64> {
+    reach_by_step_from(scenario, 0.0)
+}
+
+/// Longest distance a robot starting at speed `speed0` can cover in `k` steps, for k = 0..=N̄.
+pub fn reach_by_step_from(scenario: &Scenario, speed0: f64) -> Vec<f64> {
     let p = &scenario.params;
     let t = p.sampling_period;
     let mut out = vec![0.0];
-    let (mut xi, mut dist) = (0.0f64, 0.0f64);
+    let (mut xi, mut dist) = (speed0.clamp(0.0, p.speed_max), 0.0f64);
     for _ in 0..p.max_horizon {
         let next = (xi + p.accel_max.max(0.0) * t).min(p.speed_max);
         dist += t * (xi + next) / 2.0;
@@ -39,7 +45,12 @@ pub fn reach_by_step(scenario: &Scenario) -> Vec<f64> {
 
 /// For each target, the steps at which the leader can possibly be inside it.
 pub fn possible_visit_steps(scenario: &Scenario) -> Vec<Vec<usize>> {
-    let reach = reach_by_step(scenario);
+    possible_visit_steps_from(scenario, 0.0)
+}
+
+/// [`possible_visit_steps`] for a leader that starts at speed `speed0`.
+pub fn possible_visit_steps_from(scenario: &Scenario, speed0: f64) -> Vec<Vec<usize>> {
+    let reach = reach_by_step_from(scenario, speed0);
     let start = scenario.agents[scenario.leader_index()].position;
     scenario
         .targets
@@ -101,7 +112,8 @@ impl ConstraintFamily for Targets {
         let b = &mut *ctx.builder;
         let v = &mut *ctx.vars;
         let leader = s.leader_index();
-        let possible = possible_visit_steps(s);
+        let possible =
+            possible_visit_steps_from(s, v.initial_speed.get(leader).copied().unwrap_or(0.0));
         let earliest = possible
             .iter()
             .map(|ks| ks.first().copied().unwrap_or(v.steps))

@@ -11,6 +11,9 @@
 //!   sector (the verifier's judge of a light link).
 //! - [`segment_clip`], [`segment_intersects_polygon`], [`segment_polygon_distance`]: exact tests
 //!   of a segment (a line of sight) against a convex polygon.
+//! - [`VisibilityGraph`] ([`visibility`]): shortest paths of a point around convex obstacles;
+//!   [`tour`]: the order in which to visit targets. Together they give the receding-horizon
+//!   planner's terminal cost, the leader's remaining path length to its targets.
 //!
 //! Errors are reported as [`GeometryError`]; no function panics on user data.
 //!
@@ -27,10 +30,13 @@
 mod cone;
 mod polygon;
 mod segment;
+pub mod tour;
+pub mod visibility;
 
 pub use cone::LightCone;
 pub use polygon::{padded_square, ConvexPolygon, HalfSpace};
 pub use segment::{segment_clip, segment_intersects_polygon, segment_polygon_distance};
+pub use visibility::VisibilityGraph;
 
 /// A point or a vector of the plane (metres).
 pub type Vec2 = nalgebra::Vector2<f64>;

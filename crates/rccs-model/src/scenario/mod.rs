@@ -467,6 +467,22 @@ impl Scenario {
         k as f64 * self.params.sampling_period
     }
 
+    /// The same mission with N̄ = `steps`. A plan that runs past the scenario's N̄ (a
+    /// receding-horizon plan allowed more steps than the one-shot MILP has, see
+    /// `rccs::pipeline::receding`) is verified against this scenario, so that every step it has is
+    /// checked. A larger N̄ keeps every invariant of a validated scenario.
+    ///
+    /// ```
+    /// use rccs_model::scenario::Scenario;
+    /// let longer = Scenario::paper_4x3().with_max_horizon(12);
+    /// assert_eq!(longer.params.max_horizon, 12);
+    /// ```
+    pub fn with_max_horizon(&self, steps: usize) -> Scenario {
+        let mut s = self.clone();
+        s.params.max_horizon = steps;
+        s
+    }
+
     /// Writes the scenario back as a TOML scenario file (degrees in the file) that parses to an
     /// equal scenario up to degree/radian rounding.
     pub fn to_toml_string(&self) -> Result<String, toml::ser::Error> {
