@@ -25,6 +25,10 @@ pub struct VerifyArgs {
     #[arg(long, value_name = "N",
           value_parser = clap::value_parser!(u32).range(1..=100_000).map(|v| v as usize))]
     pub max_steps: Option<usize>,
+    /// Check the sample instants kT only, without the continuous-time checks (swept bodies,
+    /// pairs over each step, links at kT + Δt); for comparison with older plans.
+    #[arg(long)]
+    pub sample_only: bool,
 }
 
 /// Runs `rccs verify`: exit 0 if the plan has no violation, 3 if it has any.
@@ -61,6 +65,7 @@ pub fn run(args: &VerifyArgs) -> Result<Exit, CliError> {
         &plan,
         &VerifyOptions {
             tolerance: args.tolerance,
+            continuous: !args.sample_only,
         },
     );
     println!("{}: {report}", args.plan.display());

@@ -14,6 +14,8 @@
 //! - [`VisibilityGraph`] ([`visibility`]): shortest paths of a point around convex obstacles;
 //!   [`tour`]: the order in which to visit targets. Together they give the receding-horizon
 //!   planner's terminal cost, the leader's remaining path length to its targets.
+//! - [`segment_penetration`], [`QuadraticPath`]: moving bodies over one step, exactly (a body
+//!   swept along a segment against a grown obstacle; two squares moving on quadratic paths).
 //!
 //! Errors are reported as [`GeometryError`]; no function panics on user data.
 //!
@@ -28,12 +30,14 @@
 //! ```
 
 mod cone;
+mod motion;
 mod polygon;
 mod segment;
 pub mod tour;
 pub mod visibility;
 
 pub use cone::LightCone;
+pub use motion::{segment_penetration, QuadraticPath};
 pub use polygon::{padded_square, ConvexPolygon, HalfSpace};
 pub use segment::{segment_clip, segment_intersects_polygon, segment_polygon_distance};
 pub use visibility::VisibilityGraph;

@@ -821,6 +821,8 @@ fn validate_formulation(
         no_facing,
         chain,
         heading,
+        collision,
+        links,
     } = f.get_ref();
     let d = FormulationOptions::default();
     let o = FormulationOptions {
@@ -828,6 +830,8 @@ fn validate_formulation(
         no_facing: no_facing.as_ref().map_or(d.no_facing, |v| *v.get_ref()),
         chain: chain.as_ref().map_or(d.chain, |v| *v.get_ref()),
         heading: heading.as_ref().map_or(d.heading, |v| *v.get_ref()),
+        collision: collision.as_ref().map_or(d.collision, |v| *v.get_ref()),
+        links: links.as_ref().map_or(d.links, |v| *v.get_ref()),
     };
     if let (LosEncoding::Sampled { points: 0 }, Some(v)) = (o.los, los) {
         return cx.fail(
@@ -1119,6 +1123,8 @@ pub(crate) fn to_file(s: &Scenario) -> ScenarioFile {
                 no_facing: Some(unspanned(o.no_facing)),
                 chain: Some(unspanned(o.chain)),
                 heading: Some(unspanned(o.heading)),
+                collision: Some(unspanned(o.collision)),
+                links: Some(unspanned(o.links)),
             })
         }),
     }
