@@ -572,11 +572,14 @@ pub(super) fn run_receding(
             .filter(|e| left.contains(e))
             .collect();
         let first_states = committed.last_states();
+        // A window never runs past the step limit: near the end it shrinks to the steps left,
+        // and the last window is the rest of the mission.
+        let steps = window_len.min(limit - s0);
         let request = WindowRequest {
             scenario,
             start: &first_states,
             targets: &order,
-            steps: window_len,
+            steps,
             options: &options.formulation,
             families,
             graph: &geo.graph,
@@ -628,7 +631,7 @@ pub(super) fn run_receding(
         }
         let mut record = WindowRecord {
             start_step: s0,
-            steps: window_len,
+            steps,
             order: order.clone(),
             start_s: started_s,
             time_s: start.elapsed().as_secs_f64() - started_s,
@@ -676,7 +679,7 @@ pub(super) fn run_receding(
                 };
                 summary.windows.push(record);
                 stalled = 0;
-                if window_len + 2 <= ro.longest_window {
+                if window_len + 2 <= ro.longest_window && window_len < limit - s0 {
                     window_len += 2;
                 } else if order_index + 1 < orders.len() {
                     order_index += 1;

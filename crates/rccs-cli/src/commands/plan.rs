@@ -6,6 +6,7 @@ use crate::commands::{load_scenario, pipeline_error, safe_dir_name};
 use crate::exit::{CliError, Exit, OrExit};
 use crate::progress::{Progress, ProgressMode};
 use crate::report::{plan_markdown, PlanReport};
+use clap::builder::TypedValueParser;
 use clap::Args;
 use rccs::model::fmt::{num, opt_num, opt_pct};
 use rccs::pipeline::receding::RecedingOptions;
@@ -54,6 +55,13 @@ pub struct PlanArgs {
     #[arg(long, value_name = "N",
           value_parser = clap::value_parser!(u32).range(1..=100_000).map(|v| v as usize))]
     pub max_steps: Option<usize>,
+    /// Receding horizon: the longest a window's solve may run (seconds, > 0).
+    #[arg(long, value_name = "S",
+          default_value_t = PipelineOptions::default().receding.window_time_limit.as_secs_f64())]
+    pub receding_window_time: f64,
+    /// Receding horizon: the relative gap at which a window's solve stops (>= 0).
+    #[arg(long, value_name = "G", default_value_t = PipelineOptions::default().receding.window_gap)]
+    pub receding_gap: f64,
     /// probe_first: the share of the time limit (at least 1 s) the full model may run without a
     /// plan before the restricted phases take over. In (0, 1).
     #[arg(long, value_name = "F", default_value_t = PipelineOptions::default().probe_share)]
@@ -140,6 +148,18 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             args.receding_commit, args.receding_window
         )));
     }
+    if !(args.receding_window_time.is_finite() && args.receding_window_time > 0.0) {
+        return Err(CliError::bad_input(format!(
+            "--receding-window-time must be a positive number of seconds, got {}",
+            args.receding_window_time
+        )));
+    }
+    if !(args.receding_gap.is_finite() && args.receding_gap >= 0.0) {
+        return Err(CliError::bad_input(format!(
+            "--receding-gap must be a finite number >= 0, got {}",
+            args.receding_gap
+        )));
+    }
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options(&scenario);
     formulation.validate().or_exit(Exit::BadInput)?;
@@ -161,6 +181,8 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             commit: args.receding_commit,
             longest_window: defaults.receding.longest_window.max(args.receding_window),
             max_steps: args.max_steps,
+            window_time_limit: std::time::Duration::from_secs_f64(args.receding_window_time),
+            window_gap: args.receding_gap,
             ..defaults.receding
         },
         ..defaults

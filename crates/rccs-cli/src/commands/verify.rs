@@ -2,6 +2,7 @@
 
 use crate::commands::load_scenario;
 use crate::exit::{CliError, Exit, OrExit};
+use clap::builder::TypedValueParser;
 use clap::Args;
 use rccs::plan::Plan;
 use rccs::verify::{verify_plan, VerifyOptions};

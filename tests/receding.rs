@@ -1,0 +1,158 @@
+//! End-to-end tests of the receding-horizon planner (`rccs::pipeline::receding`): its plans of the
+//! small scenarios pass the independent verifier, and a window that makes no progress leads to a
+//! longer window or a clean stop, never a loop.
+#![cfg(feature = "highs")]
+
+use rccs::backends::{BackendKind, SolveStatus};
+use rccs::pipeline::receding::{verification_scenario, RecedingOptions, WindowOutcome};
+use rccs::pipeline::{run_pipeline, PipelineOptions, PlanOutcome, Strategy};
+use rccs::scenario::Scenario;
+use rccs::verify::{verify_plan, VerifyOptions};
+use std::time::Duration;
+
+fn scenario(name: &str) -> Scenario {
+    let path = format!("{}/scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
+    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The receding planner alone, on HiGHS, with windows given time enough to reach their gap (the
+/// test checks plans, not speed).
+fn receding(s: &Scenario, receding: RecedingOptions) -> PlanOutcome {
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(300),
+        strategy: Strategy::Receding,
+        receding,
+        ..PipelineOptions::default()
+    };
+    run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+fn patient() -> RecedingOptions {
+    RecedingOptions {
+        window_time_limit: Duration::from_secs(60),
+        ..RecedingOptions::default()
+    }
+}
+
+/// The plan of `out` passes the verifier with its continuous checks, run again here.
+fn assert_verified(name: &str, s: &Scenario, out: &PlanOutcome) {
+    let plan = out
+        .plan
+        .as_ref()
+        .unwrap_or_else(|| panic!("{name}: no receding plan: {:?}", out.receding));
+    let report = verify_plan(
+        &verification_scenario(s, plan),
+        plan,
+        &VerifyOptions::default(),
+    );
+    assert!(report.is_valid(), "{name}: {report}");
+    assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
+    // Every target visited by the plan's horizon, which fits the step limit (N̄ by default).
+    assert!(plan.target_visits.iter().all(|&k| k <= plan.horizon));
+    assert!(
+        plan.horizon <= s.params.max_horizon,
+        "{name}: N = {}",
+        plan.horizon
+    );
+    assert_eq!(plan.max_horizon, s.params.max_horizon);
+    let summary = out.receding.as_ref().expect("a receding summary");
+    assert_eq!(summary.ended, "plan");
+    assert!(summary
+        .windows
+        .last()
+        .is_some_and(|w| w.outcome == WindowOutcome::Finished));
+    // The reported objective is the plan's N + effort, and no better than the proven optimum.
+    assert_eq!(out.objective, Some(plan.objective));
+    assert!(out.bound.is_none(), "the receding planner proves no bound");
+}
+
+#[test]
+fn a_receding_plan_of_each_small_scenario_verifies() {
+    for name in [
+        "no_relay.toml",
+        "one_relay_wall.toml",
+        "open_far_target.toml",
+        "three_relays.toml",
+        "thin_wall.toml",
+        "triangle.toml",
+        "corner.toml",
+    ] {
+        let s = scenario(name);
+        let out = receding(&s, patient());
+        assert_eq!(out.status, SolveStatus::Feasible, "{name}");
+        assert_verified(name, &s, &out);
+    }
+}
+
+#[test]
+fn a_mission_out_of_reach_ends_without_a_plan() {
+    let s = scenario("unreachable_target.toml");
+    let out = receding(&s, patient());
+    assert!(out.plan.is_none());
+    assert_eq!(out.status, SolveStatus::NoSolution);
+    let ended = &out.receding.as_ref().expect("summary").ended;
+    assert!(ended.contains("by step 3"), "{ended}");
+}
+
+#[test]
+fn windows_without_progress_end_the_run_instead_of_looping() {
+    // A window of one step ends at rest, so nobody can move in it (ξ(1) = 0 gives σ(0) = 0):
+    // no window can make progress, and with no longer window and one order the run must stop.
+    let s = scenario("no_relay.toml");
+    let out = receding(
+        &s,
+        RecedingOptions {
+            window: 1,
+            commit: 1,
+            longest_window: 1,
+            orders: 1,
+            ..patient()
+        },
+    );
+    assert!(out.plan.is_none());
+    let summary = out.receding.as_ref().expect("summary");
+    assert!(
+        summary.ended.contains("no progress from step 0"),
+        "{}",
+        summary.ended
+    );
+    assert!(
+        !summary.windows.is_empty() && summary.windows.len() <= 2,
+        "{summary:?}"
+    );
+    assert!(summary
+        .windows
+        .iter()
+        .all(|w| w.outcome != WindowOutcome::Finished && w.start_step == 0));
+    assert!(summary
+        .windows
+        .iter()
+        .any(|w| w.outcome == WindowOutcome::NoProgress));
+}
+
+#[test]
+fn a_window_without_progress_is_retried_longer() {
+    // The same one-step windows, now allowed to grow to three steps: the first makes no
+    // progress, a longer one does, and the plan verifies.
+    let s = scenario("no_relay.toml");
+    let out = receding(
+        &s,
+        RecedingOptions {
+            window: 1,
+            commit: 1,
+            longest_window: 3,
+            orders: 1,
+            ..patient()
+        },
+    );
+    let summary = out.receding.as_ref().expect("summary");
+    let first = summary.windows.first().expect("a window");
+    assert_eq!(
+        (first.steps, first.outcome),
+        (1, WindowOutcome::NoProgress),
+        "{summary:?}"
+    );
+    assert!(summary.windows.iter().any(|w| w.steps == 3), "{summary:?}");
+    assert_verified("no_relay.toml (growing windows)", &s, &out);
+}
