@@ -43,12 +43,20 @@
 //! remaining path (start to the next target, then target to target, around the grown obstacles)
 //! by at least 5 % of a step's length. One window that does not (the relays reposition while the
 //! leader waits) is committed if anything moved; a second one in a row, or one in which nothing
-//! moved or the solver found nothing, is discarded and the same state is planned again with a
+//! moved or the solver found nothing, is discarded. If its solve was cut short by its time cap
+//! (no proof that nothing better exists), the same window is solved again with twice the time, at
+//! most [`MAX_BOOST`] times per state; otherwise the same state is planned again with a
 //! window two steps longer, up to [`RecedingOptions::longest_window`]; then with the next best
 //! visiting order ([`RecedingOptions::orders`] in all) and the first window length again. When
 //! those are exhausted, or after [`RecedingOptions::max_windows`] windows, or when the plan
 //! cannot end by its step limit, the planner stops without a plan (and says why). Every window
 //! either commits at least one step or moves down this finite ladder, so the planner always ends.
+//!
+//! A window never runs past the step limit ([`RecedingOptions::step_limit`]): near the end it
+//! shrinks to the steps left, so the last window is the rest of the mission, and a window that
+//! already reaches the limit is not retried longer. The tail handed on as the next MIP start
+//! still fits: it ends where its own window ended, at most at the limit, and the next window is
+//! at least as long as that tail unless the limit cuts it there too.
 //!
 //! # Plans longer than N̄
 //!
@@ -61,7 +69,7 @@
 //! scenario with N̄ = N ([`Scenario::with_max_horizon`]), so the verifier checks every step the
 //! robots drive. Such a plan cannot be the full model's MIP start (the full model ends at N̄);
 //! one with N ≤ N̄ is one, as is every receding plan by default. Bounds stay sound: the full
-//! model's bound covers plans with N ≤ N̄ only, and any plan with N > N̄ costs more than N̄ + 1
+//! model's bound covers plans with N ≤ N̄ only, and any plan with N > N̄ costs at least N̄ + 1
 //! (effort ≥ 0), so when plans may run past N̄ the bound reported is min(full-model bound,
 //! N̄ + 1), and a full model proved infeasible leaves N̄ + 1 as the bound and no proof of
 //! infeasibility.
@@ -90,23 +98,26 @@ use rccs_model::verify::{verify_plan, VerifyReport};
 use serde::{Deserialize, Serialize};
 use std::time::{Duration, Instant};
 
+/// How often a window cut short by its time cap is retried with twice the time (per state).
+pub const MAX_BOOST: u32 = 2;
+
 /// Options of the receding-horizon planner ([`PipelineOptions::receding`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RecedingOptions {
-    /// H, the steps of a window. Default 5.
+    /// H, the steps of a window. Default 4.
     pub window: usize,
     /// Steps committed from each window, in 1..=H. Default 2.
     pub commit: usize,
-    /// The longest window tried when a window makes no progress (≥ H). Default 9.
+    /// The longest window tried when a window makes no progress (≥ H). Default 8.
     pub longest_window: usize,
     /// At most this many windows are solved (committed or not). Default 60.
     pub max_windows: usize,
     /// The most steps a plan may have: `None` (default) is the scenario's N̄, so that the plan is
     /// one of the scenario's; `Some(n)` with n > N̄ allows longer plans (see the module docs).
     pub max_steps: Option<usize>,
-    /// The longest a window's solve may run. Default 2 s.
+    /// The longest a window's solve may run (before the doublings of [`MAX_BOOST`]). Default 4 s.
     pub window_time_limit: Duration,
-    /// The relative gap at which a window's solve stops. Default 0.01.
+    /// The relative gap at which a window's solve stops. Default 0.02.
     pub window_gap: f64,
     /// How many visiting orders (best first) are tried before giving up. Default 3.
     pub orders: usize,
@@ -115,13 +126,13 @@ pub struct RecedingOptions {
 impl Default for RecedingOptions {
     fn default() -> Self {
         RecedingOptions {
-            window: 5,
+            window: 4,
             commit: 2,
-            longest_window: 9,
+            longest_window: 8,
             max_windows: 60,
             max_steps: None,
-            window_time_limit: Duration::from_secs(2),
-            window_gap: 0.01,
+            window_time_limit: Duration::from_secs(4),
+            window_gap: 0.02,
             orders: 3,
         }
     }
@@ -543,6 +554,8 @@ pub(super) fn run_receding(
     let mut order_index = 0;
     let mut window_len = ro.window;
     let mut stalled = 0usize;
+    // Doublings of the window's time cap at the current state (see the module docs).
+    let mut boost = 0u32;
     let mut nodes: u64 = 0;
     let mut any_nodes = false;
     let mut first_window: Option<ModelStatistics> = None;
@@ -608,7 +621,12 @@ pub(super) fn run_receding(
             .saturating_duration_since(Instant::now())
             .div_f64(windows_left);
         let solve_options = SolveOptions {
-            time_limit: Some(share.min(ro.window_time_limit)),
+            time_limit: Some(
+                share
+                    .min(ro.window_time_limit)
+                    .saturating_mul(1 << boost)
+                    .min(deadline.saturating_duration_since(Instant::now())),
+            ),
             relative_gap: ro.window_gap,
             threads: options.threads,
             seed: options.seed,
@@ -655,6 +673,7 @@ pub(super) fn run_receding(
         match (plan, step_made) {
             (Some(plan), Some(made)) if made.leader_progress || (made.moved && stalled == 0) => {
                 stalled = if made.leader_progress { 0 } else { stalled + 1 };
+                boost = 0;
                 committed.append(scenario, &plan, made.len);
                 committed.mark_visits(scenario, s0 + 1, s0 + made.len);
                 tail = window_tail(&plan, made.len);
@@ -679,7 +698,12 @@ pub(super) fn run_receding(
                 };
                 summary.windows.push(record);
                 stalled = 0;
-                if window_len + 2 <= ro.longest_window && window_len < limit - s0 {
+                let cut_short = report.status != SolveStatus::Optimal;
+                if cut_short && boost < MAX_BOOST {
+                    // The solve ran out of time, not out of better plans: the same window again,
+                    // with twice the time.
+                    boost += 1;
+                } else if window_len + 2 <= ro.longest_window && window_len < limit - s0 {
                     window_len += 2;
                 } else if order_index + 1 < orders.len() {
                     order_index += 1;
