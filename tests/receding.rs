@@ -156,3 +156,48 @@ fn a_window_without_progress_is_retried_longer() {
     assert!(summary.windows.iter().any(|w| w.steps == 3), "{summary:?}");
     assert_verified("no_relay.toml (growing windows)", &s, &out);
 }
+
+#[test]
+fn plans_stitched_from_several_windows_that_start_moving_verify() {
+    // Windows of two steps, one committed: every window after the first starts from robots in
+    // motion (the InitialState speeds, the leads at k = 0, the rotation-window margins from a
+    // moving start). The plan may run past N̄ (a short window is myopic) and is then verified
+    // over all of its steps.
+    for name in ["one_relay_wall.toml", "open_far_target.toml"] {
+        let s = scenario(name);
+        let out = receding(
+            &s,
+            RecedingOptions {
+                window: 2,
+                commit: 1,
+                longest_window: 4,
+                max_steps: Some(3 * s.params.max_horizon),
+                ..patient()
+            },
+        );
+        let summary = out.receding.as_ref().expect("summary");
+        let plan = out
+            .plan
+            .as_ref()
+            .unwrap_or_else(|| panic!("{name}: no plan: {summary:?}"));
+        let committed = summary.windows.iter().filter(|w| w.committed > 0).count();
+        assert!(committed >= 2, "{name}: {summary:?}");
+        // Some window started with a robot in motion.
+        let moving_start = plan.agents.iter().any(|a| {
+            summary
+                .windows
+                .iter()
+                .filter(|w| w.committed > 0 && w.start_step > 0)
+                .any(|w| a.states[w.start_step].speed > 0.0)
+        });
+        assert!(moving_start, "{name}: every window started at rest");
+        let report = verify_plan(
+            &verification_scenario(&s, plan),
+            plan,
+            &VerifyOptions::default(),
+        );
+        assert!(report.is_valid(), "{name}: {report}");
+        assert!(plan.target_visits.iter().all(|&k| k <= plan.horizon));
+        assert_eq!(plan.max_horizon, s.params.max_horizon.max(plan.horizon));
+    }
+}

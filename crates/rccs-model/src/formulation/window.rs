@@ -747,3 +747,95 @@ impl Window {
         self.formulation.decode(&self.scenario, x)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ir::check::{check_solution, Tolerances};
+    use crate::plan::AgentState;
+
+    /// Every agent of `s` at its start pose, at rest (step 0).
+    fn at_rest(s: &Scenario) -> Vec<AgentState> {
+        s.agents
+            .iter()
+            .map(|a| AgentState {
+                step: 0,
+                time: 0.0,
+                position: [a.position.x, a.position.y],
+                heading_index: a.heading_index,
+                heading: s.heading_angle(a.heading_index),
+                speed: 0.0,
+                accel: 0.0,
+                displacement: 0.0,
+                heading_increment: 0.0,
+            })
+            .collect()
+    }
+
+    fn paper_window(targets: &[usize], steps: usize) -> (Scenario, Window) {
+        let s = Scenario::paper_4x3();
+        let graph = leader_graph(&s);
+        let points: Vec<Vec2> = s.targets.iter().map(|t| target_point(&s, t)).collect();
+        let start = at_rest(&s);
+        let window = formulate_window(&WindowRequest {
+            scenario: &s,
+            start: &start,
+            targets,
+            steps,
+            options: &FormulationOptions::default(),
+            families: &FamilySet::builtin(),
+            graph: &graph,
+            points: &points,
+        })
+        .expect("the paper start formulates");
+        (s, window)
+    }
+
+    #[test]
+    fn standing_still_is_a_feasible_point_of_the_first_window() {
+        // Recursive feasibility starts here: the scenario's start, standing still with the
+        // file-order chain, satisfies every row of the default (segment-safe, rotation-window)
+        // families of a window, by the exact checker of the IR.
+        let (s, window) = paper_window(&[0, 1], 4);
+        let start = at_rest(&s);
+        let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
+        let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
+        let x = window
+            .standing_start(&prefix, &[chain])
+            .expect("the standing start encodes");
+        let tol = Tolerances::default();
+        let check = check_solution(&window.formulation.model, &x, &tol);
+        assert!(check.is_feasible(&tol), "{check:?}");
+        // Nobody moves in the decoded plan, no target is visited, and every robot ends at rest.
+        let plan = window.decode(&x);
+        assert_eq!(plan.target_visits, vec![5, 5]);
+        for a in &plan.agents {
+            assert!(a.states.iter().all(|st| st.speed == 0.0));
+            assert_eq!(a.states[0].position, a.states[4].position);
+        }
+    }
+
+    #[test]
+    fn the_terminal_cost_goes_around_the_grown_obstacle_in_the_way() {
+        // From the leader's start (2.1, 2.2) the straight line to the second target (3.5, 2.5)
+        // crosses obstacle 2 (x 2.6–2.9, y 1.7–3.0) grown by the body: the cost counts the path
+        // around it, from its first corner on.
+        let (s, window) = paper_window(&[1], 4);
+        let cost = &window.cost;
+        let start = s.agents[s.leader_index()].position;
+        let goal = target_point(&s, &s.targets[1]);
+        let grown = s.grown_obstacles();
+        let corner = cost.legs[0][0].waypoint;
+        assert!(
+            grown.iter().any(|o| o.signed_distance(corner).abs() < 1e-6),
+            "the waypoint {corner:?} is a grown corner"
+        );
+        assert!(grown.iter().all(|o| o.signed_distance(corner) > -1e-9));
+        let straight = (goal - start).norm();
+        let around = (corner - start).norm() + cost.legs[0][0].remaining;
+        assert!(around > straight + 0.05, "{around} vs {straight}");
+        let (value, _) = cost.value(0, start);
+        let steps = straight / cost.step_length + cost.restart_steps;
+        assert!(value > steps, "{value} vs the straight line's {steps}");
+    }
+}
