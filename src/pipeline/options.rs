@@ -31,11 +31,12 @@ pub enum Strategy {
     /// its plan. No bound.
     Receding,
     /// The default: the receding-horizon planner first, then the full model warm-started with its
-    /// plan for the rest of the time. A full model with at most
-    /// [`PipelineOptions::probe_max_binaries`] binaries is first given the probe of
-    /// `probe_first` (on backends that can stop it): such a model is usually solved at once, and
-    /// then costs what `plain` costs. Without a receding plan, the restricted phases of
-    /// `feasibility_first` follow before the full model.
+    /// plan for the rest of the time; without a receding plan, the restricted phases of
+    /// `feasibility_first` follow before the full model. A full model with at most
+    /// [`PipelineOptions::probe_max_binaries`] binaries gets `probe_first` instead (on backends
+    /// that can stop it): such a model is usually solved at once by the probe, and when it is
+    /// not, the restricted phases found the first plan sooner than the receding planner on the
+    /// small scenarios (`docs/measurements.md`).
     #[default]
     RecedingFirst,
 }
@@ -127,9 +128,9 @@ pub struct PipelineOptions {
     pub strategy: Strategy,
     /// The receding-horizon planner's options (`receding`, `receding_first`).
     pub receding: RecedingOptions,
-    /// `receding_first` gives the probe (the full model, see [`PipelineOptions::probe_share`])
-    /// the first try only when the full model has at most this many binaries; larger models go
-    /// to the receding-horizon planner at once. Default 1000 (the small scenarios of
+    /// `receding_first` runs `probe_first`'s phases (the probe, the full model, see
+    /// [`PipelineOptions::probe_share`], first) when the full model has at most this many
+    /// binaries; larger models go to the receding-horizon planner at once. Default 1000 (the small scenarios of
     /// `scenarios/` have 91–678, the paper mission 1895).
     pub probe_max_binaries: usize,
     /// Share of the budget the `probe` phase (the full model, `probe_first` only) may run without

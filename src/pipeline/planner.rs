@@ -227,6 +227,9 @@ pub struct PhaseSpec {
     pub mip_start: MipStartRule,
     /// The phase runs only when the full model has at most this many binaries (`None`: always).
     pub max_binaries: Option<usize>,
+    /// The phase runs only when the full model has more than this many binaries (`None`:
+    /// always).
+    pub min_binaries: Option<usize>,
 }
 
 impl PhaseSpec {
@@ -266,9 +269,11 @@ impl PhasePlan {
     /// - `probe_first`: `probe`, then `feasibility_first`'s phases, where the backend can be
     ///   stopped while it solves; `feasibility_first` elsewhere;
     /// - `receding`: `receding`;
-    /// - `receding_first`: `probe` (where the backend can be stopped, and only for a full model
-    ///   of at most [`PipelineOptions::probe_max_binaries`] binaries: [`PhaseSpec::max_binaries`]),
-    ///   `receding`, then `feasibility_first`'s phases, which a receding plan skips to `full`
+    /// - `receding_first`: where the backend can be stopped, `probe_first`'s phases for a full
+    ///   model of at most [`PipelineOptions::probe_max_binaries`] binaries
+    ///   ([`PhaseSpec::max_binaries`]) and `receding`, then `feasibility_first`'s phases for a
+    ///   larger one ([`PhaseSpec::min_binaries`]); elsewhere `receding`, then
+    ///   `feasibility_first`'s phases. A receding plan skips the restricted phases to `full`
     ///   ([`next_after`]).
     ///
     /// A requested fixed chain is its own restriction: there is no `fixed-chain` phase, and the
@@ -289,6 +294,7 @@ impl PhasePlan {
             seed: options.seed,
             mip_start: kind.mip_start(),
             max_binaries: None,
+            min_binaries: None,
         };
         let feasibility_budget = Budget::Shares {
             end_share: options.feasibility_share.min(1.0 - options.full_reserve),
@@ -320,14 +326,21 @@ impl PhasePlan {
                 phases.push(spec(PhaseKind::Receding, requested, Budget::Remaining));
                 return PhasePlan { phases };
             }
-            Strategy::RecedingFirst => phases.push(spec(
-                PhaseKind::Receding,
-                requested,
-                Budget::Shares {
-                    end_share: 1.0 - options.full_reserve,
-                    soft_share: 0.0,
-                },
-            )),
+            Strategy::RecedingFirst => {
+                let mut receding = spec(
+                    PhaseKind::Receding,
+                    requested,
+                    Budget::Shares {
+                        end_share: 1.0 - options.full_reserve,
+                        soft_share: 0.0,
+                    },
+                );
+                if traits.honours_stop_requests {
+                    // A model the probe gets is left to probe_first's phases.
+                    receding.min_binaries = Some(options.probe_max_binaries);
+                }
+                phases.push(receding);
+            }
             _ => {}
         }
         let feasibility_first = matches!(
@@ -461,6 +474,49 @@ mod tests {
             ["probe", "fixed-chain", "full"]
         );
         assert_eq!(names(Strategy::ProbeFirst, CBC), ["fixed-chain", "full"]);
+        for traits in [HIGHS, BNB, CBC] {
+            assert_eq!(names(Strategy::Receding, traits), ["receding"]);
+        }
+        assert_eq!(
+            names(Strategy::RecedingFirst, HIGHS),
+            ["probe", "receding", "feasibility", "fixed-chain", "full"]
+        );
+        assert_eq!(
+            names(Strategy::RecedingFirst, CBC),
+            ["receding", "fixed-chain", "full"]
+        );
+    }
+
+    #[test]
+    fn receding_first_leaves_small_models_to_the_probe() {
+        // Where the backend can be stopped, a full model of at most probe_max_binaries binaries
+        // gets probe_first's phases, a larger one the receding planner instead of the probe.
+        let o = options(Strategy::RecedingFirst);
+        let plan = PhasePlan::new(&o, HIGHS);
+        let most = Some(o.probe_max_binaries);
+        assert_eq!(
+            (plan.phases[0].max_binaries, plan.phases[0].min_binaries),
+            (most, None)
+        );
+        assert_eq!(
+            (plan.phases[1].kind, plan.phases[1].min_binaries),
+            (PhaseKind::Receding, most)
+        );
+        assert!(plan.phases[2..]
+            .iter()
+            .all(|p| p.max_binaries.is_none() && p.min_binaries.is_none()));
+        // Without a probe the receding planner always runs.
+        let plan = PhasePlan::new(&o, CBC);
+        assert!(plan.phases.iter().all(|p| p.min_binaries.is_none()));
+        // A receding plan skips the restricted phases.
+        assert_eq!(
+            next_after(PhaseKind::Receding, SolveStatus::Feasible, false),
+            Next::SkipRestricted
+        );
+        assert_eq!(
+            next_after(PhaseKind::Receding, SolveStatus::NoSolution, false),
+            Next::Continue
+        );
     }
 
     #[test]

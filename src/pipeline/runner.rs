@@ -55,6 +55,9 @@ pub(super) fn run_plan(
         if spec
             .max_binaries
             .is_some_and(|most| statistics.total.binary > most)
+            || spec
+                .min_binaries
+                .is_some_and(|least| statistics.total.binary <= least)
         {
             continue;
         }

@@ -37,8 +37,8 @@ pub struct PlanArgs {
     /// the fixed-chain phase; probe_first: the full model first, and feasibility_first's phases
     /// only if it has no plan after the probe share of the limit; receding: the receding-horizon
     /// planner alone (windows of a few steps, the first ones committed); receding_first: the
-    /// receding-horizon plan first (a small full model gets the probe before it), then the full
-    /// model warm-started with it.
+    /// receding-horizon plan first, then the full model warm-started with it (a full model of at
+    /// most 1000 binaries gets probe_first instead).
     #[arg(long, value_name = "S", default_value = "receding_first")]
     pub strategy: Strategy,
     /// Receding horizon: the steps of a window.
