@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 /// ```
 /// use rccs::pipeline::{PipelineOptions, PlanSettings, Strategy};
 /// let settings = PlanSettings::new("no-relay", &PipelineOptions::default());
-/// assert_eq!(settings.strategy, Strategy::ProbeFirst);
+/// assert_eq!(settings.strategy, Strategy::RecedingFirst);
 /// assert_eq!(settings.time_limit_s, 60.0);
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,7 +33,7 @@ pub struct PlanSettings {
     pub scenario: String,
     /// The backend every phase used ([`rccs_backends::BackendKind::as_str`]).
     pub backend: String,
-    /// plain | staged | feasibility_first | probe_first.
+    /// plain | staged | feasibility_first | probe_first | receding | receding_first.
     pub strategy: Strategy,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
