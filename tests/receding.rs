@@ -15,6 +15,18 @@ fn scenario(name: &str) -> Scenario {
     Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
+/// The proven optimum `scenarios/expected.toml` records for the scenario file `name`.
+fn expected_optimum(name: &str) -> f64 {
+    let path = format!("{}/scenarios/expected.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let table: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    table
+        .get(name)
+        .and_then(|t| t.get("optimal_objective"))
+        .and_then(|v| v.as_float())
+        .unwrap_or_else(|| panic!("{path}: no optimal_objective for {name}"))
+}
+
 /// The receding planner alone, on HiGHS, with windows given time enough to reach their gap (the
 /// test checks plans, not speed).
 fn receding(s: &Scenario, receding: RecedingOptions) -> PlanOutcome {
@@ -62,7 +74,7 @@ fn assert_verified(name: &str, s: &Scenario, out: &PlanOutcome) {
         .windows
         .last()
         .is_some_and(|w| w.outcome == WindowOutcome::Finished));
-    // The reported objective is the plan's N + effort, and no better than the proven optimum.
+    // The reported objective is the plan's (N + effort), with no bound.
     assert_eq!(out.objective, Some(plan.objective));
     assert!(out.bound.is_none(), "the receding planner proves no bound");
 }
@@ -200,4 +212,33 @@ fn plans_stitched_from_several_windows_that_start_moving_verify() {
         assert!(plan.target_visits.iter().all(|&k| k <= plan.horizon));
         assert_eq!(plan.max_horizon, s.params.max_horizon.max(plan.horizon));
     }
+}
+
+#[test]
+fn the_receding_plan_warm_starts_the_full_model() {
+    // receding_first with every model counted as large (probe_max_binaries = 0): the receding
+    // plan (within N̄) skips the restricted phases and is the full model's MIP start, which
+    // then proves the optimum expected.toml records.
+    let s = scenario("one_relay_wall.toml");
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(300),
+        strategy: Strategy::RecedingFirst,
+        probe_max_binaries: 0,
+        receding: patient(),
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["receding", "full"], "{:?}", out.receding);
+    assert_eq!(out.phases[0].verified, Some(true));
+    assert!(out.phases[1].mip_start, "the full model got no MIP start");
+    assert_eq!(out.status, SolveStatus::Optimal);
+    let obj = out.objective.expect("an objective");
+    let expected = expected_optimum("one_relay_wall.toml");
+    assert!(
+        (obj - expected).abs() <= 1e-6 * expected,
+        "{obj} vs {expected}"
+    );
+    assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
 }
