@@ -8,98 +8,13 @@ use proptest::prelude::*;
 use rccs_backends::bnb::{BnbBackend, BnbSettings, Branching};
 use rccs_backends::{Backend, SolveOptions, SolveStatus};
 use rccs_ir::{MilpModel, ModelBuilder, Sense, VarId, VarKind};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 backend_tests! {
     make: BnbBackend::default(),
     name: "bnb",
     progress: true,
-    skip: [
-        miplib_egout => "run by bnb_miplib_egout (120 s limit, speed-guarded)",
-        miplib_gt2 => "run by bnb_miplib_gt2 (120 s limit, speed-guarded)",
-        miplib_rgn => "run by bnb_miplib_rgn (120 s limit, speed-guarded)",
-        mip_start_is_accepted => "solves egout twice: run by bnb_mip_start_is_accepted (speed-guarded)",
-    ],
-}
-
-/// Nodes per second below which the build counts as unoptimised (see [`optimised_build`]).
-const MIN_NODES_PER_S: f64 = 40.0;
-
-/// True when this build evaluates nodes fast enough for the heavy MIPLIB instances.
-///
-/// clarabel is generic over its float type, so its whole interior-point code is instantiated, and
-/// optimised, inside `rccs-backends`: with `rccs-backends` at `opt-level = 0` (the plain dev/test
-/// profile) every LP is 15-30x slower than at `opt-level = 2` and egout/gt2/rgn cannot finish in
-/// 120 s. The probe runs 60 nodes of a fixed market-split model (measured, 2 loaded cores:
-/// ~290 nodes/s at opt-level 2, ~16 nodes/s at opt-level 0) and the heavy tests are skipped, with this
-/// message, below [`MIN_NODES_PER_S`]. Set `RCCS_RUN_SKIPPED=1` to run them regardless.
-fn optimised_build() -> bool {
-    static FAST: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *FAST.get_or_init(|| {
-        let model = common::market_split(4, 1);
-        let backend = BnbBackend::new(BnbSettings {
-            node_limit: Some(60),
-            threads: Some(1),
-            ..BnbSettings::default()
-        });
-        let t0 = Instant::now();
-        let r = backend
-            .solve(&model, &SolveOptions::default(), &mut ())
-            .expect("probe solve");
-        let rate = r.nodes.unwrap_or(0) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
-        eprintln!("bnb speed probe: {rate:.0} nodes/s ({:?} nodes)", r.nodes);
-        rate >= MIN_NODES_PER_S
-    })
-}
-
-/// False (and prints why) when the heavy tests must be skipped in this build.
-fn run_heavy(what: &str) -> bool {
-    let forced = std::env::var_os("RCCS_RUN_SKIPPED").is_some_and(|v| v == "1");
-    if !forced && !optimised_build() {
-        eprintln!(
-            "SKIPPED {what}: unoptimised build (rccs-backends at opt-level 0 makes clarabel 15-30x \
-             slower); add `[profile.dev.package.rccs-backends] opt-level = 2` to the workspace"
-        );
-        return false;
-    }
-    true
-}
-
-#[test]
-fn bnb_mip_start_is_accepted() {
-    if run_heavy("mip_start_is_accepted") {
-        common::mip_start(&BnbBackend::default(), true);
-    }
-}
-
-fn heavy_miplib(file: &str) {
-    if !run_heavy(file) {
-        return;
-    }
-    let Some(&(_, common::Expected::Optimal(obj))) =
-        common::MIPLIB.iter().find(|(f, _)| *f == file)
-    else {
-        panic!("{file} is not an optimal instance of the README table");
-    };
-    let report = miplib_with(&BnbBackend::default(), file, Duration::from_secs(120));
-    assert_optimal(&report, obj);
-}
-
-// Measured (opt-level 2 for rccs-backends, 2 cores shared with other builds, one thread):
-// egout 1951 nodes 9.4 s, gt2 1159 nodes 14.8 s, rgn 2697 nodes 16.6 s; all optimal.
-#[test]
-fn bnb_miplib_egout() {
-    heavy_miplib("egout.mps");
-}
-
-#[test]
-fn bnb_miplib_gt2() {
-    heavy_miplib("gt2.mps");
-}
-
-#[test]
-fn bnb_miplib_rgn() {
-    heavy_miplib("rgn.mps");
+    skip: [],
 }
 
 fn two_threads() -> BnbBackend {
@@ -152,36 +67,68 @@ fn miplib_two_threads_and_most_fractional() {
     assert_eq!(r.status, SolveStatus::Infeasible);
 }
 
-/// Root probing, its cuts and the restarts change the tree, not the answer: switched off, egout
-/// (whose root cuts leave 1 node instead of 2103) and p01 reach the same optima, and the
+/// Presolve, root probing, the cut loop and the restarts change the tree, not the answer:
+/// switched off, egout and p01 reach the same optima with at least as many nodes, and the
 /// infeasible instance stays infeasible.
 #[test]
-fn without_probing_and_cuts_the_same_answers() {
+fn without_presolve_probing_and_cuts_the_same_answers() {
     let plain = BnbBackend::new(BnbSettings {
+        presolve: false,
         probing: false,
         cut_rounds: 0,
         ..BnbSettings::default()
     });
     let with = BnbBackend::default();
-    // egout without probing searches 2103 nodes: a heavy test in an unoptimised build.
-    let mut cases = vec![("p01.mps", 263.0)];
-    if run_heavy("without_probing_and_cuts_the_same_answers on egout") {
-        cases.push(("egout.mps", 568.1007));
-    }
-    for (file, obj) in cases {
-        let a = miplib_with(&plain, file, Duration::from_secs(60));
-        let b = miplib_with(&with, file, Duration::from_secs(60));
+    for (file, obj) in [("p01.mps", 263.0), ("egout.mps", 568.1007)] {
+        let a = miplib_with(&plain, file, Duration::from_secs(120));
+        let b = miplib_with(&with, file, Duration::from_secs(120));
         assert_optimal(&a, obj);
         assert_optimal(&b, obj);
         assert!(
             b.nodes <= a.nodes,
-            "{file}: {:?} nodes with probing, {:?} without",
+            "{file}: {:?} nodes with presolve, probing and cuts, {:?} without",
             b.nodes,
             a.nodes
         );
     }
     let r = miplib_with(&plain, "infeasible-mip0.mps", Duration::from_secs(60));
     assert_eq!(r.status, SolveStatus::Infeasible);
+}
+
+/// Each part on its own (presolve only, separation without probing, probing without
+/// separation) gives the same optima on the MIPLIB fixtures.
+#[test]
+fn each_root_component_alone_keeps_the_optima() {
+    let variants = [
+        BnbSettings {
+            probing: false,
+            cut_rounds: 0,
+            ..BnbSettings::default()
+        },
+        BnbSettings {
+            presolve: false,
+            probing: false,
+            ..BnbSettings::default()
+        },
+        BnbSettings {
+            presolve: false,
+            separation: false,
+            ..BnbSettings::default()
+        },
+    ];
+    for settings in variants {
+        let backend = BnbBackend::new(settings.clone());
+        for (file, obj) in [
+            ("flugpl.mps", 1201500.0),
+            ("p01.mps", 263.0),
+            ("gt2.mps", 21166.0),
+        ] {
+            let r = miplib_with(&backend, file, Duration::from_secs(120));
+            assert_optimal(&r, obj);
+        }
+        let r = miplib_with(&backend, "infeasible-mip0.mps", Duration::from_secs(60));
+        assert_eq!(r.status, SolveStatus::Infeasible, "{settings:?}");
+    }
 }
 
 #[test]
@@ -222,11 +169,11 @@ fn one_second_limit_with_two_threads() {
         time_limit: Some(Duration::from_secs(1)),
         ..SolveOptions::default()
     };
-    let t0 = Instant::now();
     let r = two_threads()
         .solve(&model, &options, &mut ())
         .expect("solve");
-    assert!(t0.elapsed() < Duration::from_secs(3), "{:?}", t0.elapsed());
+    // A generous bound: the limit is honoured, not how promptly (that is machine-dependent).
+    assert!(r.time_s < 30.0, "{} s for a 1 s limit", r.time_s);
     assert!(matches!(
         r.status,
         SolveStatus::Feasible | SolveStatus::NoSolution
@@ -507,8 +454,69 @@ proptest! {
     }
 }
 
-/// bnb against HiGHS on random bounded MILPs with up to 12 integer variables (beyond what the
-/// enumeration oracle above can afford): same status, same optimal objective (1e-6 relative).
+/// Random small MILPs with sparse rows (one to three entries, sometimes repeated scaled by 2 with
+/// sides of their own), where presolve's reductions fire: singleton rows, doubleton equations,
+/// parallel rows, forcing rows, fixed and dual-fixed columns.
+fn sparse_strategy() -> impl Strategy<Value = Small> {
+    (
+        sized_strategy(7, 5),
+        prop::collection::vec((0usize..7, 0usize..7, any::<bool>()), 5),
+    )
+        .prop_map(|(mut small, picks)| {
+            let n = small.ints.len();
+            let mut rows = Vec::new();
+            for ((mut a, ay, lo, up), &(p, q, dup)) in small.rows.drain(..).zip(&picks) {
+                // Keep at most two integer entries (and the continuous one).
+                for (j, v) in a.iter_mut().enumerate() {
+                    if j != p % n && j != q % n {
+                        *v = 0;
+                    }
+                }
+                if dup {
+                    let a2: Vec<i64> = a.iter().map(|v| 2 * v).collect();
+                    rows.push((a2, 2.0 * ay, 2.0 * lo - 1.0, 2.0 * up));
+                }
+                rows.push((a, ay, lo, up));
+            }
+            small.rows = rows;
+            small
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 60, .. ProptestConfig::default() })]
+
+    /// Presolve changes the model solved, not the answer: with and without it, the same status
+    /// and optimum as the enumeration oracle, and a solution the checker accepts on the original
+    /// model.
+    #[test]
+    fn presolve_keeps_the_optimum(small in sparse_strategy(), pick in 0u8..2) {
+        let model = small.model();
+        let options = SolveOptions { time_limit: Some(Duration::from_secs(30)), ..SolveOptions::default() };
+        let oracle = small.oracle();
+        for presolve in [true, false] {
+            let backend = BnbBackend::new(BnbSettings {
+                presolve,
+                threads: Some(1 + usize::from(pick)),
+                ..BnbSettings::default()
+            });
+            let report = backend.solve(&model, &options, &mut ()).expect("solve");
+            common::check_report(&model, &report);
+            match oracle {
+                None => prop_assert_eq!(report.status, SolveStatus::Infeasible, "presolve {}: {:?}", presolve, report),
+                Some(best) => {
+                    prop_assert_eq!(report.status, SolveStatus::Optimal, "presolve {}: {:?}", presolve, report);
+                    let got = report.objective.expect("objective");
+                    prop_assert!((got - best).abs() <= 1e-6 * best.abs().max(1.0), "presolve {}: got {} oracle {}", presolve, got, best);
+                }
+            }
+        }
+    }
+}
+
+/// bnb (with presolve, probing and cuts, its defaults) against HiGHS on random bounded MILPs with
+/// up to 12 integer variables (beyond what the enumeration oracle above can afford), dense rows and
+/// sparse ones: same status, same optimal objective (1e-6 relative).
 /// Needs both features: `cargo test -p rccs-backends --all-features --test bnb` (scripts/test.sh).
 #[cfg(feature = "highs")]
 mod against_highs {
@@ -519,8 +527,9 @@ mod against_highs {
         #![proptest_config(ProptestConfig { cases: 40, .. ProptestConfig::default() })]
 
         #[test]
-        fn bnb_and_highs_agree(small in sized_strategy(12, 6), pick in 0u8..2) {
-            let model = small.model();
+        fn bnb_and_highs_agree(dense in sized_strategy(12, 6), sparse in sparse_strategy(), pick in 0u8..4) {
+            let model = if pick < 2 { dense.model() } else { sparse.model() };
+            let pick = pick % 2;
             let options = SolveOptions { time_limit: Some(Duration::from_secs(30)), ..SolveOptions::default() };
             let bnb = BnbBackend::new(BnbSettings {
                 branching: if pick == 0 { Branching::MostFractional } else { Branching::Pseudocost },
@@ -549,8 +558,7 @@ fn incumbents_carry_their_solutions() {
 /// netlib's STANDATA (an LP, copied from HiGHS's `check/instances`; optimum 1257.6995): clarabel's
 /// point, clamped to the bounds, violates a row by 1.2e-6, above the checker's 1e-6; the completion
 /// then tries the point with values within half the checker's tolerance of their bounds left as
-/// they are, and solves again at tighter tolerances. Before both, bnb reported `no_solution` after
-/// 0.04 s.
+/// they are, and solves again at tighter tolerances. Before both, bnb reported `no_solution`.
 #[test]
 fn lp_points_are_polished_until_the_checker_accepts_them() {
     let model = common::load_fixture("standata.mps");
@@ -561,7 +569,7 @@ fn lp_points_are_polished_until_the_checker_accepts_them() {
 /// HiGHS's test LP ex72a is infeasible; clarabel's Farkas ray has coefficients of about 1e-11 with
 /// the wrong sign on columns without upper bound, so the exact re-check gives `-inf`. Without them
 /// the ray proves that no point within a radius of at least 1e9 satisfies the rows, which bnb
-/// accepts (see `LpWorker::farkas`); before, it reported `no_solution` after 0.03 s.
+/// accepts (see `LpWorker::farkas`); before, it reported `no_solution`.
 #[test]
 fn farkas_rays_with_tiny_wrong_signs_prove_infeasibility() {
     let model = common::load_fixture("ex72a.mps");

@@ -8,15 +8,28 @@
 
 use super::domain::{propagate, propagate_from, Domain};
 use super::lp::{LpResult, LpStatus, LpWorker};
+use super::presolve::Postsolve;
 use super::problem::{Problem, INT_TOL};
 use crate::MipStart;
 use rccs_ir::check::{check_solution, Tolerances};
 use rccs_ir::MilpModel;
 
+/// The original model and the way back to it, when the solve runs on a presolved model.
+#[derive(Clone, Copy)]
+pub(crate) struct Original<'a> {
+    /// The model as given.
+    pub model: &'a MilpModel,
+    /// Maps a solution of the presolved model back.
+    pub postsolve: &'a Postsolve,
+}
+
 /// What the heuristics need to see of the solve.
 pub(crate) struct Context<'a> {
-    /// The model (for the exact checker).
+    /// The model solved (for the exact checker): the presolved one when [`Context::original`]
+    /// is set.
     pub model: &'a MilpModel,
+    /// The original model, when `model` is presolved.
+    pub original: Option<Original<'a>>,
     /// Its internal form.
     pub problem: &'a Problem,
     /// The root domain after propagation.
@@ -36,13 +49,34 @@ impl Context<'_> {
         self.problem.int_vars.len() < self.problem.n
     }
 
-    /// Checks `x` with the IR's checker; returns it with its internal objective if feasible.
+    /// Checks `x` with the IR's checker (and, after presolve, its mapped-back point against the
+    /// original model); returns it with its internal objective if feasible.
     pub fn accept(&self, x: Vec<f64>) -> Option<Solution> {
         let tol = Tolerances::default();
         if !check_solution(self.model, &x, &tol).is_feasible(&tol) {
             return None;
         }
+        if let Some(o) = self.original {
+            let full = o.postsolve.solution(&x);
+            let check = check_solution(o.model, &full, &tol);
+            if !check.is_feasible(&tol) {
+                log::debug!("bnb: a presolved solution fails the original model: {check}");
+                return None;
+            }
+        }
         Some((self.problem.objective(&x), x))
+    }
+
+    /// A solution in the original model's columns with its objective there (model sense): what
+    /// the recorder and the report get.
+    pub fn original_solution(&self, s: &Solution) -> (f64, Vec<f64>) {
+        match self.original {
+            Some(o) => {
+                let x = o.postsolve.solution(&s.1);
+                (o.model.objective_value(&x), x)
+            }
+            None => (self.problem.to_model(s.0), s.1.clone()),
+        }
     }
 
     /// Completes a domain in which every integer variable is fixed: the continuous part by one LP.
@@ -257,7 +291,7 @@ impl Context<'_> {
         // A small deterministic generator for the number of flips.
         let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
         // The pump gives up after PUMP_STALL rounds without a closer rounding (three_relays: the
-        // best distance came at round 3 of 20, and the other 17 rounds took 4 s).
+        // best distance came at round 3 of 20, and the other 17 rounds found nothing).
         let (mut best_dist, mut stalled) = (f64::INFINITY, 0usize);
         for _ in 0..max_rounds {
             if !keep_going() {

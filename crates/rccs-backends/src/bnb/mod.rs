@@ -4,10 +4,12 @@
 //!
 //! | module         | concern |
 //! |----------------|---------|
+//! | `presolve`     | reductions of the model before the search, and the postsolve stack that maps solutions back |
 //! | `problem`      | the model in internal form (minimisation, integral integer bounds, CSR + CSC) |
 //! | `lp`           | each node's LP reduced to its box (fixed variables as constants, rows the box cannot violate left out); safe Lagrangian bounds and re-checked certificates over the full rows |
 //! | `domain`       | per-node bounds, activity-based bound propagation, reduced-cost fixing |
 //! | `probing`      | root probing on the binaries: fixings, tighter bounds, implied-bound cuts |
+//! | `cuts`         | cuts without a simplex basis: c-MIR and lifted covers of rows and aggregations, clique cuts |
 //! | `root`         | the root: probing and the cut loop, root LP and heuristics, restarts after reduced-cost fixing |
 //! | `queue`        | best-bound queue with depth-first plunging; node, gap and time limits |
 //! | `branching`    | most-fractional or reliability pseudocost branching ([`Branching`]) |
@@ -37,8 +39,10 @@
 //! (capped by the incumbent and, after restarts, by their cutoffs: every point outside a
 //! restarted root box costs at least its cutoff), mapped back to the model's sense.
 //!
-//! Before the tree: root probing, the cut loop and restarts (module `root`, settings
-//! [`BnbSettings::probing`] and [`BnbSettings::cut_rounds`]). The cuts are rows of the internal
+//! Before the tree: presolve ([`BnbSettings::presolve`]; the search runs on the presolved model and
+//! every solution is mapped back and checked against the model as given), root probing, the cut
+//! loop and restarts (module `root`, settings [`BnbSettings::probing`],
+//! [`BnbSettings::cut_rounds`] and [`BnbSettings::separation`]). The cuts are rows of the internal
 //! problem, valid for every integer-feasible point of the root box; plans are still checked
 //! against the model itself.
 //!
@@ -60,11 +64,13 @@
 //! ```
 
 mod branching;
+mod cuts;
 mod domain;
 mod heuristics;
 mod lp;
 mod node;
 mod parallel;
+mod presolve;
 mod probing;
 mod problem;
 mod queue;
@@ -73,15 +79,18 @@ mod submip;
 
 pub use branching::Branching;
 
-use crate::{Backend, BackendError, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus};
+use crate::{
+    Backend, BackendError, MipStart, ProgressRecorder, RawOutcome, SolveOptions, SolveStatus,
+};
 use branching::{Pseudocosts, SelectParams};
-use heuristics::{propagated_root, Context, Solution};
+use heuristics::{propagated_root, Context, Original, Solution};
 use lp::{LpStatus, LpWorker};
 use node::{cutoff, EvalParams};
 use parallel::{search, SearchConfig};
+use presolve::Presolved;
 use problem::Problem;
 use queue::{Limits, Node};
-use rccs_ir::MilpModel;
+use rccs_ir::{MilpModel, VarId};
 use root::{
     prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, Restart, RootEnd,
     MAX_RESTARTS, TREE_RESTART_SHARE,
@@ -132,9 +141,16 @@ pub struct BnbSettings {
     /// Probe the binaries at the root (fix each to 0 and to 1 and propagate): fixings, tighter
     /// root bounds and the implications behind the implied-bound cuts. Default `true`.
     pub probing: bool,
-    /// Rounds of the root cut loop (LP, then the implied-bound cuts its point violates); 0 adds no
-    /// cuts. Needs [`BnbSettings::probing`]. Default 10.
+    /// Rounds of the root cut loop, at most (LP, then the cuts its point violates; the loop also
+    /// ends after three rounds that add less than 0.1 % to the bound the cuts gained); 0 adds no
+    /// cuts. Default 10.
     pub cut_rounds: u32,
+    /// Presolve the model first (module `presolve`): the search runs on the smaller model and
+    /// every solution is mapped back and checked against the original. Default `true`.
+    pub presolve: bool,
+    /// Separate c-MIR, lifted cover and clique cuts in the root cut loop (module `cuts`), besides
+    /// probing's implied-bound cuts. Default `true`.
+    pub separation: bool,
 }
 
 impl Default for BnbSettings {
@@ -154,6 +170,8 @@ impl Default for BnbSettings {
             sub_mip_nodes: 200,
             probing: true,
             cut_rounds: 10,
+            separation: true,
+            presolve: true,
         }
     }
 }
@@ -194,24 +212,83 @@ impl Backend for BnbBackend {
         options: &SolveOptions,
         recorder: &mut ProgressRecorder<'_>,
     ) -> Result<RawOutcome, BackendError> {
-        Ok(solve(model, options, &self.settings, recorder))
+        let settings = &self.settings;
+        if !settings.presolve {
+            return Ok(solve(model, None, options, settings, recorder));
+        }
+        let t0 = std::time::Instant::now();
+        match presolve::presolve(model) {
+            Presolved::Infeasible => {
+                log::debug!("bnb presolve: infeasible");
+                Ok(RawOutcome {
+                    status: SolveStatus::Infeasible,
+                    x: None,
+                    objective: None,
+                    bound: None,
+                    nodes: Some(0),
+                })
+            }
+            Presolved::Reduced {
+                model: reduced,
+                postsolve,
+                stats,
+            } => {
+                log::debug!(
+                    "bnb presolve: {} x {} -> {} x {} in {:.3} s ({stats:?})",
+                    model.num_rows(),
+                    model.num_vars(),
+                    reduced.num_rows(),
+                    reduced.num_vars(),
+                    t0.elapsed().as_secs_f64()
+                );
+                let original = Original {
+                    model,
+                    postsolve: &postsolve,
+                };
+                let mut options = options.clone();
+                options.mip_start = options.mip_start.take().map(|start| match start {
+                    MipStart::Full(x) => MipStart::Full(postsolve.reduce(&x)),
+                    MipStart::Partial(pairs) => MipStart::Partial(
+                        pairs
+                            .into_iter()
+                            .filter_map(|(v, value)| {
+                                postsolve.reduced_column(v.0).map(|k| (VarId(k), value))
+                            })
+                            .collect(),
+                    ),
+                });
+                Ok(solve(
+                    &reduced,
+                    Some(original),
+                    &options,
+                    settings,
+                    recorder,
+                ))
+            }
+        }
     }
 }
 
 fn outcome(
     model: &MilpModel,
+    original: Option<Original<'_>>,
     status: SolveStatus,
     sol: Option<Solution>,
     bound: Option<f64>,
     nodes: u64,
     sign: f64,
 ) -> RawOutcome {
-    let (x, objective) = match sol {
-        Some((_, x)) => {
+    let (x, objective) = match (sol, original) {
+        (Some((_, x)), None) => {
             let o = model.objective_value(&x);
             (Some(x), Some(o))
         }
-        None => (None, None),
+        (Some((_, x)), Some(orig)) => {
+            let x = orig.postsolve.solution(&x);
+            let o = orig.model.objective_value(&x);
+            (Some(x), Some(o))
+        }
+        (None, _) => (None, None),
     };
     let bound = bound.filter(|b| b.is_finite()).map(|b| sign * b);
     // Never report a bound beyond the incumbent (tolerance noise).
@@ -230,6 +307,7 @@ fn outcome(
 
 fn solve(
     model: &MilpModel,
+    original: Option<Original<'_>>,
     options: &SolveOptions,
     settings: &BnbSettings,
     recorder: &mut ProgressRecorder<'_>,
@@ -238,14 +316,30 @@ fn solve(
     let p = Problem::new(model);
     let sign = p.sign;
     let Some(root) = propagated_root(&p, prop_budget(&p)) else {
-        return outcome(model, SolveStatus::Infeasible, None, None, 0, sign);
+        return outcome(
+            model,
+            original,
+            SolveStatus::Infeasible,
+            None,
+            None,
+            0,
+            sign,
+        );
     };
     let stop = Arc::new(AtomicBool::new(false));
     let deadline = recorder.deadline();
     let Some((mut p, mut root)) =
         strengthen_root(p, root, f64::INFINITY, settings, &stop, recorder)
     else {
-        return outcome(model, SolveStatus::Infeasible, None, None, 0, sign);
+        return outcome(
+            model,
+            original,
+            SolveStatus::Infeasible,
+            None,
+            None,
+            0,
+            sign,
+        );
     };
     let gap = options.relative_gap;
     let params = EvalParams {
@@ -288,6 +382,7 @@ fn solve(
     loop {
         let ctx = Context {
             model,
+            original,
             problem: &p,
             root: &root,
             prop_budget: prop_budget(&p),
@@ -295,7 +390,7 @@ fn solve(
         let mut lp = LpWorker::new(&p, Arc::clone(&stop), deadline, settings.max_lp_iterations);
         if let Some(start) = options.mip_start.as_ref().filter(|_| restarts == 0) {
             let s = ctx.mip_start(&mut lp, start);
-            take(&mut incumbent, s, recorder, sign);
+            take(&ctx, &mut incumbent, s, recorder);
         }
         let may_restart = restarts < MAX_RESTARTS && settings.probing;
         let end = root_phase(
@@ -315,13 +410,22 @@ fn solve(
             // proves the incumbent (which restarts need) optimal.
             RootEnd::Status(SolveStatus::Infeasible, n) if restarts > 0 && incumbent.is_some() => {
                 let b = incumbent.as_ref().map(|s| capped(s.0));
-                return outcome(model, SolveStatus::Optimal, incumbent, b, nodes + n, sign);
+                return outcome(
+                    model,
+                    original,
+                    SolveStatus::Optimal,
+                    incumbent,
+                    b,
+                    nodes + n,
+                    sign,
+                );
             }
             // A root "infeasible" beside a checked MIP start contradicts itself (a certificate
             // that re-checked only within its tolerances): keep the plan, claim nothing.
             RootEnd::Status(SolveStatus::Infeasible, n) if incumbent.is_some() => {
                 return outcome(
                     model,
+                    original,
                     SolveStatus::Feasible,
                     incumbent,
                     None,
@@ -334,7 +438,7 @@ fn solve(
                     SolveStatus::Infeasible | SolveStatus::Unbounded => None,
                     _ => outside.is_finite().then_some(outside),
                 };
-                return outcome(model, status, incumbent, bound, nodes + n, sign);
+                return outcome(model, original, status, incumbent, bound, nodes + n, sign);
             }
             RootEnd::Solved {
                 lp_status,
@@ -359,12 +463,20 @@ fn solve(
                         SolveStatus::NoSolution
                     };
                     let bound = (root_lp == LpStatus::Optimal).then_some(root_bound);
-                    return outcome(model, status, incumbent, bound, 1, sign);
+                    return outcome(model, original, status, incumbent, bound, 1, sign);
                 }
                 let inc_value = incumbent.as_ref().map(|s| s.0);
                 if capped(root_bound) >= cutoff(&p, gap, inc_value) {
                     let b = inc_value.map(|v| capped(root_bound).min(v));
-                    return outcome(model, SolveStatus::Optimal, incumbent, b, nodes + 1, sign);
+                    return outcome(
+                        model,
+                        original,
+                        SolveStatus::Optimal,
+                        incumbent,
+                        b,
+                        nodes + 1,
+                        sign,
+                    );
                 }
                 let root_node = Node {
                     id: 0,
@@ -456,7 +568,7 @@ fn solve(
                         SolveStatus::Infeasible | SolveStatus::Unbounded => None,
                         _ => Some(bound),
                     };
-                    return outcome(model, status, incumbent, bound, nodes, sign);
+                    return outcome(model, original, status, incumbent, bound, nodes, sign);
                 }
             }
         };
@@ -473,6 +585,7 @@ fn solve(
             let b = incumbent.as_ref().map(|s| s.0.min(outside));
             outcome(
                 model,
+                original,
                 SolveStatus::Optimal,
                 incumbent,
                 b,

@@ -311,7 +311,8 @@ fn merge(
     st.nodes += 1;
     for s in r.solutions {
         if st.inc_value().is_none_or(|i| s.0 < i) {
-            recorder.incumbent_solution(p.to_model(s.0), &s.1);
+            let (objective, x) = cfg.ctx.original_solution(&s);
+            recorder.incumbent_solution(objective, &x);
             st.incumbent = Some(s);
             st.queue.prune(cutoff(p, cfg.params.gap, st.inc_value()));
             if let (Some(wants), Some(v)) = (cfg.restart_when, st.inc_value()) {

@@ -18,6 +18,8 @@
 //! works on counts (propagation budgets), not time, so that deterministic mode stays
 //! deterministic; a stop request or deadline ends probing early with what it has (still valid).
 
+use super::cuts::base::VarBound;
+use super::cuts::clique::literal;
 use super::domain::{propagate_from, Domain};
 use super::problem::{CutRow, Problem};
 
@@ -132,6 +134,57 @@ impl Probing {
     /// Number of implications kept.
     pub fn implication_count(&self) -> usize {
         self.implications.len()
+    }
+
+    /// The variable bounds of the continuous variables that the implications give, `(lower,
+    /// upper)` per column: `b = 0 ⇒ x_j ≤ u⁰` and `b = 1 ⇒ x_j ≤ u¹` give `x_j ≤ u⁰ + (u¹ −
+    /// u⁰)·b` (and the same for lower bounds), valid for every feasible point of the root box.
+    /// Only bounds tighter than the root box at one value of `b` are returned.
+    pub fn variable_bounds(&self, p: &Problem) -> (Vec<Vec<VarBound>>, Vec<Vec<VarBound>>) {
+        let mut vlb = vec![Vec::new(); p.n];
+        let mut vub = vec![Vec::new(); p.n];
+        for imp in &self.implications {
+            let (b, j) = (imp.bin, imp.var);
+            if p.integer[j] || self.root.lb[b] == self.root.ub[b] {
+                continue;
+            }
+            let (l0, u0) = imp.zero;
+            let (l1, u1) = imp.one;
+            if u0.is_finite() && u1.is_finite() && u0.min(u1) < self.root.ub[j] {
+                vub[j].push(VarBound {
+                    bin: b,
+                    coef: u1 - u0,
+                    constant: u0,
+                });
+            }
+            if l0.is_finite() && l1.is_finite() && l0.max(l1) > self.root.lb[j] {
+                vlb[j].push(VarBound {
+                    bin: b,
+                    coef: l1 - l0,
+                    constant: l0,
+                });
+            }
+        }
+        (vlb, vub)
+    }
+
+    /// The conflicts between binaries that probing found: `b = v ⇒ b' = w` as the pair of
+    /// literals `(b = v, b' = 1 − w)` (see [`super::cuts::clique`]).
+    pub fn conflicts(&self, p: &Problem) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        for imp in &self.implications {
+            let (b, j) = (imp.bin, imp.var);
+            if !p.integer[j] || self.root.lb[j] != 0.0 || self.root.ub[j] != 1.0 {
+                continue;
+            }
+            for (value, (lo, hi)) in [(false, imp.zero), (true, imp.one)] {
+                // b = value forces j to lo == hi.
+                if lo == hi {
+                    out.push((literal(b, value), literal(j, lo < 0.5)));
+                }
+            }
+        }
+        out
     }
 
     /// Implied-bound cuts violated by the LP point `x`, most violated first, at most `max`; each

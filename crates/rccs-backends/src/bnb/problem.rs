@@ -152,6 +152,44 @@ impl Problem {
         p
     }
 
+    /// This problem without the rows from `first` on whose slack at `x` exceeds `1e-6 · (1 +
+    /// |side|)` on every finite side: cuts the LP point does not need (they are valid, so dropping
+    /// them only weakens the relaxation where they do not bind).
+    pub fn without_slack_rows(&self, first: usize, x: &[f64]) -> Problem {
+        let keep: Vec<bool> = (0..self.m)
+            .map(|i| {
+                if i < first {
+                    return true;
+                }
+                let act: f64 = self.row(i).map(|(j, v)| v * x[j]).sum();
+                let (lo, up) = (self.row_lo[i], self.row_up[i]);
+                let tight =
+                    |side: f64, slack: f64| side.is_finite() && slack <= 1e-6 * (1.0 + side.abs());
+                tight(up, up - act) || tight(lo, act - lo)
+            })
+            .collect();
+        if keep.iter().all(|&k| k) {
+            return self.clone();
+        }
+        let rows: Vec<CutRow> = (first..self.m)
+            .filter(|&i| keep[i])
+            .map(|i| CutRow {
+                entries: self.row(i).collect(),
+                lower: self.row_lo[i],
+                upper: self.row_up[i],
+            })
+            .collect();
+        let mut base = self.clone();
+        base.m = first;
+        base.row_lo.truncate(first);
+        base.row_up.truncate(first);
+        let nnz = base.row_start[first];
+        base.row_start.truncate(first + 1);
+        base.row_idx.truncate(nnz);
+        base.row_val.truncate(nnz);
+        base.with_rows(&rows)
+    }
+
     /// This problem with the objective cutoff row `c·x + offset <= cutoff` appended: for
     /// propagation and probing only (in an LP a row parallel to the objective leaves no interior
     /// to the optimal face). Every point better than `cutoff` satisfies it.

@@ -30,12 +30,14 @@
 //! afterwards are capped by it.
 
 use super::branching::Pseudocosts;
+use super::cuts::base::row_efficacy;
+use super::cuts::{Cut, CutKind, Separator};
 use super::domain::{propagate_from, reduced_cost_fixing, BoundChange, Domain};
 use super::heuristics::{Context, Solution};
 use super::lp::{LpStatus, LpWorker};
 use super::node::{cutoff, EvalParams};
 use super::probing::Probing;
-use super::problem::Problem;
+use super::problem::{CutRow, Problem, INT_TOL};
 use super::submip::{neighbourhood, search_neighbourhood};
 use super::{BnbSettings, SUB_MIP_SHARES};
 use crate::{ProgressRecorder, SolveStatus};
@@ -56,7 +58,7 @@ pub(crate) const RESTART_SHARE: f64 = 0.025;
 
 /// The share for a restart from inside the tree, which throws the tree away: HiGHS's stricter
 /// root threshold. With 2.5 % here, issue-3451 (HiGHS's test instance, 29 integers) restarted
-/// after 1, 956 and 10723 nodes on single fixings and took 11.4 s instead of 8.2 s.
+/// after 1, 956 and 10723 nodes on single fixings and took longer (measured in `docs/bnb.md`).
 pub(crate) const TREE_RESTART_SHARE: f64 = 0.1;
 
 /// Row visits allowed per propagation call.
@@ -64,16 +66,18 @@ pub(crate) fn prop_budget(p: &Problem) -> usize {
     20 * p.m.max(1) + 1000
 }
 
-/// Records a solution if it beats the incumbent.
+/// Records a solution if it beats the incumbent (and hands it to the recorder in the original
+/// model's columns).
 pub(crate) fn take(
+    ctx: &Context<'_>,
     inc: &mut Option<Solution>,
     s: Option<Solution>,
     rec: &mut ProgressRecorder<'_>,
-    sign: f64,
 ) {
     if let Some(s) = s {
         if inc.as_ref().is_none_or(|i| s.0 < i.0) {
-            rec.incumbent_solution(sign * s.0, &s.1);
+            let (objective, x) = ctx.original_solution(&s);
+            rec.incumbent_solution(objective, &x);
             *inc = Some(s);
         }
     }
@@ -161,11 +165,11 @@ pub(crate) fn root_phase(
                             .collect();
                         ctx.accept(y)
                     });
-                    take(incumbent, s, recorder, p.sign);
+                    take(ctx, incumbent, s, recorder);
                 } else {
                     let s = ctx.round(lp, root, x);
                     debug_step("rounding", lp, &s);
-                    take(incumbent, s, recorder, p.sign);
+                    take(ctx, incumbent, s, recorder);
                     // No heuristic runs once the incumbent is proven within the gap.
                     let open = |inc: &Option<Solution>| {
                         root_bound.min(outside) < cutoff(p, params.gap, inc.as_ref().map(|s| s.0))
@@ -180,13 +184,13 @@ pub(crate) fn root_phase(
                             !recorder.should_stop()
                         });
                         debug_step("pump", lp, &s);
-                        take(incumbent, s, recorder, p.sign);
+                        take(ctx, incumbent, s, recorder);
                     }
                     // The dive looks for a first solution, and after a restart for a better
                     // one on the much stronger relaxation (one_relay_wall: the first restart's
                     // dive finds 2.062468 at once, where the tree needed 287 nodes for 2.062260);
                     // it does not run on a first root whose rounding has a solution
-                    // (three_relays: its 50 LPs took 2.1 s and found nothing better). The pump
+                    // (three_relays: its 50 LPs found nothing better). The pump
                     // runs on the first root only.
                     if (restarted && open(incumbent)) || incumbent.is_none() {
                         let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
@@ -196,12 +200,11 @@ pub(crate) fn root_phase(
                         let mut go = || !recorder.should_stop();
                         let s = ctx.dive(lp, root, x, dive_lps, cut, &mut go);
                         debug_step("dive", lp, &s);
-                        take(incumbent, s, recorder, p.sign);
+                        take(ctx, incumbent, s, recorder);
                     }
                     // RENS without an incumbent, RINS with one; not after a restart, whose tree
                     // runs RINS around the same incumbent at its first node anyway
-                    // (one_relay_wall: three restart roots' RINS took 1 s each and found
-                    // nothing).
+                    // (one_relay_wall: three restart roots' RINS found nothing).
                     // A restart due anyway comes first: RINS runs on its stronger root.
                     if let Some(s) = incumbent.as_ref() {
                         checked = Some((s.0, check(incumbent)));
@@ -220,7 +223,7 @@ pub(crate) fn root_phase(
                                 &Pseudocosts::new(p.n),
                                 &mut || !recorder.should_stop(),
                             );
-                            take(incumbent, s, recorder, p.sign);
+                            take(ctx, incumbent, s, recorder);
                         }
                     }
                 }
@@ -268,8 +271,8 @@ pub(crate) struct RootDuals {
 /// restart then proves the incumbent optimal. Reduced costs of a weak root bound fix little where
 /// the cutoff row, propagated, fixes much: one_relay_wall with the adjacency heading encoding, at
 /// the root RINS's 2.113726, fixes 4 of 186 free binaries by reduced costs and 57 more by probing;
-/// the restart that follows proves the optimum after 42 nodes (about 2 s), where without it the
-/// tree did not close the last 2.7e-6 of gap in 30 s. Probing fixings count against at least
+/// the restart that follows proves the optimum after 42 nodes, where without it the tree did not
+/// close the last 2.7e-6 of gap within the time limit. Probing fixings count against at least
 /// [`TREE_RESTART_SHARE`], also at the root.
 pub(crate) fn restart_fixings(
     p: &Problem,
@@ -337,7 +340,7 @@ pub(crate) fn restart_fixings(
     }
     // Fixings that rest on probing must reach the tree's share even at the root: with 2.5 %,
     // one_relay_wall restarted on the pump's 3.115 and on the next two poor incumbents and spent
-    // its restarts before the tree (5.4 s instead of 3.0 s).
+    // its restarts before the tree.
     let probe_share = share.max(TREE_RESTART_SHARE);
     if ((newly_fixed + by_probing.len()) as f64) < probe_share * free as f64 {
         return None;
@@ -365,31 +368,52 @@ pub(crate) fn strengthen_root(
     stop: &Arc<AtomicBool>,
     recorder: &mut ProgressRecorder<'_>,
 ) -> Option<(Problem, Domain)> {
-    if !settings.probing || p.int_vars.is_empty() {
+    if p.int_vars.is_empty() {
         return Some((p, root));
     }
     let debug = log::log_enabled!(log::Level::Debug);
     let t0 = std::time::Instant::now();
-    // After a restart, probing also sees the objective cutoff: a value that forces the objective
-    // past it is refuted like any other (one_relay_wall: 48 binaries fixed instead of 11 after
-    // the first restart, and the root bound 2.0590 instead of 2.0316).
-    let with_cutoff = cutoff.is_finite().then(|| p.with_objective_cutoff(cutoff));
-    let probed = with_cutoff.as_ref().unwrap_or(&p);
-    let mut probing = Probing::run(probed, &root, &mut || !recorder.should_stop())?;
-    drop(with_cutoff);
-    if debug {
-        log::debug!(
-            "bnb probing: {} binaries probed, {} fixed, {} bounds tightened, {} implications, {:.3} s",
-            probing.probed,
-            probing.fixed,
-            probing.tightened,
-            probing.implication_count(),
-            t0.elapsed().as_secs_f64()
-        );
+    let mut probing = None;
+    let mut root = root;
+    if settings.probing {
+        // After a restart, probing also sees the objective cutoff: a value that forces the
+        // objective past it is refuted like any other (one_relay_wall: 48 binaries fixed instead
+        // of 11 after the first restart, and the root bound 2.0590 instead of 2.0316).
+        let with_cutoff = cutoff.is_finite().then(|| p.with_objective_cutoff(cutoff));
+        let probed = with_cutoff.as_ref().unwrap_or(&p);
+        let pr = Probing::run(probed, &root, &mut || !recorder.should_stop())?;
+        drop(with_cutoff);
+        if debug {
+            log::debug!(
+                "bnb probing: {} binaries probed, {} fixed, {} bounds tightened, {} implications, {:.3} s",
+                pr.probed,
+                pr.fixed,
+                pr.tightened,
+                pr.implication_count(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+        root = pr.root.clone();
+        probing = Some(pr);
     }
-    let root = probing.root.clone();
+    if settings.cut_rounds == 0 || (probing.is_none() && !settings.separation) {
+        return Some((p, root));
+    }
     let mut p = p;
+    let mut separator = settings
+        .separation
+        .then(|| Separator::new(&p, &root, probing.as_ref()));
+    if debug {
+        if let Some(sep) = &separator {
+            log::debug!("bnb separation: {} cliques", sep.clique_count());
+        }
+    }
     let max_cuts = p.n.max(50);
+    let (mut first, mut last) = (f64::NAN, f64::NAN);
+    let mut stall = 0;
+    let rows_before = p.m;
+    // The LP point of the current problem, for dropping slack cuts at the end.
+    let mut final_x: Option<Vec<f64>> = None;
     for round in 0..settings.cut_rounds {
         if recorder.should_stop() {
             break;
@@ -401,27 +425,118 @@ pub(crate) fn strengthen_root(
             settings.max_lp_iterations,
         );
         let r = lp.solve(&root);
-        let (LpStatus::Optimal, Some(x)) = (r.status, r.x.as_deref()) else {
+        drop(lp);
+        let (LpStatus::Optimal, Some(x)) = (r.status, r.x) else {
             break;
         };
-        let cuts = probing.separate(x, max_cuts);
+        // Stall control (HiGHS's root loop): a round that adds less than 0.1 % to what the cuts
+        // gained so far is a stall, and three stalls in a row end the loop.
+        let bound = r.bound;
+        if round == 0 {
+            first = bound;
+        } else if bound - first <= (last - first) * 1.001 + 1e-9 * (1.0 + bound.abs()) {
+            stall += 1;
+        } else {
+            stall = 0;
+        }
+        last = last.max(bound);
+        if !last.is_finite() {
+            last = bound;
+        }
+        let fractional = p.int_vars.iter().any(|&j| Problem::frac(x[j]) > INT_TOL);
+        if stall >= 3 || !fractional {
+            final_x = Some(x);
+            break;
+        }
+        let mut cuts: Vec<Cut> = Vec::new();
+        if let Some(pr) = probing.as_mut() {
+            for row in pr.separate(&x, max_cuts) {
+                let efficacy = row_efficacy(&row, &x);
+                cuts.push(Cut {
+                    row,
+                    efficacy,
+                    kind: CutKind::Implied,
+                });
+            }
+        }
+        if let Some(sep) = separator.as_mut() {
+            cuts.extend(sep.separate(&p, &root, &x));
+        }
+        let chosen = select_cuts(cuts, max_cuts);
         if debug {
+            let count = |k: CutKind| chosen.iter().filter(|c| c.kind == k).count();
             log::debug!(
-                "bnb cut round {round}: bound {:.9}, {} rows, {} cuts added, {:.3} s",
+                "bnb cut round {round}: bound {:.9}, {} rows, cuts added: {} implied, {} mir, {} cover, {} clique; {:.3} s",
                 p.to_model(r.bound),
                 p.m,
-                cuts.len(),
+                count(CutKind::Implied),
+                count(CutKind::Mir),
+                count(CutKind::Cover),
+                count(CutKind::Clique),
                 t0.elapsed().as_secs_f64()
             );
         }
-        if cuts.is_empty() {
+        if chosen.is_empty() {
+            final_x = Some(x);
             break;
         }
-        drop(lp);
-        p = p.with_rows(&cuts);
+        let rows: Vec<CutRow> = chosen.into_iter().map(|c| c.row).collect();
+        // The cuts of earlier rounds that this round's point leaves slack go (they are still
+        // valid; the LPs of the tree are smaller without them).
+        p = p.without_slack_rows(rows_before, &x);
+        p = p.with_rows(&rows);
+    }
+    if let Some(x) = final_x {
+        let before = p.m;
+        p = p.without_slack_rows(rows_before, &x);
+        if debug {
+            log::debug!(
+                "bnb cut loop: {} cuts kept of {}, {:.3} s",
+                p.m - rows_before,
+                before - rows_before,
+                t0.elapsed().as_secs_f64()
+            );
+        }
     }
     Some((p, root))
 }
+
+/// The cuts of one round to add: by efficacy, skipping cuts nearly parallel to one already chosen,
+/// at most `max`.
+fn select_cuts(mut cuts: Vec<Cut>, max: usize) -> Vec<Cut> {
+    cuts.sort_by(|a, b| b.efficacy.total_cmp(&a.efficacy));
+    let mut chosen: Vec<Cut> = Vec::new();
+    let norm = |r: &CutRow| r.entries.iter().map(|e| e.1 * e.1).sum::<f64>().sqrt();
+    let mut dense = std::collections::HashMap::new();
+    for c in cuts {
+        if chosen.len() >= max {
+            break;
+        }
+        let nc = norm(&c.row);
+        if nc == 0.0 {
+            continue;
+        }
+        let parallel = chosen.iter().enumerate().any(|(k, o)| {
+            let map: &std::collections::HashMap<usize, f64> = dense
+                .entry(k)
+                .or_insert_with(|| o.row.entries.iter().copied().collect());
+            let dot: f64 = c
+                .row
+                .entries
+                .iter()
+                .map(|(j, v)| v * map.get(j).copied().unwrap_or(0.0))
+                .sum();
+            dot.abs() > MAX_PARALLEL * nc * norm(&o.row)
+        });
+        if !parallel {
+            chosen.push(c);
+        }
+    }
+    chosen
+}
+
+/// Cosine above which a cut counts as parallel to one already chosen in the same round.
+const MAX_PARALLEL: f64 = 0.99;
 
 #[cfg(test)]
 mod tests {

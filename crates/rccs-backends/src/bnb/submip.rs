@@ -11,11 +11,10 @@
 //!   the ceiling of their LP value.
 //!
 //! The restricted LPs are small (fixed variables are constants in [`super::lp`]). The sub-search's
-//! nodes are not counted in the report's node count. Measured on one_relay_wall (plain, 1 thread,
-//! 30 s, 2026-12-17): with RINS every 1000 nodes the optimum 2.061407 came after 22.8 s, without
-//! sub-MIPs after 24.7 s (on a faster run of the machine); RINS every 100 nodes doubled the MIPLIB
-//! times (rgn 3.6 -> 8.6 s), which is why the default spaces them out. Deterministic: the result is
-//! a function of the box, the LP point, the incumbent and the limits only.
+//! nodes are not counted in the report's node count. The default spaces the tree's RINS runs out
+//! (every 1000 nodes): run more often they cost more than they found on the MIPLIB fixtures
+//! (measurements in `docs/bnb.md`). Deterministic: the result is a function of the box, the LP
+//! point, the incumbent and the limits only.
 
 use super::branching::{Pseudocosts, SelectParams};
 use super::domain::{propagate_from, Domain};
@@ -160,6 +159,7 @@ pub(crate) fn search_neighbourhood(
     let limits = params.sub_mip;
     let sub_ctx = Context {
         model: ctx.model,
+        original: ctx.original,
         problem: p,
         root: sub,
         prop_budget: ctx.prop_budget,
@@ -167,10 +167,9 @@ pub(crate) fn search_neighbourhood(
     // No strong branching either: the main tree's pseudocosts guide the sub-search, whose nodes
     // then cost one LP each, plus rounding at every fifth node. The incumbent handed in is the
     // main search's, usually poor against the neighbourhood's bounds, so rounding at every node
-    // while it is poor (as the main tree does) would round at all of them: one_relay_wall's
-    // first RINS (200 nodes) then took 1.45 s instead of 0.64 s and found its 2.113726 at an
-    // integral LP point all the same; every fifth node: one_relay_wall 3.0 -> 1.8 s (the same 20
-    // nodes), its adjacency formulation 2.2 -> 1.6 s, faces 6.9 -> 6.2 s, gt2 2.0 -> 1.9 s.
+    // while it is poor (as the main tree does) would round at all of them (one_relay_wall's
+    // first RINS found its 2.113726 at an integral LP point all the same; measured in
+    // `docs/bnb.md`).
     let params = EvalParams {
         dive_every: 0,
         sub_mip_every: 0,

@@ -1,0 +1,571 @@
+//! The presolve reductions, each a pass over the working copy [`Work`].
+//!
+//! Tolerances: a row or bound counts as violated (the model infeasible) only beyond
+//! `1e-6 · max(1, |side|)`, the checker's own tolerance scale, so presolve never declares
+//! infeasible what the checker would accept; a row side counts as redundant only when the bounds
+//! keep it within `1e-12` relative, so that removing it can never let a mapped-back solution
+//! violate it beyond rounding.
+
+use super::postsolve::Step;
+use super::Work;
+use std::collections::HashMap;
+
+/// Relative tolerance of infeasibility decisions.
+const INFEAS_TOL: f64 = 1e-6;
+
+/// Relative tolerance of redundancy decisions.
+const REDUNDANT_TOL: f64 = 1e-12;
+
+/// Largest ratio of coefficients a substitution may introduce.
+const MAX_SUBST_RATIO: f64 = 1e3;
+
+fn violated(value: f64, side: f64) -> bool {
+    value > side + INFEAS_TOL * side.abs().max(1.0)
+}
+
+fn redundant(value: f64, side: f64) -> bool {
+    value <= side + REDUNDANT_TOL * side.abs().max(1.0)
+}
+
+/// One round of every reduction.
+pub(crate) fn round(w: &mut Work) {
+    rows(w);
+    if w.infeasible {
+        return;
+    }
+    columns(w);
+    if w.infeasible {
+        return;
+    }
+    integer_bounds(w);
+    if w.infeasible {
+        return;
+    }
+    coefficients(w);
+    doubleton_equations(w);
+    if w.infeasible {
+        return;
+    }
+    free_column_singletons(w);
+    parallel_rows(w);
+    if w.infeasible {
+        return;
+    }
+    parallel_columns(w);
+    dominated_set_packing(w);
+}
+
+/// Empty, singleton and forcing rows, redundant sides.
+fn rows(w: &mut Work) {
+    for i in 0..w.rows.len() {
+        if !w.row_alive[i] || w.infeasible {
+            continue;
+        }
+        match w.rows[i].len() {
+            0 => {
+                if violated(0.0, w.up[i]) || violated(-0.0, -w.lo[i]) {
+                    w.infeasible = true;
+                    return;
+                }
+                w.remove_row(i);
+                continue;
+            }
+            1 => {
+                let (j, a) = w.rows[i][0];
+                let (l, u) = if a > 0.0 {
+                    (w.lo[i] / a, w.up[i] / a)
+                } else {
+                    (w.up[i] / a, w.lo[i] / a)
+                };
+                w.tighten(j, l, u);
+                w.remove_row(i);
+                continue;
+            }
+            _ => {}
+        }
+        let (min, max, min_inf, max_inf) = w.activity(i);
+        let (lo, up) = (w.lo[i], w.up[i]);
+        if (min_inf == 0 && violated(min, up)) || (max_inf == 0 && violated(-max, -lo)) {
+            w.infeasible = true;
+            return;
+        }
+        // Forcing rows: the activity can only meet the side at its extreme.
+        if min_inf == 0 && up.is_finite() && min >= up - REDUNDANT_TOL * up.abs().max(1.0) {
+            let fix: Vec<(usize, f64)> = w.rows[i]
+                .iter()
+                .map(|&(j, a)| (j, if a > 0.0 { w.lb[j] } else { w.ub[j] }))
+                .collect();
+            for (j, v) in fix {
+                w.fix_col(j, v);
+            }
+            w.remove_row(i);
+            continue;
+        }
+        if max_inf == 0 && lo.is_finite() && max <= lo + REDUNDANT_TOL * lo.abs().max(1.0) {
+            let fix: Vec<(usize, f64)> = w.rows[i]
+                .iter()
+                .map(|&(j, a)| (j, if a > 0.0 { w.ub[j] } else { w.lb[j] }))
+                .collect();
+            for (j, v) in fix {
+                w.fix_col(j, v);
+            }
+            w.remove_row(i);
+            continue;
+        }
+        if up.is_finite() && max_inf == 0 && redundant(max, up) {
+            w.up[i] = f64::INFINITY;
+            w.changed = true;
+        }
+        if lo.is_finite() && min_inf == 0 && redundant(-min, -lo) {
+            w.lo[i] = f64::NEG_INFINITY;
+            w.changed = true;
+        }
+        if !w.lo[i].is_finite() && !w.up[i].is_finite() {
+            w.remove_row(i);
+        }
+    }
+}
+
+/// Fixed and empty columns, dual fixing.
+fn columns(w: &mut Work) {
+    for j in 0..w.cols.len() {
+        if !w.col_alive[j] {
+            continue;
+        }
+        let (l, u) = (w.lb[j], w.ub[j]);
+        if l == u {
+            w.fix_col(j, l);
+            continue;
+        }
+        // Locks: can x_j move down (up) without any row getting violated?
+        let mut down_locked = false;
+        let mut up_locked = false;
+        for &(i, a) in &w.cols[j] {
+            let (lo, up) = (w.lo[i].is_finite(), w.up[i].is_finite());
+            if a > 0.0 {
+                down_locked |= lo;
+                up_locked |= up;
+            } else {
+                down_locked |= up;
+                up_locked |= lo;
+            }
+        }
+        let c = w.c[j];
+        let target = if c > 0.0 && !down_locked {
+            Some(l)
+        } else if c < 0.0 && !up_locked {
+            Some(u)
+        } else if c == 0.0 && !down_locked && l.is_finite() {
+            Some(l)
+        } else if c == 0.0 && !up_locked && u.is_finite() {
+            Some(u)
+        } else if c == 0.0 && !down_locked && !up_locked {
+            // A free column in no binding row: any value in its bounds.
+            Some(0.0f64.clamp(l, u))
+        } else {
+            None
+        };
+        // An infinite target is an unbounded direction (or an unused free column): left to the
+        // solver.
+        if let Some(v) = target.filter(|v| v.is_finite()) {
+            w.fix_col(j, v);
+            w.stats.dual_fixed += 1;
+        }
+    }
+}
+
+/// Bounds of integer columns from the activity of each row.
+fn integer_bounds(w: &mut Work) {
+    for i in 0..w.rows.len() {
+        if !w.row_alive[i] || w.infeasible {
+            continue;
+        }
+        let (min, max, min_inf, max_inf) = w.activity(i);
+        let (lo, up) = (w.lo[i], w.up[i]);
+        let entries = w.rows[i].clone();
+        for (j, a) in entries {
+            if !w.integer(j) || !w.col_alive[j] {
+                continue;
+            }
+            let (own_min, own_max) = if a > 0.0 {
+                (a * w.lb[j], a * w.ub[j])
+            } else {
+                (a * w.ub[j], a * w.lb[j])
+            };
+            let rest = |total: f64, inf: usize, own: f64| match (inf, own.is_finite()) {
+                (0, _) => Some(total - own),
+                (1, false) => Some(total),
+                _ => None,
+            };
+            let (mut l, mut u) = (f64::NEG_INFINITY, f64::INFINITY);
+            if up.is_finite() {
+                if let Some(r) = rest(min, min_inf, own_min) {
+                    let t = (up - r) / a;
+                    if a > 0.0 {
+                        u = u.min(t);
+                    } else {
+                        l = l.max(t);
+                    }
+                }
+            }
+            if lo.is_finite() {
+                if let Some(r) = rest(max, max_inf, own_max) {
+                    let t = (lo - r) / a;
+                    if a > 0.0 {
+                        l = l.max(t);
+                    } else {
+                        u = u.min(t);
+                    }
+                }
+            }
+            if l > w.lb[j] || u < w.ub[j] {
+                w.tighten(j, l, u);
+                if w.infeasible {
+                    return;
+                }
+            }
+        }
+    }
+}
+
+/// Coefficient tightening of binaries in one-sided rows (Savelsbergh's reduction).
+fn coefficients(w: &mut Work) {
+    for i in 0..w.rows.len() {
+        if !w.row_alive[i] {
+            continue;
+        }
+        let (lo, up) = (w.lo[i], w.up[i]);
+        // As a `≤` row: sign·a·x ≤ rhs.
+        let (sign, rhs) = match (lo.is_finite(), up.is_finite()) {
+            (false, true) => (1.0, up),
+            (true, false) => (-1.0, -lo),
+            _ => continue,
+        };
+        let (min, max, min_inf, max_inf) = w.activity(i);
+        let (max, inf) = if sign > 0.0 {
+            (max, max_inf)
+        } else {
+            (-min, min_inf)
+        };
+        if inf > 0 {
+            continue;
+        }
+        // A row the bounds keep satisfied is removed elsewhere; tightening needs max > rhs.
+        if max <= rhs + 1e-9 * rhs.abs().max(1.0) {
+            continue;
+        }
+        let mut rhs = rhs;
+        let mut max = max;
+        let entries = w.rows[i].clone();
+        let mut changed = false;
+        for (j, v) in entries {
+            if !w.binary(j) || !w.col_alive[j] {
+                continue;
+            }
+            let a = sign * v;
+            let tol = 1e-9 * rhs.abs().max(1.0);
+            if max <= rhs + tol {
+                break;
+            }
+            if a > 0.0 && max - a < rhs - tol {
+                // Redundant at x_j = 0: a' = a − d, rhs' = rhs − d.
+                let d = rhs - (max - a);
+                let a_new = a - d;
+                rhs -= d;
+                max -= d;
+                w.set_coef(i, j, sign * a_new);
+                changed = true;
+            } else if a < 0.0 && max + a < rhs - tol {
+                // Redundant at x_j = 1: a' = a + d.
+                let d = rhs - (max + a);
+                w.set_coef(i, j, sign * (a + d));
+                changed = true;
+            }
+        }
+        if changed {
+            if sign > 0.0 {
+                w.up[i] = rhs;
+            } else {
+                w.lo[i] = -rhs;
+            }
+            w.stats.coefs_tightened += 1;
+        }
+    }
+}
+
+/// Equations with two columns: one column is substituted out.
+fn doubleton_equations(w: &mut Work) {
+    for i in 0..w.rows.len() {
+        if !w.row_alive[i] || w.rows[i].len() != 2 || w.lo[i] != w.up[i] {
+            continue;
+        }
+        let rhs = w.up[i];
+        let [(j0, a0), (j1, a1)] = [w.rows[i][0], w.rows[i][1]];
+        // Eliminate a continuous column if there is one; two integers only when the
+        // substitution keeps integrality (x_j = c/a − (b/a)·x_k with integral ratios).
+        let integral = |v: f64| (v - v.round()).abs() <= 1e-9 * v.abs().max(1.0);
+        let pick =
+            |(j, a): (usize, f64), (k, b): (usize, f64)| -> Option<(usize, f64, usize, f64)> {
+                if !w.integer(j) || (w.integer(k) && integral(rhs / a) && integral(b / a)) {
+                    Some((j, a, k, b))
+                } else {
+                    None
+                }
+            };
+        let Some((j, a, k, b)) = pick((j0, a0), (j1, a1)).or_else(|| pick((j1, a1), (j0, a0)))
+        else {
+            continue;
+        };
+        let ratio = (b / a).abs();
+        if !(1.0 / MAX_SUBST_RATIO..=MAX_SUBST_RATIO).contains(&ratio) {
+            continue;
+        }
+        // x_j = rhs/a − (b/a)·x_k; x_j's bounds become bounds of x_k.
+        let (c0, t) = (rhs / a, -b / a);
+        let (l, u) = (w.lb[j], w.ub[j]);
+        // l ≤ c0 + t·x_k ≤ u.
+        let (kl, ku) = if t > 0.0 {
+            ((l - c0) / t, (u - c0) / t)
+        } else {
+            ((u - c0) / t, (l - c0) / t)
+        };
+        w.tighten(k, kl, ku);
+        if w.infeasible {
+            return;
+        }
+        w.substitute(j, i, c0, &[(k, t)]);
+    }
+}
+
+/// Continuous columns in a single equation whose row implies their bounds: solved from the row.
+fn free_column_singletons(w: &mut Work) {
+    for j in 0..w.cols.len() {
+        if !w.col_alive[j] || w.integer(j) || w.cols[j].len() != 1 {
+            continue;
+        }
+        let (i, a) = w.cols[j][0];
+        if !w.row_alive[i] || w.lo[i] != w.up[i] || w.rows[i].len() < 2 {
+            continue;
+        }
+        let rhs = w.up[i];
+        // Activity range of the rest of the row.
+        let (mut rmin, mut rmax) = (0.0, 0.0);
+        let mut max_ratio = 0.0f64;
+        for &(k, v) in &w.rows[i] {
+            if k == j {
+                continue;
+            }
+            let (lo, hi) = if v > 0.0 {
+                (v * w.lb[k], v * w.ub[k])
+            } else {
+                (v * w.ub[k], v * w.lb[k])
+            };
+            rmin += lo;
+            rmax += hi;
+            max_ratio = max_ratio.max((v / a).abs());
+        }
+        if !rmin.is_finite() || !rmax.is_finite() || max_ratio > MAX_SUBST_RATIO {
+            continue;
+        }
+        // x_j = (rhs − rest)/a lies in this range.
+        let (p, q) = ((rhs - rmax) / a, (rhs - rmin) / a);
+        let (il, iu) = (p.min(q), p.max(q));
+        let tol = |v: f64| 1e-9 * v.abs().max(1.0);
+        if il < w.lb[j] - tol(w.lb[j]) || iu > w.ub[j] + tol(w.ub[j]) {
+            continue;
+        }
+        let terms: Vec<(usize, f64)> = w.rows[i]
+            .iter()
+            .filter(|e| e.0 != j)
+            .map(|&(k, v)| (k, -v / a))
+            .collect();
+        w.substitute(j, i, rhs / a, &terms);
+    }
+}
+
+/// A row's entries scaled so that the first (by column) is 1, as a hashable key, with the scale.
+fn normalized(entries: &[(usize, f64)]) -> Option<(Vec<(usize, u64)>, f64)> {
+    let mut e = entries.to_vec();
+    e.sort_unstable_by_key(|x| x.0);
+    let s = e.first()?.1;
+    // Rounded to 1e-10 relative so that equal ratios from different rows meet.
+    let key = e
+        .iter()
+        .map(|&(j, v)| {
+            let r = v / s;
+            (j, ((r * 1e10).round() as i64) as u64)
+        })
+        .collect();
+    Some((key, s))
+}
+
+/// Parallel rows: kept once, with the tightest sides.
+fn parallel_rows(w: &mut Work) {
+    let mut seen: HashMap<Vec<(usize, u64)>, (usize, f64)> = HashMap::new();
+    for i in 0..w.rows.len() {
+        if !w.row_alive[i] || w.rows[i].len() < 2 {
+            continue;
+        }
+        let Some((key, s)) = normalized(&w.rows[i]) else {
+            continue;
+        };
+        match seen.get(&key).copied() {
+            None => {
+                seen.insert(key, (i, s));
+            }
+            Some((k, sk)) => {
+                // row_i = (s/sk)·row_k: its sides in row k's scale.
+                let r = s / sk;
+                let (l, u) = if r > 0.0 {
+                    (w.lo[i] / r, w.up[i] / r)
+                } else {
+                    (w.up[i] / r, w.lo[i] / r)
+                };
+                let lo = w.lo[k].max(l);
+                let up = w.up[k].min(u);
+                if lo > up {
+                    if violated(lo, up) {
+                        w.infeasible = true;
+                        return;
+                    }
+                    let mid = 0.5 * (lo + up);
+                    (w.lo[k], w.up[k]) = (mid, mid);
+                } else {
+                    (w.lo[k], w.up[k]) = (lo, up);
+                }
+                w.remove_row(i);
+                w.stats.parallel_rows += 1;
+            }
+        }
+    }
+}
+
+/// Parallel columns with proportional costs: merged (continuous pairs, or integer pairs with
+/// scale 1), split back by postsolve.
+fn parallel_columns(w: &mut Work) {
+    let mut seen: HashMap<Vec<(usize, u64)>, (usize, f64)> = HashMap::new();
+    for j in 0..w.cols.len() {
+        if !w.col_alive[j] || w.cols[j].is_empty() {
+            continue;
+        }
+        let Some((key, s)) = normalized(&w.cols[j]) else {
+            continue;
+        };
+        let Some((k, sk)) = seen.get(&key).copied() else {
+            seen.insert(key, (j, s));
+            continue;
+        };
+        if !w.col_alive[k] {
+            seen.insert(key, (j, s));
+            continue;
+        }
+        // col_j = r·col_k.
+        let r = s / sk;
+        let cost_ok = (w.c[j] - r * w.c[k]).abs()
+            <= 1e-12 * (w.c[j].abs() + w.c[k].abs()).max(1e-300)
+            || (w.c[j] == 0.0 && w.c[k] == 0.0);
+        let both_int = w.integer(j) && w.integer(k);
+        let both_cont = !w.integer(j) && !w.integer(k);
+        if !cost_ok || !(both_cont || (both_int && r == 1.0)) {
+            continue;
+        }
+        // y = x_k + r·x_j takes column k's entries and cost.
+        let (lk, uk, lj, uj) = (w.lb[k], w.ub[k], w.lb[j], w.ub[j]);
+        let (yl, yu) = if r > 0.0 {
+            (lk + r * lj, uk + r * uj)
+        } else {
+            (lk + r * uj, uk + r * lj)
+        };
+        w.steps.push(Step::Merged {
+            col: k,
+            other: j,
+            scale: r,
+            col_bounds: (lk, uk),
+            other_bounds: (lj, uj),
+            integral: both_int,
+        });
+        if both_int {
+            w.kind[k] = rccs_ir::VarKind::Integer;
+        }
+        w.lb[k] = if yl.is_nan() { f64::NEG_INFINITY } else { yl };
+        w.ub[k] = if yu.is_nan() { f64::INFINITY } else { yu };
+        w.c[j] = 0.0;
+        w.col_alive[j] = false;
+        let entries = std::mem::take(&mut w.cols[j]);
+        for (i, _) in entries {
+            w.rows[i].retain(|e| e.0 != j);
+        }
+        w.stats.cols_removed += 1;
+        w.stats.parallel_cols += 1;
+        w.changed = true;
+    }
+}
+
+/// The set-packing form of row `i`: `Σ_{S} x_j ≤ 1` over binaries with equal coefficients, as
+/// (columns sorted, is an equation).
+fn set_packing(w: &Work, i: usize) -> Option<(Vec<usize>, bool)> {
+    let e = &w.rows[i];
+    let a = e.first()?.1;
+    if e.len() < 2 || e.iter().any(|&(j, v)| v != a || !w.binary(j)) {
+        return None;
+    }
+    let (lo, up) = if a > 0.0 {
+        (w.lo[i] / a, w.up[i] / a)
+    } else {
+        (w.up[i] / a, w.lo[i] / a)
+    };
+    if !(1.0..2.0).contains(&up) || lo > 1.0 {
+        return None;
+    }
+    let mut cols: Vec<usize> = e.iter().map(|x| x.0).collect();
+    cols.sort_unstable();
+    Some((cols, (1.0 - 1e-9..=1.0).contains(&lo)))
+}
+
+/// Set-packing inequalities whose clique lies in another set-packing row (inequality or
+/// equation): removed.
+fn dominated_set_packing(w: &mut Work) {
+    let packs: Vec<Option<(Vec<usize>, bool)>> = (0..w.rows.len())
+        .map(|i| {
+            if w.row_alive[i] {
+                set_packing(w, i)
+            } else {
+                None
+            }
+        })
+        .collect();
+    let mut mark = vec![false; w.cols.len()];
+    for i in 0..w.rows.len() {
+        let Some((cols, eq)) = &packs[i] else {
+            continue;
+        };
+        if *eq || !w.row_alive[i] {
+            continue;
+        }
+        // Candidate supersets share the member with the fewest rows.
+        let Some(&pivot) = cols.iter().min_by_key(|&&j| w.cols[j].len()) else {
+            continue;
+        };
+        for &j in cols {
+            mark[j] = true;
+        }
+        let dominated = w.cols[pivot].iter().any(|&(k, _)| {
+            k != i
+                && w.row_alive[k]
+                && packs[k].as_ref().is_some_and(|(ck, _)| {
+                    ck.len() >= cols.len()
+                        && (ck.len() > cols.len()
+                            || k < i
+                            || packs[k].as_ref().is_some_and(|p| p.1))
+                        && ck.iter().filter(|&&c| mark[c]).count() == cols.len()
+                })
+        });
+        for &j in cols {
+            mark[j] = false;
+        }
+        if dominated {
+            w.remove_row(i);
+            w.stats.dominated_rows += 1;
+        }
+    }
+}
