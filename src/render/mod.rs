@@ -1,6 +1,6 @@
-//! Figures of a plan for people, as SVG text: trajectories, per-step snapshots, headings, solve traces.
+//! Figures of a plan for people, as SVG text: trajectories, per-step snapshots, headings, solve traces, and the closed-loop simulation's tracking, chain and error histogram.
 //!
-//! Four functions, each returning the SVG document as a `String`:
+//! Functions each returning the SVG document as a `String`:
 //!
 //! | function | figure | like the paper's |
 //! |---|---|---|
@@ -8,6 +8,9 @@
 //! | [`snapshots_svg`] | one panel per step k = 0..=N̄ (grid layout, titled `k = …, t = … s`): robots as oriented squares, every transmitter's light-cone polytope and its shrunk polytope, the step's links, obstacles, targets | Fig. 3 |
 //! | [`headings_svg`] | the commanded heading of every robot over time (degrees, step lines), one chart per robot | Fig. 4 |
 //! | [`trace_svg`], [`trace_svg_with_axis`] | incumbent and dual bound of a solve over time | — |
+//! | [`tracking_svg`] | a closed-loop simulation (`rccs_sim`): planned (dashed) against simulated (solid) paths, obstacles, targets, collision and margin rings, the max tracking error beside the paper's 0.078 m | Fig. 2a (commanded and followed) |
+//! | [`chain_svg`] | each planned link's state over time in the simulation (held, failed, not planned) and the chain's, with the sample instants and rotation windows | Fig. 3 (kT + Δt) |
+//! | [`error_histogram_svg`] | the Monte-Carlo runs' maximum tracking errors, the paper's 0.078 m marked | — |
 //!
 //! The geometric figures have equal scales on x and y (one metre is the same number of pixels
 //! both ways) and y pointing up, as in the scenario's coordinates.
@@ -84,10 +87,12 @@
 
 mod charts;
 mod scene;
+mod simulation;
 mod snapshots;
 mod trajectories;
 
 pub use charts::{headings_svg, trace_svg, trace_svg_with_axis, TimeAxis};
+pub use simulation::{chain_svg, error_histogram_svg, tracking_svg};
 pub use snapshots::snapshots_svg;
 pub use trajectories::trajectories_svg;
 
@@ -157,6 +162,12 @@ pub enum RenderError {
     /// The chart library reported an error.
     #[error("chart drawing failed: {0}")]
     Chart(String),
+    /// A simulation figure needs the recorded trace of the first run, and the report has none.
+    #[error("the simulation report has no recorded trace to draw")]
+    NoSimulationTrace,
+    /// The error histogram needs a Monte-Carlo series (more than one run).
+    #[error("the simulation report has a single run: no error histogram to draw")]
+    SingleRun,
 }
 
 /// A plan checked against its scenario, with the derived geometry every figure needs.
@@ -302,35 +313,5 @@ pub(crate) fn agent_colour(scenario: &Scenario, i: usize) -> &'static str {
         Some(Role::Base) => "#404040",
         Some(Role::Leader) => "#d62728",
         _ => RELAYS[i.saturating_sub(1) % RELAYS.len()],
-    }
-}
-
-/// A number for people: integers without decimals, others with up to `decimals` decimals and
-/// no trailing zeros (`8`, `0.5`, `2.25`).
-pub(crate) fn fmt_num(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::fmt_num;
-
-    #[test]
-    fn numbers_for_people() {
-        assert_eq!(fmt_num(8.0, 2), "8");
-        assert_eq!(fmt_num(0.5, 2), "0.5");
-        assert_eq!(fmt_num(2.254, 2), "2.25");
-        assert_eq!(fmt_num(-0.0001, 2), "0");
-        assert_eq!(fmt_num(12.0, 0), "12");
     }
 }

@@ -150,7 +150,12 @@ fn bad_values_name_the_field() {
 
 #[test]
 fn unknown_backend_lists_the_compiled_in_ones() {
-    let err = error_of(&GOOD.replace(r#"backends = ["all"]"#, r#"backends = ["highs", "gurobi"]"#));
+    // The first entry is a backend of this build (HiGHS need not be one), the second unknown.
+    let first = BackendKind::ALL[0].as_str();
+    let err = error_of(&GOOD.replace(
+        r#"backends = ["all"]"#,
+        &format!(r#"backends = ["{first}", "gurobi"]"#),
+    ));
     let msg = err.to_string();
     assert_eq!(err.field(), Some("runs[0].backends[1]"), "{msg}");
     assert!(msg.contains("gurobi"), "{msg}");
@@ -160,14 +165,21 @@ fn unknown_backend_lists_the_compiled_in_ones() {
 }
 
 #[test]
+#[cfg_attr(
+    all(
+        feature = "highs",
+        feature = "cbc",
+        feature = "good_lp",
+        feature = "bnb"
+    ),
+    ignore = "every backend is compiled in: none can be missing (runs in single-backend builds)"
+)]
 fn missing_backend_is_an_error_or_skipped() {
     let compiled: Vec<&str> = BackendKind::ALL.iter().map(|k| k.as_str()).collect();
-    let Some(missing) = ["highs", "cbc", "microlp", "bnb"]
+    let missing = ["highs", "cbc", "microlp", "bnb"]
         .into_iter()
         .find(|b| !compiled.contains(b))
-    else {
-        return; // every backend is compiled in: nothing can be missing
-    };
+        .expect("a build without every backend misses one");
     let with = |extra: &str| {
         GOOD.replace(
             r#"backends = ["all"]"#,

@@ -1,13 +1,17 @@
 //! `rccs plan`: validate, formulate, solve (staged pipeline), decode, verify, and write the plan,
 //! the reports and the figures.
 
-use crate::args::{describe_formulation, num, opt_num, opt_pct, FormulationArgs, SolverArgs};
+use crate::args::{describe_formulation, FormulationArgs, SolverArgs};
 use crate::commands::{load_scenario, pipeline_error, safe_dir_name};
 use crate::exit::{CliError, Exit, OrExit};
 use crate::progress::{Progress, ProgressMode};
-use crate::report::{plan_markdown, violation_records, PlanInputs, PlanReport};
+use crate::report::{plan_markdown, PlanReport};
 use clap::Args;
-use rccs::pipeline::{run_pipeline, PipelineOptions, PipelineOutcome, Strategy};
+use rccs::model::fmt::{num, opt_num, opt_pct};
+use rccs::pipeline::{
+    check_share, run_pipeline, PipelineOptions, PlanOutcome, PlanSettings, Strategy,
+    ViolationRecord,
+};
 use rccs::plan::Plan;
 use rccs::render::{headings_svg, snapshots_svg, trace_svg, trajectories_svg, RenderError};
 use rccs::scenario::Scenario;
@@ -56,6 +60,10 @@ pub struct PlanArgs {
     /// Print only the final summary (no live progress).
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Also simulate the verified plan (`rccs simulate` with its defaults: K_p = 6.5, dt = 5 ms,
+    /// no noise) and write its files into the same directory.
+    #[arg(long)]
+    pub simulate: bool,
     /// Seconds between progress lines when stdout is not a terminal.
     #[arg(long, value_name = "S", default_value_t = 5.0, hide = true)]
     pub progress_interval: f64,
@@ -89,7 +97,7 @@ struct RejectedPlan<'a> {
     verified: bool,
     note: &'static str,
     recomputed_objective: f64,
-    violations: Vec<crate::report::ViolationRecord>,
+    violations: Vec<ViolationRecord>,
     plan: &'a Plan,
 }
 
@@ -99,23 +107,17 @@ fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
     })
 }
 
-/// A share of the time limit must lie in the open interval (0, 1); the error names the flag.
-fn check_share(flag: &str, value: f64) -> Result<(), CliError> {
-    if value > 0.0 && value < 1.0 {
-        Ok(())
-    } else {
-        Err(CliError::bad_input(format!(
-            "{flag} must lie in (0, 1), got {value}"
-        )))
-    }
+/// A share of the time limit ([`check_share`]); the error names the flag.
+fn share_flag(flag: &str, value: f64) -> Result<(), CliError> {
+    check_share(value).map_err(|e| CliError::bad_input(format!("{flag} {e}")))
 }
 
 /// Runs `rccs plan`.
 pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
-    check_share("--restricted-share", args.restricted_share)?;
-    check_share("--probe-share", args.probe_share)?;
+    share_flag("--restricted-share", args.restricted_share)?;
+    share_flag("--probe-share", args.probe_share)?;
     let scenario = load_scenario(&args.scenario)?;
-    let formulation = args.formulation.options();
+    let formulation = args.formulation.options(&scenario);
     formulation.validate().or_exit(Exit::BadInput)?;
     let options = PipelineOptions {
         backend: args.solver.backend,
@@ -139,7 +141,10 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     std::fs::create_dir_all(&out).or_exit_with(Exit::BadInput, || {
         format!("cannot create the output directory {}", out.display())
     })?;
-    for f in OUTPUT_FILES {
+    for f in OUTPUT_FILES
+        .iter()
+        .chain(&crate::commands::simulate::OUTPUT_FILES)
+    {
         let p = out.join(f);
         if p.is_file() {
             std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
@@ -175,28 +180,22 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     progress.finish();
     let outcome = result.map_err(|e| pipeline_error(e, &args.scenario))?;
 
-    let inputs = PlanInputs {
-        scenario: scenario.name.clone(),
-        scenario_file: args.scenario.display().to_string(),
-        time_limit_s: args.solver.time_limit.as_secs_f64(),
-        relative_gap: args.solver.gap,
-        threads: args.solver.threads as usize,
-        seed: args.solver.seed,
-        strategy: args.strategy,
-        portfolio: args.portfolio as usize,
-        restricted_share: args.restricted_share,
-        probe_share: args.probe_share,
-        formulation,
-        sampling_period: scenario.params.sampling_period,
-    };
-    write_outputs(&scenario, &outcome, &inputs, &out)
+    let settings = PlanSettings::new(&scenario.name, &options);
+    let scenario_file = args.scenario.display().to_string();
+    let exit = write_outputs(&scenario, &outcome, &settings, scenario_file, &out)?;
+    if let (true, Some(plan)) = (args.simulate, &outcome.plan) {
+        let options = rccs::sim::SimOptions::default();
+        crate::commands::simulate::simulate_into(&scenario, plan, "plan.json", &options, &out)?;
+    }
+    Ok(exit)
 }
 
 /// Writes every output file, prints the summary and picks the exit code.
 fn write_outputs(
     scenario: &Scenario,
-    outcome: &PipelineOutcome,
-    inputs: &PlanInputs,
+    outcome: &PlanOutcome,
+    settings: &PlanSettings,
+    scenario_file: String,
     out: &Path,
 ) -> Result<Exit, CliError> {
     let mut files: Vec<String> = Vec::new();
@@ -244,11 +243,10 @@ fn write_outputs(
         }
     };
     files.extend(["report.json".to_string(), "report.md".to_string()]);
-    let report = PlanReport::new(outcome, inputs, files);
+    let report = PlanReport::new(outcome, settings, scenario_file, files);
     write_file(&out.join("report.json"), &report.to_json())?;
     let md = plan_markdown(
         &report,
-        outcome,
         scenario,
         outcome.plan.as_ref(),
         &figures,
@@ -256,7 +254,7 @@ fn write_outputs(
     );
     write_file(&out.join("report.md"), &md)?;
 
-    print_summary(&report, outcome, out, &figures, trace_written);
+    print_summary(outcome, settings, out, &figures, trace_written);
 
     for p in &problems {
         eprintln!("error: {p}");
@@ -297,7 +295,7 @@ fn write_rejected(path: &Path, plan: &Plan, report: &VerifyReport) -> Result<(),
         verified: false,
         note: "this plan FAILED verification; it is not a valid plan",
         recomputed_objective: report.recomputed_objective,
-        violations: violation_records(report),
+        violations: ViolationRecord::list(report),
         plan,
     };
     let text = serde_json::to_string_pretty(&doc).or_exit(Exit::Internal)?;
@@ -306,30 +304,30 @@ fn write_rejected(path: &Path, plan: &Plan, report: &VerifyReport) -> Result<(),
 
 /// The final summary (printed even with `--quiet`): result, where the files and figures are.
 fn print_summary(
-    report: &PlanReport,
-    outcome: &PipelineOutcome,
+    outcome: &PlanOutcome,
+    settings: &PlanSettings,
     out: &Path,
     figures: &[(&str, &str)],
     trace_written: bool,
 ) {
     let dir = out.display();
-    let head = match (report.verified, report.horizon, report.mission_time_s) {
+    let head = match (outcome.verified, outcome.horizon, outcome.mission_time_s) {
         (true, Some(n), Some(t)) => format!(
             "{} plan, objective {} (bound {}, gap {}), N = {n} steps ({} s), verified",
-            report.status,
-            opt_num(report.objective, 6),
-            opt_num(report.bound, 6),
-            opt_pct(report.gap),
+            outcome.status,
+            opt_num(outcome.objective, 6),
+            opt_num(outcome.bound, 6),
+            opt_pct(outcome.gap),
             num(t, 3)
         ),
-        _ if !report.violations.is_empty() => format!(
+        _ if outcome.has_rejected_plan() => format!(
             "{}: the solver's plan FAILED verification ({} violation(s))",
-            report.status,
-            report.violations.len()
+            outcome.status,
+            outcome.violations.len()
         ),
-        _ => format!("{}: no plan", report.status),
+        _ => format!("{}: no plan", outcome.status),
     };
-    println!("{}: {head}", report.scenario);
+    println!("{}: {head}", settings.scenario);
     let phases: Vec<String> = outcome
         .phases
         .iter()
@@ -344,13 +342,13 @@ fn print_summary(
         .collect();
     println!(
         "  {} in {} s{}{}; phases: {}",
-        report.backend,
-        num(report.time_s, 2),
-        report.time_to_first_s.map_or(String::new(), |t| format!(
+        outcome.backend,
+        num(outcome.time_s, 2),
+        outcome.time_to_first_s.map_or(String::new(), |t| format!(
             " (first verified plan after {} s)",
             num(t, 2)
         )),
-        report
+        outcome
             .nodes
             .map_or(String::new(), |n| format!(", {n} nodes")),
         if phases.is_empty() {
@@ -359,10 +357,10 @@ fn print_summary(
             phases.join(", ")
         }
     );
-    if report.verified {
+    if outcome.verified {
         println!("  plan     {dir}/plan.json, plan.csv");
     }
-    if !report.violations.is_empty() {
+    if outcome.has_rejected_plan() {
         println!("  rejected {dir}/plan.rejected.json");
     }
     println!("  report   {dir}/report.md, report.json");

@@ -12,9 +12,18 @@
 //!   segment, each outside the obstacle through one of its faces (one binary per point and face).
 //!
 //! Directions that no position in the endpoints' bounds can satisfy are not created.
+//!
+//! With [`LinkWindow::Rotation`] (the default) the separating line a safe encoding picks for a pair
+//! at step k < N̄ must also have both ends beyond it at kT + Δt, after the rotation window (rows
+//! `los_dt_*`, the positions from [`super::segments::window_point`]): the link's line of sight
+//! stays clear through the turn. `sampled` (unsafe) gets no such rows.
 
 use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
-use super::{grid_directions, ConstraintFamily, FormulationContext, FormulationError, LosEncoding};
+use super::segments::{combine, window_fraction, window_point};
+use super::{
+    grid_directions, ConstraintFamily, FormulationContext, FormulationError, InitialCheck,
+    LinkWindow, LosEncoding,
+};
 use crate::geometry::{ConvexPolygon, Vec2};
 use crate::ir::{VarId, VarKind};
 use crate::scenario::Scenario;
@@ -64,6 +73,46 @@ impl ConstraintFamily for LineOfSight {
         "line_of_sight"
     }
 
+    /// The chosen encoding must represent the segment between the k = 0 poses: some separating
+    /// line of the direction set with both ends beyond it, or every sampled point outside.
+    fn check_initial_link(
+        &self,
+        check: &InitialCheck<'_>,
+        from: usize,
+        to: usize,
+    ) -> Result<(), String> {
+        let (s, los) = (check.scenario, check.options.los);
+        let (ri, rj) = (s.agents[from].position, s.agents[to].position);
+        for (c, obstacle) in s.obstacles.iter().enumerate() {
+            match separating_directions(s, obstacle, los) {
+                Some(dirs) => {
+                    if !dirs
+                        .iter()
+                        .any(|&(u, h)| u.dot(&ri) >= h - 1e-9 && u.dot(&rj) >= h - 1e-9)
+                    {
+                        return Err(format!(
+                            "no separating line of the {los:?} LOS encoding has both ends beyond obstacles[{c}]"
+                        ));
+                    }
+                }
+                None => {
+                    if let LosEncoding::Sampled { points } = los {
+                        for t in 1..=points {
+                            let lam = t as f64 / (points + 1) as f64;
+                            let p = ri * (1.0 - lam) + rj * lam;
+                            if obstacle.signed_distance(p) < -1e-9 {
+                                return Err(format!(
+                                    "sampled point {t} of {points} lies inside obstacles[{c}]"
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
         let s = ctx.scenario;
         let enc = ctx.options.los;
@@ -71,6 +120,8 @@ impl ConstraintFamily for LineOfSight {
         let b = &mut *ctx.builder;
         let v = &*ctx.vars;
         let pairs = linkable_pairs(v.link.keys().copied());
+        let window = ctx.options.links == LinkWindow::Rotation && v.lead.len() == v.n_agents;
+        let lambda = window_fraction(s);
         for (c, obstacle) in s.obstacles.iter().enumerate() {
             let dirs = separating_directions(s, obstacle, enc);
             for &(pa, pb) in &pairs {
@@ -111,6 +162,20 @@ impl ConstraintFamily for LineOfSight {
                                         h,
                                         &[Indicator::on(lam)],
                                     )?;
+                                }
+                                if window && k < v.steps {
+                                    // The same line separates the ends reached at kT + Δt.
+                                    for (e, &agent) in [pa, pb].iter().enumerate() {
+                                        let (px, py) = window_point(v, agent, k, lambda);
+                                        add_indicator_ge(
+                                            b,
+                                            format!("los_dt_{tag}_{ui}_{e}"),
+                                            f,
+                                            &combine(&[(&px, u.x), (&py, u.y)]),
+                                            h,
+                                            &[Indicator::on(lam)],
+                                        )?;
+                                    }
                                 }
                                 chosen.push((lam, 1.0));
                             }

@@ -12,55 +12,71 @@
 //! | `light_cone` | [`cone`] | `const:cone` + rotation compensation |
 //! | `line_of_sight` | [`los`] | `const:LOS` |
 //! | `no_facing` | [`facing`] | `const:front_1`, `const:front_2` |
-//! | `collision` | [`collision`] | `eq:freeSpace`, `const:freeSpace` |
+//! | `collision` | [`collision`], [`segments`] | `eq:freeSpace`, `const:freeSpace`; by default over every step's segment, not only at kT (issue 20) |
 //! | `targets` | [`targets`] | `const:target_1`, `const:target_2` |
 //! | `cost` | [`cost`] | `eq:cost` |
 //!
 //! Every big-M row gets its own smallest valid M ([`bigm`]); no global M exists.
 //!
-//! # Adding a constraint family
+//! # Changing the formulation: the families are the extension point
 //!
-//! A researcher adds a family by implementing [`ConstraintFamily`] and passing it to
-//! [`formulate_with`]; it runs after the built-in families and can use every shared variable. This one
-//! keeps the leader at least 0.5 m from the base at every step (a polygonal keep-out: the leader must
-//! be beyond one side of a square around the base):
+//! A [`ConstraintFamily`] owns everything about its constraints: the variables and rows it adds, the
+//! check that the fixed k = 0 data is representable by its rows, and its part of decoding a solution
+//! into a [`Plan`](crate::plan::Plan) and encoding a plan into a solution. A [`FamilySet`] is the
+//! ordered list [`formulate_with`] (or [`FamilySet::formulate`]) runs: [`FamilySet::builtin`] is the
+//! table above; [`FamilySet::replace`] swaps a family for a variant in the same position,
+//! [`FamilySet::without`] switches one off (`without("no_facing")`) and [`FamilySet::with`] appends a
+//! new one, which runs last and can use every shared [`Variables`] column.
+//!
+//! A researcher's new family (relays never enter a convex keep-out zone, and may not start in it) and
+//! a built-in family swapped for a variant (collision rows with 5 cm more safety margin):
 //!
 //! ```
-//! use rccs_model::formulation::{bigm, formulate_with, ConstraintFamily, FormulationContext,
-//!     FormulationError, FormulationOptions};
-//! use rccs_model::ir::VarKind;
-//! use rccs_model::scenario::Scenario;
+//! use rccs_model::formulation::{bigm::*, collision::Collision, *};
+//! use rccs_model::{geometry::ConvexPolygon, ir::VarKind, scenario::Scenario};
 //!
-//! struct LeaderKeepOut { half_side: f64 }
-//!
-//! impl ConstraintFamily for LeaderKeepOut {
-//!     fn name(&self) -> &str { "leader_keep_out" }
+//! struct RelayKeepOut(ConvexPolygon); // a new family
+//! impl ConstraintFamily for RelayKeepOut {
+//!     fn name(&self) -> &str { "relay_keep_out" }
+//!     fn check_initial_data(&self, c: &InitialCheck<'_>) -> Result<(), FormulationError> {
+//!         c.scenario.relay_indices().find(|&i| self.0.contains(c.scenario.agents[i].position, 0.0)).map_or(Ok(()),
+//!             |i| Err(FormulationError::InitialDataRejected(format!("{} starts in the zone", c.scenario.agent_label(i)))))
+//!     }
 //!     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
 //!         let f = ctx.builder.family(self.name());
-//!         let (leader, base) = (ctx.scenario.leader_index(), ctx.scenario.agents[0].position);
-//!         for k in 1..=ctx.vars.steps {
-//!             let (x, y) = (ctx.vars.rx[leader][k], ctx.vars.ry[leader][k]);
-//!             // four sides: x >= bx + h, x <= bx - h, y >= by + h, y <= by - h
-//!             let sides = [(x, 1.0, base.x + self.half_side), (x, -1.0, -(base.x - self.half_side)),
-//!                          (y, 1.0, base.y + self.half_side), (y, -1.0, -(base.y - self.half_side))];
-//!             let mut any = Vec::new();
-//!             for (s, &(v, sign, rhs)) in sides.iter().enumerate() {
-//!                 let b = ctx.builder.add_var(format!("keepout_{k}_{s}"), 0.0, 1.0, VarKind::Binary, f);
-//!                 bigm::add_indicator_ge(ctx.builder, format!("keepout_{k}_{s}_row"), f,
-//!                     &[(v, sign)], rhs, &[bigm::Indicator::on(b)])?;
+//!         for (i, k) in ctx.scenario.relay_indices().flat_map(|i| (1..=ctx.vars.steps).map(move |k| (i, k))) {
+//!             let mut any = Vec::new(); // beyond at least one side h of the zone: n·r ≥ offset
+//!             for (e, h) in self.0.half_spaces().iter().enumerate() {
+//!                 let b = ctx.builder.add_var(format!("bkeep_{i}_{k}_{e}"), 0.0, 1.0, VarKind::Binary, f);
+//!                 let terms = [(ctx.vars.rx[i][k], h.normal.x), (ctx.vars.ry[i][k], h.normal.y)];
+//!                 add_indicator_ge(ctx.builder, format!("keep_{i}_{k}_{e}"), f, &terms, h.offset, &[Indicator::on(b)])?;
 //!                 any.push((b, 1.0));
 //!             }
-//!             ctx.builder.add_row(format!("keepout_{k}_any"), f, &any, 1.0, f64::INFINITY);
+//!             ctx.builder.add_row(format!("keep_any_{i}_{k}"), f, &any, 1.0, f64::INFINITY);
 //!         }
 //!         Ok(())
 //!     }
 //! }
-//!
-//! let scenario = Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/paper_4x3.toml")).unwrap();
-//! let extra = LeaderKeepOut { half_side: 0.5 };
-//! let f = formulate_with(&scenario, &FormulationOptions::default(), &[&extra]).unwrap();
-//! assert!(f.model.families().iter().any(|n| n == "leader_keep_out"));
+//! struct WideCollision; // a variant of a built-in: its rows for a 5 cm wider safety margin
+//! impl ConstraintFamily for WideCollision {
+//!     fn name(&self) -> &str { "collision" }
+//!     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+//!         let mut wide = ctx.scenario.clone();
+//!         wide.params.safety_margin += 0.05;
+//!         Collision.add_to(&mut FormulationContext { scenario: &wide, grown_obstacles: &wide.grown_obstacles(),
+//!             options: ctx.options, builder: ctx.builder, vars: ctx.vars })
+//!     }
+//! }
+//! let zone = RelayKeepOut(ConvexPolygon::from_box(1.8, 1.0, 2.4, 1.6)?); // relays keep out of this box
+//! let families = FamilySet::builtin().replace("collision", WideCollision)?.with(zone)?;
+//! let f = families.formulate(&Scenario::paper_4x3(), &FormulationOptions::default())?;
+//! assert!(f.families.names().ends_with(&["cost", "relay_keep_out"]) && f.model.var_by_name("bkeep_1_8_3").is_some());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! A family that only adds rows implements `name` and `add_to`; the other hooks default to
+//! accepting every initial configuration and to leaving decoding and encoding to the others (its
+//! auxiliary binaries are then set from their indicator rows by [`Formulation::encode`]).
 
 pub mod bigm;
 pub mod chain;
@@ -70,105 +86,26 @@ pub mod cost;
 mod decode;
 pub mod dynamics;
 pub mod facing;
+mod family;
 pub mod heading;
 pub mod los;
+mod options;
+pub mod segments;
 pub mod targets;
 
 pub use decode::EncodeError;
+pub use family::{
+    Assignment, ConstraintFamily, DecodeContext, FamilySet, FamilySetError, FormulationContext,
+    InitialCheck,
+};
+pub use options::{
+    ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
+    NoFacingEncoding, ParseOptionError,
+};
 
-use crate::geometry::ConvexPolygon;
-use crate::ir::{IrError, MilpModel, ModelBuilder, ModelStatistics, VarId};
+use crate::ir::{IrError, MilpModel, ModelStatistics, VarId};
 use crate::scenario::Scenario;
-use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-
-/// How line of sight is encoded (see [`los`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum LosEncoding {
-    /// Safe (default): for each obstacle, both endpoints beyond one line of a fixed direction set (the
-    /// n_ψ grid directions plus the obstacle's face normals) with the obstacle on its other side.
-    #[default]
-    SeparatingLines,
-    /// Safe, fewest binaries: like `separating_lines` with the obstacle's face normals only.
-    Faces,
-    /// Unsafe (the paper's reference \[EJC\]): `points` points along the segment kept outside the
-    /// obstacle. A thin wall or a corner can fall between points; the verifier catches such plans.
-    Sampled {
-        /// Number of interior points (at λ = t/(points+1)).
-        points: usize,
-    },
-}
-
-/// How the no-facing rule is encoded (see [`facing`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum NoFacingEncoding {
-    /// n_s binaries per pair and step; the receiver's heading is selected through its b_ori (default).
-    #[default]
-    Compact,
-    /// The paper's `const:front_1/2`: n_s binaries per pair, step and heading.
-    Paper,
-}
-
-/// Which links the chain may use (see [`chain`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum ChainMode {
-    /// The paper's degree rules: any chain at any step (default).
-    #[default]
-    Free,
-    /// The file order of the relays is the chain at every step (a restriction: fewer binaries).
-    Fixed,
-}
-
-/// How heading increments are encoded (see [`heading`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum HeadingEncoding {
-    /// The paper's `const:disc_1`–`const:ori_increment2`: ψ = Ψᵀb, wrap binaries, bounds on Δψ̄ (default).
-    #[default]
-    Wrap,
-    /// Tighter: transitions as adjacency on the one-hot headings,
-    /// `b_ori(k+1, g') ≤ Σ_{g within the increment bounds of g'} b_ori(k, g)`, and |Δψ̄| from the
-    /// active pair (`τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)`); no wrap binaries.
-    Adjacency,
-}
-
-/// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
-///
-/// ```
-/// use rccs_model::formulation::{FormulationOptions, LosEncoding};
-/// let o: FormulationOptions = toml::from_str("los = { sampled = { points = 3 } }\nchain = \"fixed\"").unwrap();
-/// assert_eq!(o.los, LosEncoding::Sampled { points: 3 });
-/// o.validate().unwrap();
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(default, deny_unknown_fields)]
-pub struct FormulationOptions {
-    /// Line-of-sight encoding.
-    pub los: LosEncoding,
-    /// No-facing encoding.
-    pub no_facing: NoFacingEncoding,
-    /// Free or fixed chain.
-    pub chain: ChainMode,
-    /// Heading-increment encoding.
-    pub heading: HeadingEncoding,
-}
-
-impl FormulationOptions {
-    /// Checks the options (e.g. `sampled` needs at least one point).
-    pub fn validate(&self) -> Result<(), FormulationError> {
-        if let LosEncoding::Sampled { points } = self.los {
-            if points == 0 {
-                return Err(FormulationError::Options(
-                    "formulation.los.sampled.points must be at least 1".to_string(),
-                ));
-            }
-        }
-        Ok(())
-    }
-}
 
 /// Errors while formulating.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -235,6 +172,10 @@ pub struct Variables {
     pub accel_abs: Vec<Vec<Option<VarId>>>,
     /// |Δψ̄|, `[i][k]` (cost auxiliaries; `None` where the heading cannot change).
     pub dpsi_abs: Vec<Vec<Option<VarId>>>,
+    /// Leads ℓ = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)) as `(x, y)`, `[i][k]` for k in 0..N̄: r(k) + ℓ(k) is
+    /// the middle Bézier control point of step k (created by `dynamics` when
+    /// [`FormulationOptions::needs_leads`], see [`segments`]; empty otherwise).
+    pub lead: Vec<Vec<(VarId, VarId)>>,
 }
 
 impl Variables {
@@ -242,28 +183,6 @@ impl Variables {
     pub fn link_var(&self, i: usize, j: usize, k: usize) -> Option<VarId> {
         self.link.get(&(i, j)).and_then(|v| v.get(k)).copied()
     }
-}
-
-/// What a family sees while it adds itself: the scenario, options, the builder and the shared variables.
-pub struct FormulationContext<'a> {
-    /// The validated scenario.
-    pub scenario: &'a Scenario,
-    /// Formulation options.
-    pub options: &'a FormulationOptions,
-    /// The model under construction.
-    pub builder: &'a mut ModelBuilder,
-    /// Shared variables created so far (complete for user families, which run last).
-    pub vars: &'a mut Variables,
-    /// Obstacles grown by the padded body (cached).
-    pub grown_obstacles: &'a [ConvexPolygon],
-}
-
-/// A constraint family: adds its named, family-tagged variables and rows to the model.
-pub trait ConstraintFamily {
-    /// The family's name, used as its tag in the IR and in statistics.
-    fn name(&self) -> &str;
-    /// Adds the family's variables and rows.
-    fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError>;
 }
 
 /// A formulated scenario: the MILP and the map from robots/steps to its columns.
@@ -275,6 +194,8 @@ pub struct Formulation {
     pub vars: Variables,
     /// The options it was built with.
     pub options: FormulationOptions,
+    /// The families it was built with (they decode and encode plans).
+    pub families: FamilySet,
 }
 
 impl Formulation {
@@ -284,65 +205,22 @@ impl Formulation {
     }
 }
 
-/// The built-in families, in the order they run.
-pub fn builtin_families() -> Vec<Box<dyn ConstraintFamily>> {
-    vec![
-        Box::new(dynamics::Dynamics),
-        Box::new(heading::HeadingIncrements),
-        Box::new(chain::ChainConnectivity),
-        Box::new(cone::LightConeFamily),
-        Box::new(los::LineOfSight),
-        Box::new(facing::NoFacing),
-        Box::new(collision::Collision),
-        Box::new(targets::Targets),
-        Box::new(cost::Cost),
-    ]
-}
-
-/// Formulates `scenario` with the built-in families.
+/// Formulates `scenario` with the built-in families ([`FamilySet::builtin`]).
 pub fn formulate(
     scenario: &Scenario,
     options: &FormulationOptions,
 ) -> Result<Formulation, FormulationError> {
-    formulate_with(scenario, options, &[])
+    FamilySet::builtin().formulate(scenario, options)
 }
 
-/// Formulates `scenario` with the built-in families followed by `extra` families.
+/// Formulates `scenario` with the families of `families` (built-in ones replaced, removed or
+/// extended, see [`FamilySet`]); the same as [`FamilySet::formulate`].
 pub fn formulate_with(
     scenario: &Scenario,
     options: &FormulationOptions,
-    extra: &[&dyn ConstraintFamily],
+    families: &FamilySet,
 ) -> Result<Formulation, FormulationError> {
-    options.validate()?;
-    decode::check_initial_data(scenario, options)?;
-    let mut builder = ModelBuilder::new(scenario.name.clone());
-    let mut vars = Variables {
-        n_agents: scenario.n_agents(),
-        steps: scenario.params.max_horizon,
-        ..Variables::default()
-    };
-    let grown = scenario.grown_obstacles();
-    let builtin = builtin_families();
-    let families = builtin
-        .iter()
-        .map(|f| f.as_ref())
-        .chain(extra.iter().copied());
-    for family in families {
-        let mut ctx = FormulationContext {
-            scenario,
-            options,
-            builder: &mut builder,
-            vars: &mut vars,
-            grown_obstacles: &grown,
-        };
-        family.add_to(&mut ctx)?;
-    }
-    let model = builder.build()?;
-    Ok(Formulation {
-        model,
-        vars,
-        options: *options,
-    })
+    families.formulate(scenario, options)
 }
 
 /// Headings on the grid: `(cos, sin)` of `2πg/n_ψ` with near-zero values cleaned to exact zeros.
