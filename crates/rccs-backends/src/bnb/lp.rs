@@ -25,9 +25,12 @@
 //! (c + Aᵀz)·x - b·z` (weak duality), where `A`, `b` are the *constraint* rows only; the minimum over
 //! the box is separable and exact. This Lagrangian bound ([`LpResult::bound`]) is valid whatever the
 //! accuracy of `z`; it is `-inf` when a reduced cost pushes towards an infinite bound. Only then, for a
-//! `Solved`/`AlmostSolved` LP, the bound falls back to `min(primal, dual objective)` padded by
-//! `1e-6 · (1 + |objective|)` (then [`LpResult::lagrangian`] is `-inf` and no reduced-cost fixing is
-//! done). Infeasibility is accepted only through
+//! `Solved`/`AlmostSolved` LP whose reduced costs towards infinite bounds are at most
+//! `FALLBACK_DUAL_TOL` of the largest cost (dual feasible up to rounding; the LP is then solved
+//! again with clarabel's iterative refinement if it was off), the bound falls back to
+//! `min(primal, dual objective)` padded by `1e-6 · (1 + |objective|)` (then
+//! [`LpResult::lagrangian`] is `-inf` and no reduced-cost fixing is done); otherwise there is no
+//! bound (`-inf`). Infeasibility is accepted only through
 //! a Farkas ray that we re-check over the node box ([`LpStatus::Infeasible`]; where the ray's tiny
 //! coefficients on columns without bound have the wrong sign, as infeasibility of every point
 //! within a radius of 1e9 on those columns: see `LpWorker::farkas`); unboundedness only
@@ -124,6 +127,11 @@ const FARKAS_DROP: f64 = 1e-8;
 /// figure: the inverse of the IR checker's relative tolerance 1e-9.
 const FARKAS_RADIUS: f64 = 1e9;
 
+/// Largest reduced cost towards an infinite bound, relative to the largest cost, with which a
+/// solved LP's objective still serves as its (padded) bound (see [`LpWorker::solve`]): clarabel's
+/// own feasibility tolerance (1e-8, on residuals relative to the data's norms).
+const FALLBACK_DUAL_TOL: f64 = 1e-8;
+
 /// clarabel's feasibility and gap tolerances of [`LpWorker::solve_precise`] (default 1e-8).
 const PRECISE_TOL: f64 = 1e-11;
 
@@ -138,6 +146,12 @@ pub(crate) struct LpWorker<'p> {
     max_iter: u32,
     /// Solve with [`PRECISE_TOL`] (see [`LpWorker::solve_precise`]).
     precise: bool,
+    /// Refine the KKT solves (clarabel's iterative refinement): always for precise solves and
+    /// pure LPs, and for the re-solve of an LP whose bound would otherwise rest on clarabel's
+    /// objective (see [`LpWorker::solve`]).
+    refine: bool,
+    /// [`LpWorker::refined`]: refinement is never switched off again.
+    refine_always: bool,
     /// LP solves so far.
     pub solves: u64,
     /// Interior-point iterations so far.
@@ -201,6 +215,8 @@ impl<'p> LpWorker<'p> {
             deadline,
             max_iter,
             precise: false,
+            refine: problem.int_vars.is_empty(),
+            refine_always: false,
             solves: 0,
             iterations: 0,
             seconds: 0.0,
@@ -212,6 +228,14 @@ impl<'p> LpWorker<'p> {
         }
     }
 
+    /// This worker with clarabel's iterative refinement on for every solve (the root's LPs,
+    /// whose points the cut separators and heuristics read).
+    pub fn refined(mut self) -> Self {
+        self.refine = true;
+        self.refine_always = true;
+        self
+    }
+
     fn settings(&self) -> DefaultSettings<f64> {
         let default = DefaultSettings::<f64>::default();
         let (tol, max_iter) = if self.precise {
@@ -220,6 +244,12 @@ impl<'p> LpWorker<'p> {
             (default.tol_feas, self.max_iter)
         };
         DefaultSettings::<f64> {
+            // Iterative refinement of the KKT solves (up to 10 steps each): off in the tree,
+            // whose bounds are Lagrangian ones valid whatever the accuracy (docs/bnb.md has the
+            // measurement); on where the solution's accuracy is the result — the precise solves
+            // of completions, pure LPs, the root's cut loop, and a bound that cannot be a
+            // Lagrangian one (see `solve`).
+            iterative_refinement_enable: self.precise || self.refine,
             input_sparse_dropzeros: false,
             verbose: false,
             presolve_enable: false,
@@ -459,7 +489,22 @@ impl<'p> LpWorker<'p> {
     }
 
     /// Solves the LP relaxation over the box `d`.
+    ///
+    /// Without refinement, a solve whose Lagrangian bound is infinite (its bound would be
+    /// clarabel's objective, padded) is solved again with refinement: that fallback is only as
+    /// good as the solution's accuracy.
     pub fn solve(&mut self, d: &Domain) -> LpResult {
+        let r = self.solve_once(d);
+        if !self.refine && r.status == LpStatus::Optimal && !r.lagrangian.is_finite() {
+            self.refine = true;
+            let again = self.solve_once(d);
+            self.refine = self.refine_always;
+            return again;
+        }
+        r
+    }
+
+    fn solve_once(&mut self, d: &Domain) -> LpResult {
         let p = self.problem;
         let mut red = match self.prepare(d, &p.c) {
             Ok(Built::Lp(red)) => red,
@@ -583,11 +628,27 @@ impl<'p> LpWorker<'p> {
         let bound = if lag.is_finite() {
             lag
         } else {
-            // Tolerance-padded fallback (see the module docs).
+            // Tolerance-padded fallback (see the module docs), only where the multipliers are
+            // dual feasible within clarabel's tolerance: the reduced costs pushing towards an
+            // infinite bound (what makes the Lagrangian bound infinite) at most
+            // FALLBACK_DUAL_TOL of the largest cost. HiGHS's greenbea, presolved, came back
+            // `Solved` 0.13 % above its optimum with such reduced costs at 4e-8 of the largest
+            // cost; perold's, 80bau3b's and test's, whose fallback bounds are right, are at most
+            // 1.2e-9.
+            let bad = (0..p.n)
+                .filter(|&j| {
+                    (r[j] > 0.0 && !d.lb[j].is_finite()) || (r[j] < 0.0 && !d.ub[j].is_finite())
+                })
+                .map(|j| r[j].abs())
+                .fold(0.0f64, f64::max);
+            let cmax = p.c.iter().fold(1.0f64, |a, v| a.max(v.abs()));
             let raw = obj.min(obj_dual) + p.offset;
-            if raw.is_finite() {
+            if raw.is_finite() && bad <= FALLBACK_DUAL_TOL * cmax {
                 raw - 1e-6 * (1.0 + raw.abs())
             } else {
+                log::debug!(
+                    "bnb lp: no bound; reduced cost {bad:e} towards an infinite bound (max |c| {cmax:e})"
+                );
                 f64::NEG_INFINITY
             }
         };

@@ -455,7 +455,11 @@ fn solve(
             Some(restart) => restart,
             None => {
                 if p.int_vars.is_empty() {
-                    let status = if incumbent.is_some() && root_lp == LpStatus::Optimal {
+                    // An LP: optimal when clarabel solved it with a bound (a Lagrangian one, or
+                    // its padded objective where the duals are feasible up to rounding; see
+                    // `lp`) and the point was completed.
+                    let proven = root_lp == LpStatus::Optimal && root_bound.is_finite();
+                    let status = if incumbent.is_some() && proven {
                         SolveStatus::Optimal
                     } else if incumbent.is_some() {
                         SolveStatus::Feasible

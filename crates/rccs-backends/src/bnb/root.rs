@@ -418,12 +418,14 @@ pub(crate) fn strengthen_root(
         if recorder.should_stop() {
             break;
         }
+        // The separators read this point: refined KKT solves, as accurate as clarabel gets.
         let mut lp = LpWorker::new(
             &p,
             Arc::clone(stop),
             recorder.deadline(),
             settings.max_lp_iterations,
-        );
+        )
+        .refined();
         let r = lp.solve(&root);
         drop(lp);
         let (LpStatus::Optimal, Some(x)) = (r.status, r.x) else {

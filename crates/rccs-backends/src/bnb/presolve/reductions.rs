@@ -170,6 +170,92 @@ fn columns(w: &mut Work) {
         if let Some(v) = target.filter(|v| v.is_finite()) {
             w.fix_col(j, v);
             w.stats.dual_fixed += 1;
+            continue;
+        }
+        dual_bound(w, j);
+    }
+}
+
+/// Dual bound strengthening (Achterberg et al., "Presolve reductions in mixed integer
+/// programming", section 4.4; HiGHS's `dualFixing`): for a column whose cost does not oppose
+/// moving it down (`c_j ≥ 0`), the rows that lock it downwards are satisfied by every value
+/// above some `L` whatever the other columns do; a solution above `L` can move down to it
+/// (keeping every row, not raising the cost), so `L` is a valid upper bound. The same upwards for
+/// `c_j ≤ 0`. Applied to integer columns (rounded), and to continuous ones only when it fixes
+/// them.
+fn dual_bound(w: &mut Work, j: usize) {
+    let c = w.c[j];
+    'direction: for down in [true, false] {
+        if (down && c < 0.0) || (!down && c > 0.0) {
+            continue;
+        }
+        // The least (down) or largest (up) value the locking rows need in the worst case.
+        let mut need = if down {
+            f64::NEG_INFINITY
+        } else {
+            f64::INFINITY
+        };
+        for &(i, a) in &w.cols[j] {
+            let (min, max, min_inf, max_inf) = w.activity(i);
+            let (own_min, own_max) = if a > 0.0 {
+                (a * w.lb[j], a * w.ub[j])
+            } else {
+                (a * w.ub[j], a * w.lb[j])
+            };
+            let rest = |total: f64, inf: usize, own: f64| match (inf, own.is_finite()) {
+                (0, _) => Some(total - own),
+                (1, false) => Some(total),
+                _ => None,
+            };
+            // Rows where moving x_j (down or up) can violate a side: a > 0 with a finite lower
+            // side locks it downwards, a < 0 with a finite upper side too; the mirror for up.
+            let lo_side = w.lo[i].is_finite() && ((a > 0.0) == down);
+            let up_side = w.up[i].is_finite() && ((a < 0.0) == down);
+            if lo_side {
+                // a·x_j + rest ≥ lo for every rest: a·x_j ≥ lo − min(rest).
+                let Some(r) = rest(min, min_inf, own_min) else {
+                    continue 'direction;
+                };
+                let t = (w.lo[i] - r) / a;
+                need = if down { need.max(t) } else { need.min(t) };
+            }
+            if up_side {
+                // a·x_j + rest ≤ up for every rest: a·x_j ≤ up − max(rest).
+                let Some(r) = rest(max, max_inf, own_max) else {
+                    continue 'direction;
+                };
+                let t = (w.up[i] - r) / a;
+                need = if down { need.max(t) } else { need.min(t) };
+            }
+        }
+        if !need.is_finite() {
+            continue;
+        }
+        let (l, u) = (w.lb[j], w.ub[j]);
+        if w.integer(j) {
+            if down {
+                let nu = (need - 1e-9 * need.abs().max(1.0)).ceil().max(l);
+                if nu < u {
+                    w.tighten(j, l, nu);
+                    w.stats.dual_fixed += 1;
+                    return;
+                }
+            } else {
+                let nl = (need + 1e-9 * need.abs().max(1.0)).floor().min(u);
+                if nl > l {
+                    w.tighten(j, nl, u);
+                    w.stats.dual_fixed += 1;
+                    return;
+                }
+            }
+        } else if down && need <= l {
+            w.fix_col(j, l);
+            w.stats.dual_fixed += 1;
+            return;
+        } else if !down && need >= u {
+            w.fix_col(j, u);
+            w.stats.dual_fixed += 1;
+            return;
         }
     }
 }
@@ -228,10 +314,23 @@ fn integer_bounds(w: &mut Work) {
     }
 }
 
-/// Coefficient tightening of binaries in one-sided rows (Savelsbergh's reduction).
+/// Feasibility tolerance of [`coefficients`] (HiGHS's `primal_feastol`).
+const STRENGTHEN_TOL: f64 = 1e-7;
+
+/// Coefficient strengthening of the integer columns of one-sided rows: HiGHS's
+/// `HPresolve::strengthenInequalities`, a generalisation of Savelsbergh's reduction.
+///
+/// With every column written as its distance to the bound that maximises the activity
+/// (`z_j = u_j − x_j` for `a_j > 0`, `x_j − l_j` for `a_j < 0`, in `[0, U_j]`), the row
+/// `Σ a·x ≤ b` reads `Σ w_j z_j ≥ V` with `w_j = |a_j|` and `V` the activity's excess over `b` at
+/// its maximum. A weight above `V` can drop to `V`: one unit of `z_j` already satisfies the row,
+/// so the integer points stay, and the relaxation shrinks. HiGHS's loop also peels off cover
+/// inequalities `Σ_C c_j z_j ≥ r` of the covering row (each with a slack item), which lowers `V`
+/// for the remaining weights; the reduction of `w_j` by `w'_j − V'` (reduced weight over the
+/// reduced excess) is valid for the original row.
 fn coefficients(w: &mut Work) {
     for i in 0..w.rows.len() {
-        if !w.row_alive[i] {
+        if !w.row_alive[i] || w.rows[i].len() < 2 {
             continue;
         }
         let (lo, up) = (w.lo[i], w.up[i]);
@@ -241,55 +340,128 @@ fn coefficients(w: &mut Work) {
             (true, false) => (-1.0, -lo),
             _ => continue,
         };
-        let (min, max, min_inf, max_inf) = w.activity(i);
-        let (max, inf) = if sign > 0.0 {
-            (max, max_inf)
-        } else {
-            (-min, min_inf)
-        };
-        if inf > 0 {
-            continue;
-        }
-        // A row the bounds keep satisfied is removed elsewhere; tightening needs max > rhs.
-        if max <= rhs + 1e-9 * rhs.abs().max(1.0) {
-            continue;
-        }
-        let mut rhs = rhs;
-        let mut max = max;
-        let entries = w.rows[i].clone();
-        let mut changed = false;
-        for (j, v) in entries {
-            if !w.binary(j) || !w.col_alive[j] {
-                continue;
-            }
-            let a = sign * v;
-            let tol = 1e-9 * rhs.abs().max(1.0);
-            if max <= rhs + tol {
+        // (position in the row, weight, upper of z) of the integer items.
+        let mut weight: Vec<f64> = Vec::new();
+        let mut upper: Vec<f64> = Vec::new();
+        let mut pos: Vec<usize> = Vec::new();
+        let mut violation = -rhs;
+        let (mut continuous, mut small) = (0.0, 0.0);
+        let mut skip = false;
+        for (k, &(j, v)) in w.rows[i].iter().enumerate() {
+            let (l, u) = (w.lb[j], w.ub[j]);
+            if !l.is_finite() || !u.is_finite() {
+                skip = true;
                 break;
             }
-            if a > 0.0 && max - a < rhs - tol {
-                // Redundant at x_j = 0: a' = a − d, rhs' = rhs − d.
-                let d = rhs - (max - a);
-                let a_new = a - d;
-                rhs -= d;
-                max -= d;
-                w.set_coef(i, j, sign * a_new);
-                changed = true;
-            } else if a < 0.0 && max + a < rhs - tol {
-                // Redundant at x_j = 1: a' = a + d.
-                let d = rhs - (max + a);
-                w.set_coef(i, j, sign * (a + d));
-                changed = true;
-            }
-        }
-        if changed {
-            if sign > 0.0 {
-                w.up[i] = rhs;
+            let a = sign * v;
+            violation += if a > 0.0 { a * u } else { a * l };
+            let (wt, range) = (a.abs(), u - l);
+            if !w.integer(j) {
+                continuous += wt * range;
+            } else if wt * range <= STRENGTHEN_TOL {
+                small += wt * range;
             } else {
-                w.lo[i] = -rhs;
+                pos.push(k);
+                weight.push(wt);
+                upper.push(range);
             }
-            w.stats.coefs_tightened += 1;
         }
+        if skip || violation <= STRENGTHEN_TOL {
+            continue;
+        }
+        let items = weight.len();
+        let small_val = (100.0 * STRENGTHEN_TOL).max(STRENGTHEN_TOL * violation);
+        let mut indices: Vec<usize> = (0..items).collect();
+        loop {
+            if violation - continuous - small <= small_val || indices.is_empty() {
+                break;
+            }
+            indices.sort_by(|&a, &b| weight[b].total_cmp(&weight[a]).then(b.cmp(&a)));
+            let mut lambda = violation - continuous - small;
+            let mut cover: Vec<usize> = Vec::new();
+            for &k in indices.iter().rev() {
+                let delta = upper[k] * weight[k];
+                if upper[k] <= 1000.0 && weight[k] > small_val && lambda - delta <= small_val {
+                    cover.push(k);
+                } else {
+                    lambda -= delta;
+                }
+            }
+            if cover.is_empty() || lambda <= small_val {
+                break;
+            }
+            let Some(&al_pos) = cover.iter().min_by(|&&a, &&b| {
+                if weight[a] <= 1e-3 || weight[b] <= 1e-3 {
+                    weight[b].total_cmp(&weight[a])
+                } else {
+                    weight[a].total_cmp(&weight[b])
+                }
+            }) else {
+                break;
+            };
+            let al = weight[al_pos];
+            let cover_rhs = (lambda / al - STRENGTHEN_TOL).ceil().max(1.0);
+            let mut slack_upper = -cover_rhs;
+            let mut step = f64::INFINITY;
+            let coefs: Vec<f64> = cover
+                .iter()
+                .map(|&k| (weight[k].min(lambda) / al - 1e-9).ceil())
+                .collect();
+            for (&k, &c) in cover.iter().zip(&coefs) {
+                slack_upper += upper[k] * c;
+                step = step.min(weight[k] / c);
+            }
+            step = step.min(violation / cover_rhs);
+            violation -= step * cover_rhs;
+            for (&k, &c) in cover.iter().zip(&coefs) {
+                weight[k] -= step * c;
+                if weight[k] * upper[k] <= STRENGTHEN_TOL {
+                    if weight[k] > 0.0 {
+                        small += weight[k] * upper[k];
+                    }
+                    weight[k] = 0.0;
+                }
+            }
+            indices.retain(|&k| weight[k] > 0.0);
+            if step * slack_upper <= STRENGTHEN_TOL {
+                small += step * slack_upper;
+            } else {
+                indices.push(weight.len());
+                weight.push(step);
+                upper.push(slack_upper);
+            }
+        }
+        let threshold = violation + STRENGTHEN_TOL;
+        let reduce: Vec<(usize, f64)> = indices
+            .iter()
+            .filter(|&&k| k < items && weight[k].abs() > threshold)
+            .map(|&k| (pos[k], weight[k] - violation))
+            .collect();
+        if reduce.is_empty() {
+            continue;
+        }
+        let mut side = rhs;
+        let entries = w.rows[i].clone();
+        for (k, delta) in reduce {
+            let (j, v) = entries[k];
+            let a = sign * v;
+            // w~ = |a| − δ: for a > 0 the coefficient drops by δ and the side by δ·u; for a < 0
+            // the coefficient rises by δ and the side by δ·l.
+            let a_new = if a > 0.0 {
+                side -= delta * w.ub[j];
+                a - delta
+            } else {
+                side += delta * w.lb[j];
+                a + delta
+            };
+            w.set_coef(i, j, sign * a_new);
+        }
+        if sign > 0.0 {
+            w.up[i] = side;
+        } else {
+            w.lo[i] = -side;
+        }
+        w.stats.coefs_tightened += 1;
     }
 }
 
