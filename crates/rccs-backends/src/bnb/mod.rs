@@ -93,7 +93,7 @@ use queue::{Limits, Node};
 use rccs_ir::{MilpModel, VarId};
 use root::{
     prop_budget, restart_box, restart_fixings, root_phase, strengthen_root, take, Restart, RootEnd,
-    MAX_RESTARTS, TREE_RESTART_SHARE,
+    RootMemory, MAX_RESTARTS, TREE_RESTART_SHARE,
 };
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -379,6 +379,7 @@ fn solve(
     // Every point outside the current root box costs at least this (the restarts' cutoffs).
     let mut outside = f64::INFINITY;
     let mut nodes = 0u64;
+    let mut memory = RootMemory::default();
     loop {
         let ctx = Context {
             model,
@@ -401,6 +402,7 @@ fn solve(
             &mut incumbent,
             outside,
             may_restart,
+            &mut memory,
             recorder,
         );
         drop(lp);
@@ -527,6 +529,7 @@ fn solve(
                         ..limits
                     },
                     bound_cap: outside,
+                    rins_done_for: memory.rins_for,
                     restart_when: Some(&trigger),
                 };
                 let res = search(

@@ -57,6 +57,10 @@ pub(crate) struct SearchConfig<'a> {
     /// Every point outside the root box costs at least this (a restart's cutoff; `+inf` before
     /// any): bounds are capped by it.
     pub bound_cap: f64,
+    /// The incumbent value a root RINS of this solve already searched around (see
+    /// `super::root::RootMemory`): while the incumbent is still that, the first RINS waits
+    /// [`EvalParams::sub_mip_every`] nodes like every later one.
+    pub rins_done_for: Option<f64>,
     /// Says, for a new incumbent value, whether the solve should restart (see `super::root`);
     /// the search then stops and reports [`SearchResult::restart`].
     pub restart_when: Option<&'a (dyn Fn(f64) -> bool + Sync)>,
@@ -287,6 +291,13 @@ pub(crate) fn search(
 fn sub_mip_due(cfg: &SearchConfig<'_>, st: &mut State) -> bool {
     let every = cfg.params.sub_mip_every;
     if every == 0 || st.incumbent.is_none() {
+        return false;
+    }
+    if st.last_sub_mip.is_none()
+        && cfg.rins_done_for.is_some()
+        && st.inc_value() == cfg.rins_done_for
+    {
+        st.last_sub_mip = Some(st.nodes);
         return false;
     }
     let due = st.last_sub_mip.is_none_or(|at| st.nodes >= at + every);

@@ -86,6 +86,20 @@ pub(crate) fn take(
 /// A restart: the root box's bound changes and the cutoff they rest on ([`restart_fixings`]).
 pub(crate) type Restart = (Vec<BoundChange>, f64);
 
+/// What the roots of one solve remember across its restarts, so that a restarted root does not
+/// repeat a heuristic that already ran on the same incumbent.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct RootMemory {
+    /// The incumbent value a restarted root's dive found nothing better than: the next restarted
+    /// root dives only for another incumbent (gesa2: the second restart's dive found nothing
+    /// either; one_relay_wall's restarts each dive from a new incumbent).
+    pub dive_failed_for: Option<f64>,
+    /// The incumbent value after the root's RINS (found by it, or its centre): the tree of a later
+    /// pass runs its first RINS only for another incumbent (p0548: the restarted tree's RINS
+    /// around the root RINS's optimum found nothing).
+    pub rins_for: Option<f64>,
+}
+
 /// How the root phase ended.
 pub(crate) enum RootEnd {
     /// The solve ends here with this status (and node count).
@@ -117,6 +131,7 @@ pub(crate) fn root_phase(
     incumbent: &mut Option<Solution>,
     outside: f64,
     may_restart: bool,
+    memory: &mut RootMemory,
     recorder: &mut ProgressRecorder<'_>,
 ) -> RootEnd {
     let p = ctx.problem;
@@ -192,7 +207,10 @@ pub(crate) fn root_phase(
                     // it does not run on a first root whose rounding has a solution
                     // (three_relays: its 50 LPs found nothing better). The pump
                     // runs on the first root only.
-                    if (restarted && open(incumbent)) || incumbent.is_none() {
+                    let inc_value = incumbent.as_ref().map(|s| s.0);
+                    let dived =
+                        restarted && inc_value.is_some() && memory.dive_failed_for == inc_value;
+                    if (restarted && open(incumbent) && !dived) || incumbent.is_none() {
                         let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
                         // The root dive runs before the search polls the recorder: it polls
                         // itself, so that a stop request (a pipeline's probe giving up) ends it.
@@ -200,6 +218,9 @@ pub(crate) fn root_phase(
                         let mut go = || !recorder.should_stop();
                         let s = ctx.dive(lp, root, x, dive_lps, cut, &mut go);
                         debug_step("dive", lp, &s);
+                        if s.is_none() && restarted {
+                            memory.dive_failed_for = inc_value;
+                        }
                         take(ctx, incumbent, s, recorder);
                     }
                     // RENS without an incumbent, RINS with one; not after a restart, whose tree
@@ -224,6 +245,7 @@ pub(crate) fn root_phase(
                                 &mut || !recorder.should_stop(),
                             );
                             take(ctx, incumbent, s, recorder);
+                            memory.rins_for = incumbent.as_ref().map(|s| s.0);
                         }
                     }
                 }
