@@ -94,9 +94,10 @@ pub(crate) struct RootMemory {
     /// root dives only for another incumbent (gesa2: the second restart's dive found nothing
     /// either; one_relay_wall's restarts each dive from a new incumbent).
     pub dive_failed_for: Option<f64>,
-    /// The incumbent value after the root's RINS (found by it, or its centre): the tree of a later
-    /// pass runs its first RINS only for another incumbent (p0548: the restarted tree's RINS
-    /// around the root RINS's optimum found nothing).
+    /// The incumbent value after the root's RINS (found by it, or its centre): a restarted root
+    /// dives, and the tree of a later pass runs its first RINS, only for another incumbent
+    /// (p0548: the restarted root's dive and the restarted tree's RINS, both around the root
+    /// RINS's optimum, found nothing).
     pub rins_for: Option<f64>,
 }
 
@@ -208,8 +209,12 @@ pub(crate) fn root_phase(
                     // (three_relays: its 50 LPs found nothing better). The pump
                     // runs on the first root only.
                     let inc_value = incumbent.as_ref().map(|s| s.0);
-                    let dived =
-                        restarted && inc_value.is_some() && memory.dive_failed_for == inc_value;
+                    // A restarted root does not dive again for the incumbent an earlier
+                    // restarted root's dive could not improve, nor for the one the root RINS
+                    // produced or searched around (its sub-MIP already explored that region).
+                    let dived = restarted
+                        && inc_value.is_some()
+                        && (memory.dive_failed_for == inc_value || memory.rins_for == inc_value);
                     if (restarted && open(incumbent) && !dived) || incumbent.is_none() {
                         let dive_lps = (2 * p.int_vars.len()).clamp(10, 300);
                         // The root dive runs before the search polls the recorder: it polls
