@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 #! Runs HiGHS and the in-house branch-and-bound side by side on MIPLIB-class instances and prints time ratios.
-# Usage: bash scripts/bnb-vs-highs.sh [-t LIMIT_S] [-r REPEATS] [-b BACKEND]... [DIR_OR_FILE...]
+# Usage: bash scripts/bnb-vs-highs.sh [-t LIMIT_S] [-r REPEATS] [-b BACKEND[@THREADS]]... [DIR_OR_FILE...]
 #   defaults: -t 60 -r 1 -b highs -b bnb, tests/data/miplib and benches/data/miplib.
+#   BACKEND@N runs that backend with N threads (default 1): `-b bnb -b bnb@2` compares bnb's
+#   parallel tree with one worker.
 # Builds the release CLI (features highs, bnb), then for every instance and repetition runs each
 # backend in turn (one thread, `rccs solve-mps --json`), so the backends share the same machine state;
 # prints the machine, the commit, a table of status / time / nodes per backend, the median time
@@ -32,18 +34,20 @@ for t in "${targets[@]}"; do
   fi
 done
 source scripts/build-env.sh
-features=$(printf '%s\n' "${backends[@]}" | sed 's/^microlp$/good_lp/' | sort -u | paste -sd, -)
+features=$(printf '%s\n' "${backends[@]}" | sed 's/@.*$//; s/^microlp$/good_lp/' | sort -u | paste -sd, -)
 cargo build --release --quiet -p rccs-cli --no-default-features --features "$features"
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates || echo ' (with uncommitted changes)'); $(date -u +%Y-%m-%dT%H:%MZ)"
-echo "time limit ${limit} s, 1 thread, relative gap 1e-6, ${repeats} repetition(s), backends ${backends[*]}"
+echo "time limit ${limit} s, 1 thread unless BACKEND@N, relative gap 1e-6, ${repeats} repetition(s), backends ${backends[*]}"
 echo
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
 for f in "${files[@]}"; do
   for rep in $(seq "$repeats"); do
     for b in "${backends[@]}"; do
-      json=$(target/release/rccs solve-mps "$f" --backend "$b" --time-limit "$limit" --threads 1 --json --quiet 2>/dev/null | tr -d '\n' || true)
+      threads=1
+      [[ "$b" == *@* ]] && threads="${b#*@}"
+      json=$(target/release/rccs solve-mps "$f" --backend "${b%@*}" --time-limit "$limit" --threads "$threads" --json --quiet 2>/dev/null | tr -d '\n' || true)
       printf '%s\t%s\t%s\t%s\n' "$f" "$rep" "$b" "$json" >> "$results"
     done
   done

@@ -131,22 +131,26 @@ fn each_root_component_alone_keeps_the_optima() {
     }
 }
 
+/// Deterministic mode: one worker and two give the same tree, optimum and point (flugpl: a tree of
+/// about a thousand nodes with dives; rgn: restarts, a root RINS and tree dives).
 #[test]
 fn deterministic_mode_repeats_node_counts() {
-    let model = common::load("flugpl.mps");
-    let options = SolveOptions::default();
-    let mut runs = Vec::new();
-    for threads in [1, 2, 2] {
-        let backend = BnbBackend::new(BnbSettings {
-            threads: Some(threads),
-            ..BnbSettings::default()
-        });
-        let r = backend.solve(&model, &options, &mut ()).expect("solve");
-        assert_eq!(r.status, SolveStatus::Optimal);
-        runs.push((r.nodes, r.objective, r.x));
+    for file in ["flugpl.mps", "rgn.mps"] {
+        let model = common::load(file);
+        let options = SolveOptions::default();
+        let mut runs = Vec::new();
+        for threads in [1, 2, 2] {
+            let backend = BnbBackend::new(BnbSettings {
+                threads: Some(threads),
+                ..BnbSettings::default()
+            });
+            let r = backend.solve(&model, &options, &mut ()).expect("solve");
+            assert_eq!(r.status, SolveStatus::Optimal, "{file}");
+            runs.push((r.nodes, r.objective, r.x));
+        }
+        assert_eq!(runs[0], runs[1], "{file}: 1 vs 2 threads");
+        assert_eq!(runs[1], runs[2], "{file}: two runs with 2 threads");
     }
-    assert_eq!(runs[0], runs[1], "1 vs 2 threads");
-    assert_eq!(runs[1], runs[2], "two runs with 2 threads");
 }
 
 #[test]

@@ -213,14 +213,26 @@ pub(crate) fn search(
                         sub_mip_node,
                         pseudocosts: st.pc.clone(),
                     });
+                    let mut jobs: Vec<Job> = Vec::with_capacity(nodes.len());
                     for node in nodes {
                         in_flight.insert(next_slot, node.bound);
-                        let job = Job {
+                        jobs.push(Job {
                             slot: next_slot,
                             node,
                             snap: Arc::clone(&snap),
-                        };
+                        });
                         next_slot += 1;
+                    }
+                    // The nodes that run a dive or RINS go out first, so that the other workers
+                    // evaluate the rest of the batch meanwhile instead of waiting for them at
+                    // its end. The slots (the merge order) stay the batch order.
+                    let heavy = |j: &Job| {
+                        let every = cfg.params.dive_every;
+                        (every > 0 && j.node.id.is_multiple_of(every))
+                            || j.snap.sub_mip_node == Some(j.node.id)
+                    };
+                    jobs.sort_by_key(|j| !heavy(j));
+                    for job in jobs {
                         if job_tx.send(job).is_err() {
                             stopping = true;
                         }
