@@ -577,6 +577,45 @@ mod tests {
     }
 
     #[test]
+    fn dual_bound_strengthening_caps_a_column_its_cost_pushes_down() {
+        // min x + y + 5·z with x integer in [0, 10]: the only row that stops x from moving down,
+        // x + y + z ≥ 3 (y, z binaries), holds for every x ≥ 3 whatever y and z are, so a point
+        // with x > 3 can lower x to 3 and stay feasible at no higher cost: x ≤ 3. The upper side
+        // of x − 2·w ≤ 9 (w integer in [0, 4]) does not lock x downwards.
+        let mut m = ModelBuilder::new("dual-bound");
+        let f = m.family("f");
+        let x = m.add_var("x", 0.0, 10.0, VarKind::Integer, f);
+        let y = m.add_var("y", 0.0, 1.0, VarKind::Binary, f);
+        let z = m.add_var("z", 0.0, 1.0, VarKind::Binary, f);
+        let w = m.add_var("w", 0.0, 4.0, VarKind::Integer, f);
+        m.add_row(
+            "cover",
+            f,
+            &[(x, 1.0), (y, 1.0), (z, 1.0)],
+            3.0,
+            f64::INFINITY,
+        );
+        m.add_row("link", f, &[(x, 1.0), (w, -2.0)], f64::NEG_INFINITY, 9.0);
+        m.set_objective(
+            Sense::Minimize,
+            &[(x, 1.0), (y, 1.0), (z, 5.0), (w, 1.0)],
+            0.0,
+        );
+        let model = m.build().expect("valid");
+        let stats = match presolve(&model) {
+            Presolved::Reduced {
+                model: r, stats, ..
+            } => {
+                let v = r.vars().iter().find(|v| v.name == "x").expect("x stays");
+                assert!(v.upper <= 3.0, "x ≤ {} after presolve", v.upper);
+                stats
+            }
+            _ => panic!("feasible"),
+        };
+        assert!(stats.dual_fixed >= 1, "{stats:?}");
+    }
+
+    #[test]
     fn a_doubleton_equation_substitutes_a_continuous_column() {
         // y = 2 − x (x + y = 2), y ∈ [0, 1.5] continuous, x integer in [0, 3]: y goes, x ∈ [1, 2].
         let mut m = ModelBuilder::new("doubleton");
