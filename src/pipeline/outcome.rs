@@ -9,6 +9,7 @@
 //! [`PlanOutcome::plan`], [`PlanOutcome::verification`] and [`PlanOutcome::rejected`] are skipped
 //! by serde; [`PlanOutcome::take_plan`] moves them out of an outcome that is kept as a record.
 
+use super::receding::RecedingSummary;
 use super::{PipelineOptions, Strategy};
 use rccs_backends::{SolveReport, SolveStatus};
 use rccs_model::formulation::FormulationOptions;
@@ -23,7 +24,7 @@ use serde::{Deserialize, Serialize};
 /// ```
 /// use rccs::pipeline::{PipelineOptions, PlanSettings, Strategy};
 /// let settings = PlanSettings::new("no-relay", &PipelineOptions::default());
-/// assert_eq!(settings.strategy, Strategy::ProbeFirst);
+/// assert_eq!(settings.strategy, Strategy::RecedingFirst);
 /// assert_eq!(settings.time_limit_s, 60.0);
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -32,7 +33,7 @@ pub struct PlanSettings {
     pub scenario: String,
     /// The backend every phase used ([`rccs_backends::BackendKind::as_str`]).
     pub backend: String,
-    /// plain | staged | feasibility_first | probe_first.
+    /// plain | staged | feasibility_first | probe_first | receding | receding_first.
     pub strategy: Strategy,
     /// Formulation of the full model.
     pub formulation: FormulationOptions,
@@ -252,6 +253,9 @@ pub struct PlanOutcome {
     /// report (not serialised; [`PlanOutcome::violations`] lists its violations).
     #[serde(skip)]
     pub rejected: Option<(Plan, VerifyReport)>,
+    /// The receding-horizon phase's windows, when the strategy ran it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub receding: Option<RecedingSummary>,
 }
 
 impl PlanOutcome {
@@ -352,6 +356,7 @@ mod tests {
             plan: None,
             verification: None,
             rejected: None,
+            receding: None,
         }
     }
 

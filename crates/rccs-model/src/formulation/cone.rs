@@ -111,7 +111,8 @@ impl ConstraintFamily for LightConeFamily {
                 .collect();
             // Where the shrink by d already covers both motions the rows at kT imply these: a
             // static transmitter (the base) with a receiver that moves at most ξ_max·Δt = d, and
-            // the first step, from rest, when both together move at most d.
+            // the first step, from rest, when both together move at most d (not in a receding-horizon
+            // window whose robots start moving).
             let p = &s.params;
             let dt = p.rotation_delay.min(p.sampling_period);
             let from_rest = (p.accel_max.max(-p.accel_min) * dt * dt / 2.0).min(p.speed_max * dt);
@@ -121,7 +122,8 @@ impl ConstraintFamily for LightConeFamily {
                     continue;
                 }
                 for (k, &l) in links.iter().enumerate().take(v.steps) {
-                    if k == 0 && covered_at_rest {
+                    let at_rest = |a: usize| v.initial_speed.get(a).copied().unwrap_or(0.0) == 0.0;
+                    if k == 0 && covered_at_rest && at_rest(i) && at_rest(j) {
                         continue;
                     }
                     let (pix, piy) = window_point(v, i, k, lambda);
