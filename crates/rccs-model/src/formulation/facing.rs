@@ -63,12 +63,19 @@ fn side_terms(
 /// for the base or after the last step, a_max·Δt²/2 (at most ξ_max·Δt) from rest at k = 0,
 /// ξ_max·Δt after that (Δt at most T).
 pub fn window_reach(s: &Scenario, i: usize, k: usize) -> f64 {
+    window_reach_from(s, i, k, 0.0)
+}
+
+/// [`window_reach`] for an agent that starts with speed `speed0` at k = 0 (a receding-horizon
+/// window, [`InitialState`](super::InitialState)): |ξ₀|·Δt + a_max·Δt²/2, at most ξ_max·Δt, at
+/// k = 0; the same as [`window_reach`] at every other step.
+pub fn window_reach_from(s: &Scenario, i: usize, k: usize, speed0: f64) -> f64 {
     let p = &s.params;
     let dt = p.rotation_delay.min(p.sampling_period).max(0.0);
     if i == s.base_index() || k >= p.max_horizon {
         0.0
     } else if k == 0 {
-        (p.accel_max.max(-p.accel_min) * dt * dt / 2.0).min(p.speed_max * dt)
+        (speed0.abs() * dt + p.accel_max.max(-p.accel_min) * dt * dt / 2.0).min(p.speed_max * dt)
     } else {
         p.speed_max * dt
     }
@@ -79,9 +86,23 @@ pub fn window_reach(s: &Scenario, i: usize, k: usize) -> f64 {
 /// the receiver's apex m_j forward along its heading u_g, which moves the side by m_j·(n_s·u_g)
 /// when that is positive: `m_i + m_j·max(0, n_s·u_g)`.
 pub fn window_margin(s: &Scenario, i: usize, j: usize, k: usize, g: usize, h: &HalfSpace) -> f64 {
+    window_margin_from(s, [0.0, 0.0], i, j, k, g, h)
+}
+
+/// [`window_margin`] with the speeds `speeds0 = [ξ_i(0), ξ_j(0)]` the two agents start with
+/// ([`window_reach_from`]).
+pub fn window_margin_from(
+    s: &Scenario,
+    speeds0: [f64; 2],
+    i: usize,
+    j: usize,
+    k: usize,
+    g: usize,
+    h: &HalfSpace,
+) -> f64 {
     let psi = s.heading_angle(g);
     let along = h.normal.x * psi.cos() + h.normal.y * psi.sin();
-    window_reach(s, i, k) + window_reach(s, j, k) * along.max(0.0)
+    window_reach_from(s, i, k, speeds0[0]) + window_reach_from(s, j, k, speeds0[1]) * along.max(0.0)
 }
 
 impl ConstraintFamily for NoFacing {
@@ -108,10 +129,15 @@ impl ConstraintFamily for NoFacing {
             // The rows at k = 0 ask for the margin of the rotation window on some side.
             let rel = s.agents[from].position - s.agents[to].position;
             let gi = s.agents[to].heading_index;
+            let speeds0 = [check.initial.speed(from), check.initial.speed(to)];
             let sides = s.light_cone().polytope(s.heading_angle(gi)).half_spaces();
             let best = sides
                 .iter()
-                .map(|h| h.normal.dot(&rel) - h.offset - window_margin(s, from, to, 0, gi, h))
+                .map(|h| {
+                    h.normal.dot(&rel)
+                        - h.offset
+                        - window_margin_from(s, speeds0, from, to, 0, gi, h)
+                })
                 .fold(f64::NEG_INFINITY, f64::max);
             if best < -1e-9 {
                 return Err(format!(
@@ -132,9 +158,11 @@ impl ConstraintFamily for NoFacing {
         let b = &mut *ctx.builder;
         let v = &*ctx.vars;
         let window = ctx.options.links == LinkWindow::Rotation;
+        let speed0 = |i: usize| v.initial_speed.get(i).copied().unwrap_or(0.0);
         let margin = |i: usize, j: usize, k: usize, g: usize, h: &HalfSpace| {
             if window {
-                window_margin(s, i, j, k, g, h)
+                let speeds0 = [speed0(i), speed0(j)];
+                window_margin_from(s, speeds0, i, j, k, g, h)
             } else {
                 0.0
             }
