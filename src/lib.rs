@@ -10,7 +10,7 @@ pub mod render;
 
 pub use rccs_backends as backends;
 pub use rccs_model as model;
-pub use rccs_model::{formulation, geometry, ir, plan, scenario, verify};
+pub use rccs_model::{files, formulation, geometry, ir, plan, scenario, verify};
 
 /// The README's Rust examples, compiled and run as doc tests so that they stay true.
 #[cfg(doctest)]

@@ -49,6 +49,16 @@
 //! Progress goes to a [`PipelineObserver`] (no-op by default): phase starts and every solver event,
 //! with times measured from the start of the pipeline.
 //!
+//! # Stopping early
+//!
+//! [`PipelineObserver::stop_requested`] is polled while a backend that honours stop requests
+//! solves (HiGHS, bnb: the solve ends at once), and before and after every phase (CBC and
+//! microlp cannot be stopped while they solve: their running phase ends at its own limit, and no
+//! phase follows). The run then ends as a limit would end it, with everything found so far and
+//! [`PlanOutcome::stop_reason`] `interrupted`. A node budget
+//! ([`PipelineOptions::node_limit`]) is shared by the phases; once used up the run ends with
+//! stop reason `node_limit`.
+//!
 //! # Layout
 //!
 //! - [`options`]: [`Strategy`], [`PipelineOptions`] (and their validation), [`PipelineError`];
@@ -87,7 +97,7 @@ pub use observer::PipelineObserver;
 pub use options::{check_share, PipelineError, PipelineOptions, ShareError, Strategy};
 pub use outcome::{
     IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint, PlanOutcome, PlanSettings,
-    ViolationRecord,
+    StopReason, ViolationRecord,
 };
 pub use planner::is_full_model_phase;
 

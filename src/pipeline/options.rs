@@ -126,6 +126,15 @@ pub struct PipelineOptions {
     pub verify: VerifyOptions,
     /// Solver log verbosity.
     pub verbosity: Verbosity,
+    /// Branch-and-bound nodes the whole run may use (`--node-limit`): each phase's solver gets
+    /// what the earlier phases left (a seed portfolio's members each get it), and once it is used
+    /// up the run ends with [`StopReason::NodeLimit`](super::StopReason::NodeLimit). `None`
+    /// (default): no limit. Backends without node limits refuse it
+    /// ([`rccs_backends::BackendError::Unsupported`]).
+    pub node_limit: Option<u64>,
+    /// Bound in bytes on each solve's search memory ([`rccs_backends::SolveOptions::memory_limit`],
+    /// `--memory-limit`; bnb only, others refuse it). `None` (default): no bound.
+    pub memory_limit: Option<u64>,
 }
 
 impl Default for PipelineOptions {
@@ -146,6 +155,8 @@ impl Default for PipelineOptions {
             restricted_portfolio: 1,
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
+            node_limit: None,
+            memory_limit: None,
         }
     }
 }

@@ -56,6 +56,12 @@ pub struct PlanSettings {
     pub full_reserve: f64,
     /// Restricted-phase solves side by side with consecutive seeds (staged strategies).
     pub restricted_portfolio: usize,
+    /// Branch-and-bound nodes the run could use (`None`: no limit).
+    #[serde(default)]
+    pub node_limit: Option<u64>,
+    /// Bound on each solve's search memory, in bytes (`None`: no bound).
+    #[serde(default)]
+    pub memory_limit: Option<u64>,
 }
 
 impl PlanSettings {
@@ -76,6 +82,8 @@ impl PlanSettings {
             feasibility_share: options.feasibility_share,
             full_reserve: options.full_reserve,
             restricted_portfolio: options.restricted_portfolio,
+            node_limit: options.node_limit,
+            memory_limit: options.memory_limit,
         }
     }
 }
@@ -200,6 +208,38 @@ impl ViolationRecord {
     }
 }
 
+/// Why a run ended before its phases did (the JSON `stop_reason` of [`PlanOutcome`]).
+///
+/// An interrupted or node-limited run keeps everything it found: its status is `feasible` with
+/// the best verified plan so far (or `optimal`, if the last solve proved it just before the
+/// stop), `no_solution` without one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// A stop request of the observer ([`PipelineObserver::stop_requested`]
+    /// (super::PipelineObserver::stop_requested)): in `rccs plan` and `rccs-bench run`, the first
+    /// SIGINT (Ctrl-C) or SIGTERM.
+    Interrupted,
+    /// The node budget ([`PipelineOptions::node_limit`]) was used up.
+    NodeLimit,
+}
+
+impl StopReason {
+    /// The name reports use (`interrupted`, `node_limit`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StopReason::Interrupted => "interrupted",
+            StopReason::NodeLimit => "node_limit",
+        }
+    }
+}
+
+impl std::fmt::Display for StopReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// The result of [`run_pipeline`](super::run_pipeline): the final figures of the full model, every
 /// phase, incumbent and trace point, and the plans (not serialised).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -207,6 +247,11 @@ pub struct PlanOutcome {
     /// Final status (for the full model): `optimal` only when the full model's own optimum passed
     /// the verifier.
     pub status: SolveStatus,
+    /// Why the run ended before its phases did, if it did: `interrupted` (a stop request, e.g.
+    /// Ctrl-C) or `node_limit`; `null` for a run that ended by its phases' own criteria or its
+    /// time limit. An interrupted run's status is `feasible` with the best verified plan so far.
+    #[serde(default)]
+    pub stop_reason: Option<StopReason>,
     /// Objective of the best verified plan (recomputed from the plan).
     pub objective: Option<f64>,
     /// Dual bound of the full model (the tightest of the phases that solved it).
@@ -328,6 +373,7 @@ mod tests {
     fn outcome() -> PlanOutcome {
         PlanOutcome {
             status: SolveStatus::Feasible,
+            stop_reason: Some(StopReason::Interrupted),
             objective: Some(10.5),
             bound: Some(10.0),
             gap: Some(f64::INFINITY),
@@ -362,6 +408,7 @@ mod tests {
         // An infinite gap (objective 0, bound not) is no number JSON can hold.
         assert!(json["gap"].is_null());
         assert_eq!(json["objective"], 10.5);
+        assert_eq!(json["stop_reason"], "interrupted");
         for key in ["plan", "verification", "rejected"] {
             assert!(json.get(key).is_none(), "{key} is not serialised");
         }

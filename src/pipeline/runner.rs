@@ -11,14 +11,14 @@
 use super::observer::{feasibility_report, PhaseContext, PhaseObserver, PipelineObserver};
 use super::outcome::{
     final_status, improves, IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint,
-    PlanOutcome, ViolationRecord,
+    PlanOutcome, StopReason, ViolationRecord,
 };
 use super::planner::{
     next_after, MipStartRule, Next, PhaseKind, PhasePlan, PhaseSolver, PhaseSpec,
 };
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::portfolio::solve_portfolio;
-use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport};
+use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, SolveStatus};
 use rccs_model::formulation::{formulate, Formulation, FormulationError, FormulationOptions};
 use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
@@ -45,6 +45,15 @@ pub(super) fn run_plan(
         if !solves_full && skip_restricted {
             continue;
         }
+        // A stop requested while a backend that cannot be stopped solved, or between phases.
+        if observer.stop_requested() {
+            tracker.stop_reason = Some(StopReason::Interrupted);
+            break;
+        }
+        if tracker.nodes_left(options.node_limit) == Some(0) {
+            tracker.stop_reason = Some(StopReason::NodeLimit);
+            break;
+        }
         let Some(formulation) = models.for_phase(spec)? else {
             continue;
         };
@@ -60,7 +69,13 @@ pub(super) fn run_plan(
         )?;
         let (stopped, gave_up, status) = (run.stopped, run.gave_up, run.report.status);
         tracker.record(scenario, options, spec, formulation, run);
-        if stopped {
+        if stopped || observer.stop_requested() {
+            tracker.stop_reason = Some(StopReason::Interrupted);
+            break;
+        }
+        let at_a_limit = matches!(status, SolveStatus::Feasible | SolveStatus::NoSolution);
+        if at_a_limit && tracker.nodes_left(options.node_limit) == Some(0) {
+            tracker.stop_reason = Some(StopReason::NodeLimit);
             break;
         }
         match next_after(spec.kind, status, gave_up) {
@@ -168,6 +183,8 @@ pub(super) fn run_phase(
         seed: spec.seed,
         verbosity: options.verbosity,
         mip_start,
+        node_limit: tracker.nodes_left(options.node_limit),
+        memory_limit: options.memory_limit,
         ..SolveOptions::default()
     };
     observer.phase_started(spec.name(), &formulation.statistics());
@@ -227,6 +244,8 @@ pub(super) struct Tracker {
     /// The last solve of the full model (the probe's or the full phase's) and whether its plan
     /// passed the verifier.
     final_report: Option<(SolveReport, Option<bool>)>,
+    /// Why the run ended before its phases did.
+    pub(super) stop_reason: Option<StopReason>,
 }
 
 impl Tracker {
@@ -247,7 +266,15 @@ impl Tracker {
             }],
             full_bound: None,
             final_report: None,
+            stop_reason: None,
         }
+    }
+
+    /// The nodes a node budget of `limit` leaves after the phases so far (`None` without a
+    /// limit). A phase that reports no node count counts none.
+    pub(super) fn nodes_left(&self, limit: Option<u64>) -> Option<u64> {
+        let used: u64 = self.phases.iter().filter_map(|p| p.report.nodes).sum();
+        limit.map(|l| l.saturating_sub(used))
     }
 
     /// The best verified plan so far.
@@ -389,6 +416,7 @@ impl Tracker {
         let plan = self.best_plan().cloned();
         PlanOutcome {
             status,
+            stop_reason: self.stop_reason,
             objective,
             bound,
             gap: relative_gap(objective, bound),

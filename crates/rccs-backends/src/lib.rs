@@ -113,6 +113,17 @@ pub enum BackendError {
         /// What went wrong.
         message: String,
     },
+    /// An option the backend cannot honour ([`SolveOptions::node_limit`] or
+    /// [`SolveOptions::memory_limit`] on a backend without it, see [`registry::Capabilities`]).
+    #[error("{backend} does not support {option}{}", if alternatives.is_empty() { String::new() } else { format!(" (backends that do: {})", alternatives.join(", ")) })]
+    Unsupported {
+        /// Backend name.
+        backend: &'static str,
+        /// The option, as the CLI names it (`--node-limit`, `--memory-limit`).
+        option: &'static str,
+        /// The compiled-in backends that support it.
+        alternatives: Vec<&'static str>,
+    },
     /// The solver returned a solution that violates the model beyond tolerance.
     #[error("{backend} returned a solution that violates the model: {details}")]
     InvalidSolution {
@@ -153,6 +164,20 @@ pub trait Backend {
         false
     }
 
+    /// Whether the backend honours [`SolveOptions::node_limit`] (HiGHS, CBC, bnb). Must agree with
+    /// the backend's [`registry::Capabilities::node_limit`]. Default `false`: [`Backend::solve`]
+    /// then refuses a node limit with [`BackendError::Unsupported`].
+    fn supports_node_limit(&self) -> bool {
+        false
+    }
+
+    /// Whether the backend honours [`SolveOptions::memory_limit`] (bnb). Must agree with the
+    /// backend's [`registry::Capabilities::memory_limit`]. Default `false`: [`Backend::solve`]
+    /// then refuses a memory limit with [`BackendError::Unsupported`].
+    fn supports_memory_limit(&self) -> bool {
+        false
+    }
+
     /// Runs the solver. Implementations report progress through `recorder` and must honour its
     /// deadline and [`ProgressRecorder::should_stop`]. Called by [`Backend::solve`], which validates
     /// the options first; call that instead.
@@ -174,6 +199,7 @@ pub trait Backend {
         observer: &mut dyn SolveObserver,
     ) -> Result<SolveReport, BackendError> {
         options.validate(model)?;
+        check_supported(self, options)?;
         let mut recorder = ProgressRecorder::new(
             self.name(),
             model.objective().sense,
@@ -196,6 +222,30 @@ pub trait Backend {
         }
         Ok(recorder.finish(outcome))
     }
+}
+
+/// Refuses the limits `backend` cannot honour ([`BackendError::Unsupported`], naming the
+/// compiled-in backends that can).
+fn check_supported<B: Backend + ?Sized>(
+    backend: &B,
+    options: &SolveOptions,
+) -> Result<(), BackendError> {
+    let refuse = |option, has: fn(registry::Capabilities) -> bool| BackendError::Unsupported {
+        backend: backend.name(),
+        option,
+        alternatives: BackendKind::ALL
+            .iter()
+            .filter(|k| has(k.capabilities()))
+            .map(|k| k.as_str())
+            .collect(),
+    };
+    if options.node_limit.is_some() && !backend.supports_node_limit() {
+        return Err(refuse("--node-limit", |c| c.node_limit));
+    }
+    if options.memory_limit.is_some() && !backend.supports_memory_limit() {
+        return Err(refuse("--memory-limit", |c| c.memory_limit));
+    }
+    Ok(())
 }
 
 /// A backend compiled into this build: a handle to its [`registry`] entry, for choosing one at run

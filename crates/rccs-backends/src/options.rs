@@ -115,6 +115,18 @@ pub struct SolveOptions {
     pub mip_start: Option<MipStart>,
     /// How often the observer gets a [`crate::SolveEvent::Tick`]. Default 1 s.
     pub tick_interval: Duration,
+    /// Stop after this many branch-and-bound nodes (HiGHS `mip_max_nodes`, CBC `maxNodes`, bnb);
+    /// the solve then ends `feasible` or `no_solution`, never with an error. `None` (default): no
+    /// limit. A backend without node limits ([`crate::registry::Capabilities::node_limit`])
+    /// refuses the option ([`crate::BackendError::Unsupported`]).
+    #[serde(default)]
+    pub node_limit: Option<u64>,
+    /// Bound, in bytes, on the memory the backend's search may hold (bnb: its open nodes); at the
+    /// bound the solve ends `feasible` or `no_solution`. `None` (default): no bound. A backend
+    /// without one ([`crate::registry::Capabilities::memory_limit`]: HiGHS, CBC and microlp have
+    /// none) refuses the option ([`crate::BackendError::Unsupported`]).
+    #[serde(default)]
+    pub memory_limit: Option<u64>,
 }
 
 impl Default for SolveOptions {
@@ -127,6 +139,8 @@ impl Default for SolveOptions {
             verbosity: Verbosity::Quiet,
             mip_start: None,
             tick_interval: Duration::from_secs(1),
+            node_limit: None,
+            memory_limit: None,
         }
     }
 }
@@ -167,6 +181,9 @@ pub enum OptionsError {
     /// A zero tick interval.
     #[error("tick_interval must be positive")]
     Tick,
+    /// A zero memory limit.
+    #[error("memory_limit must be at least 1 byte")]
+    MemoryLimit,
 }
 
 impl SolveOptions {
@@ -180,6 +197,9 @@ impl SolveOptions {
         }
         if self.tick_interval.is_zero() {
             return Err(OptionsError::Tick);
+        }
+        if self.memory_limit == Some(0) {
+            return Err(OptionsError::MemoryLimit);
         }
         if let Some(start) = &self.mip_start {
             if let MipStart::Full(x) = start {

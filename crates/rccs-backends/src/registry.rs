@@ -23,9 +23,11 @@ pub type Constructor = fn() -> Box<dyn Backend + Send + Sync>;
 
 /// What a backend can do, as data (for the backend its registry constructor builds).
 ///
-/// [`Capabilities::stops_on_request`] and [`Capabilities::zero_objective_speeds_feasibility`] are
-/// also what [`Backend::honours_stop_requests`] and [`Backend::zero_objective_speeds_feasibility`]
-/// answer (a test checks that they agree).
+/// [`Capabilities::stops_on_request`], [`Capabilities::zero_objective_speeds_feasibility`],
+/// [`Capabilities::node_limit`] and [`Capabilities::memory_limit`] are also what
+/// [`Backend::honours_stop_requests`], [`Backend::zero_objective_speeds_feasibility`],
+/// [`Backend::supports_node_limit`] and [`Backend::supports_memory_limit`] answer (a test checks
+/// that they agree).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Capabilities {
     /// It polls stop requests while it solves, so an observer can end a running solve.
@@ -44,6 +46,11 @@ pub struct Capabilities {
     pub live_incumbents: bool,
     /// It runs [`SolveOptions::threads`](crate::SolveOptions::threads) > 1 threads in parallel.
     pub parallel_threads: bool,
+    /// It honours [`SolveOptions::node_limit`](crate::SolveOptions::node_limit) (`--node-limit`).
+    pub node_limit: bool,
+    /// It honours [`SolveOptions::memory_limit`](crate::SolveOptions::memory_limit)
+    /// (`--memory-limit`).
+    pub memory_limit: bool,
 }
 
 /// One registered backend.
@@ -107,6 +114,8 @@ pub static BACKENDS: [BackendInfo; 4] = [
             reports_nodes: true,
             live_incumbents: true,
             parallel_threads: true,
+            node_limit: true,
+            memory_limit: false,
         },
         constructor: constructor!("highs", crate::highs::HighsBackend),
     },
@@ -123,6 +132,8 @@ pub static BACKENDS: [BackendInfo; 4] = [
             reports_nodes: true,
             live_incumbents: false,
             parallel_threads: false,
+            node_limit: true,
+            memory_limit: false,
         },
         constructor: constructor!("cbc", crate::cbc::CbcBackend),
     },
@@ -139,6 +150,8 @@ pub static BACKENDS: [BackendInfo; 4] = [
             reports_nodes: false,
             live_incumbents: false,
             parallel_threads: false,
+            node_limit: false,
+            memory_limit: false,
         },
         constructor: constructor!("good_lp", crate::good_lp_bridge::GoodLpBackend::microlp()),
     },
@@ -155,6 +168,8 @@ pub static BACKENDS: [BackendInfo; 4] = [
             reports_nodes: true,
             live_incumbents: true,
             parallel_threads: true,
+            node_limit: true,
+            memory_limit: true,
         },
         constructor: constructor!("bnb", crate::bnb::BnbBackend::default()),
     },
@@ -288,6 +303,8 @@ mod tests {
                 c.zero_objective_speeds_feasibility,
                 "{kind}"
             );
+            assert_eq!(b.supports_node_limit(), c.node_limit, "{kind}");
+            assert_eq!(b.supports_memory_limit(), c.memory_limit, "{kind}");
         }
     }
 }

@@ -355,13 +355,15 @@ impl Experiment {
         toml::from_str::<Experiment>(text).map_err(|e| parse_error(&e, text, origin))
     }
 
-    /// Reads and parses an experiment file.
+    /// Reads and parses an experiment file; a file over [`rccs::files::limits::EXPERIMENT`] is
+    /// refused before it is read.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Experiment, ExperimentError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = rccs::files::read_to_string_capped(path, rccs::files::limits::EXPERIMENT)
+            .map_err(|source| ExperimentError::Io {
+                path: path.to_path_buf(),
+                source,
+            })?;
         Experiment::from_toml_str(&text, &path.display().to_string())
     }
 

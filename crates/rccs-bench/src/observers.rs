@@ -170,7 +170,9 @@ impl Observe for CheckpointObserver {
         self.records.push(record.clone());
         let written = serde_json::to_string_pretty(&self.records)
             .map_err(|e| e.to_string())
-            .and_then(|text| std::fs::write(&self.path, text).map_err(|e| e.to_string()));
+            .and_then(|text| {
+                rccs::files::write_atomic(&self.path, text.as_bytes()).map_err(|e| e.to_string())
+            });
         if let Err(e) = written {
             if !self.warned {
                 log::warn!("cannot write checkpoint {}: {e}", self.path.display());

@@ -71,6 +71,84 @@ pub struct SolverArgs {
     /// and CBC; microlp and bnb print none).
     #[arg(long, value_name = "LEVEL", default_value = "quiet")]
     pub solver_log: Verbosity,
+    /// Stop after N branch-and-bound nodes (`plan`: over all phases) with the best plan so far:
+    /// status feasible or no_solution, never an error. HiGHS, CBC and bnb; other backends refuse
+    /// the flag.
+    #[arg(long, value_name = "N")]
+    pub node_limit: Option<u64>,
+    /// Bound on the search's memory, e.g. 512M or 2G (bytes without a suffix; K, M, G, T are
+    /// powers of 1024): bnb stops once its open nodes hold more, with the best plan so far. Only
+    /// bnb has one; other backends refuse the flag.
+    #[arg(long, value_name = "SIZE", value_parser = parse_bytes)]
+    pub memory_limit: Option<u64>,
+}
+
+impl SolverArgs {
+    /// Refuses `--node-limit` and `--memory-limit` on a backend that cannot honour them (from the
+    /// backend registry's capabilities), naming the backend and those that can.
+    pub fn check_limits(&self) -> Result<(), String> {
+        let check = |given: bool, flag: &str, has: fn(&BackendKind) -> bool| {
+            if !given || has(&self.backend) {
+                return Ok(());
+            }
+            let can: Vec<&str> = BackendKind::ALL
+                .iter()
+                .filter(|k| has(k))
+                .map(|k| k.as_str())
+                .collect();
+            Err(format!(
+                "backend {} does not support {flag}{}",
+                self.backend,
+                if can.is_empty() {
+                    " (no backend of this build does)".to_string()
+                } else {
+                    format!("; backends of this build that do: {}", can.join(", "))
+                }
+            ))
+        };
+        check(self.node_limit.is_some(), "--node-limit", |k| {
+            k.capabilities().node_limit
+        })?;
+        check(self.memory_limit.is_some(), "--memory-limit", |k| {
+            k.capabilities().memory_limit
+        })
+    }
+}
+
+/// Parses a memory size: bytes, or a number with K, M, G or T (powers of 1024, an optional
+/// trailing `B` or `iB`); at least 1 byte.
+pub fn parse_bytes(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let upper = t.to_ascii_uppercase();
+    let digits_end = upper
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(upper.len());
+    let (number, unit) = upper.split_at(digits_end);
+    let unit = unit.trim();
+    let unit = unit
+        .strip_suffix("IB")
+        .or_else(|| unit.strip_suffix('B'))
+        .unwrap_or(unit);
+    let scale: u64 = match unit {
+        "" => 1,
+        "K" => 1 << 10,
+        "M" => 1 << 20,
+        "G" => 1 << 30,
+        "T" => 1 << 40,
+        _ => {
+            return Err(format!(
+                "'{s}' is not a size (e.g. 512M, 2G or a number of bytes)"
+            ))
+        }
+    };
+    let value: f64 = number
+        .parse()
+        .map_err(|_| format!("'{s}' is not a size (e.g. 512M, 2G or a number of bytes)"))?;
+    let bytes = value * scale as f64;
+    if !(bytes.is_finite() && bytes >= 1.0 && bytes < u64::MAX as f64) {
+        return Err(format!("the size must be at least 1 byte, got {s}"));
+    }
+    Ok(bytes as u64)
 }
 
 /// Formulation choices (one per swappable constraint family encoding). A flag that is not given
@@ -177,6 +255,46 @@ mod tests {
                 .err()
                 .expect(value);
             assert!(err.to_string().contains(message), "{flag} {value}: {err}");
+        }
+    }
+
+    #[test]
+    fn parses_sizes() {
+        assert_eq!(parse_bytes("1024"), Ok(1024));
+        assert_eq!(parse_bytes("512M"), Ok(512 << 20));
+        assert_eq!(parse_bytes("2GiB"), Ok(2 << 30));
+        assert_eq!(parse_bytes("1.5k"), Ok(1536));
+        assert_eq!(parse_bytes(" 3 MB "), Ok(3 << 20));
+        for bad in ["0", "-1M", "lots", "5X", "", "1e400"] {
+            assert!(parse_bytes(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn limits_follow_the_registry() {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Cli {
+            #[command(flatten)]
+            s: SolverArgs,
+        }
+        for kind in BackendKind::ALL {
+            let caps = kind.capabilities();
+            let cli = Cli::try_parse_from(["rccs", "-b", kind.as_str(), "--node-limit", "5"])
+                .expect("flags");
+            assert_eq!(cli.s.check_limits().is_ok(), caps.node_limit, "{kind}");
+            let cli = Cli::try_parse_from(["rccs", "-b", kind.as_str(), "--memory-limit", "1G"])
+                .expect("flags");
+            match cli.s.check_limits() {
+                Ok(()) => assert!(caps.memory_limit, "{kind}"),
+                Err(e) => {
+                    assert!(!caps.memory_limit, "{kind}");
+                    assert!(
+                        e.starts_with(&format!("backend {kind} does not support --memory-limit")),
+                        "{e}"
+                    );
+                }
+            }
         }
     }
 

@@ -6,11 +6,12 @@
 //! | 1 | no plan: infeasible, unbounded, or a limit reached without any solution |
 //! | 2 | bad input: usage, an unreadable or invalid scenario, plan or MPS file, an unusable output path |
 //! | 3 | internal failure: a plan that fails verification, a backend error, a figure that cannot be drawn |
+//! | 130 | interrupted (SIGINT, SIGTERM or SIGHUP) without a plan; a second signal exits at once with 130 too (an interrupted `plan` that has a verified plan exits 0) |
 
 use std::fmt;
 use std::process::ExitCode;
 
-/// The four exit codes of `rccs` (see the [module docs](self)).
+/// The exit codes of `rccs` (see the [module docs](self)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Exit {
     /// 0: the command did what it was asked.
@@ -21,6 +22,8 @@ pub enum Exit {
     BadInput,
     /// 3: internal failure (a plan failing verification, a backend error).
     Internal,
+    /// 130 (128 + SIGINT): interrupted without a plan.
+    Interrupted,
 }
 
 impl Exit {
@@ -31,6 +34,7 @@ impl Exit {
             Exit::NoPlan => 1,
             Exit::BadInput => 2,
             Exit::Internal => 3,
+            Exit::Interrupted => crate::interrupt::INTERRUPTED_EXIT,
         }
     }
 }

@@ -6,7 +6,9 @@
 //!   writes `plan.json`, `plan.csv`, `report.json`, `report.md` and the figures
 //!   (`trajectories.svg`, `snapshots.svg`, `headings.svg`, `trace.svg`) into `out/<scenario>/`
 //!   (or `--out DIR`). A plan that fails verification is written as `plan.rejected.json`, never
-//!   as `plan.json`.
+//!   as `plan.json`. The files of an earlier run in that directory are removed before solving,
+//!   and every file is written atomically (a temporary file renamed into place, `report.json`
+//!   last), so a killed run never leaves a truncated file or a mix of two runs.
 //! - `rccs verify SCENARIO PLAN.json`: checks a plan and prints every violation.
 //! - `rccs inspect SCENARIO [--json]`: scenario summary, initial-chain check, model statistics
 //!   per constraint family.
@@ -22,14 +24,25 @@
 //! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
 //! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts |
 //! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
+//! | 130 | interrupted (SIGINT/Ctrl-C, SIGTERM or SIGHUP) before any verified plan (`plan`) or solution (`solve-mps`) |
 //! | 141 | stdout closed by its reader (`rccs inspect … \| head`): the command stops at its next print, quietly, as one killed by SIGPIPE would (128 + 13) |
 //!
+//! # Interrupts
+//!
+//! During `plan` and `solve-mps` the first SIGINT (Ctrl-C), SIGTERM or SIGHUP stops the solve
+//! cleanly, as a time limit would: HiGHS and bnb stop at once, CBC and microlp (which cannot be
+//! stopped while they solve) at the end of their running solve, and no later phase starts; the
+//! progress line says `stopping… (Ctrl-C again to abort)`. `plan` then writes the best verified
+//! plan so far with its report (status `feasible`, `stop_reason` `interrupted`) and figures, and
+//! exits 0; without a plan it writes the report and exits 130. A second signal exits at once
+//! with 130 (the files already written are whole).
 //! Errors are printed as one line `error: ...` naming the file, the field or line and what was
 //! expected.
 
 mod args;
 mod commands;
 mod exit;
+mod interrupt;
 mod progress;
 mod report;
 
@@ -43,7 +56,9 @@ Exit codes:
   0  success: plan written and verified (plan); plan valid (verify); solve finished with a solution (solve-mps); inspect/export done
   1  no plan: infeasible, unbounded, or no solution within the limits
   2  bad input: usage, unreadable or invalid scenario / plan / MPS file, unusable output path
-  3  internal failure: a plan that fails verification, a backend error, a figure that cannot be drawn";
+  3  internal failure: a plan that fails verification, a backend error, a figure that cannot be drawn
+  130 interrupted (Ctrl-C, SIGTERM) without a plan; an interrupted plan with a verified plan writes it and exits 0.
+      The first Ctrl-C stops the solve as a time limit would; a second one exits at once.";
 
 /// Plans trajectories for a robot chain (static base, relays, leader) that must keep a
 /// visible-light chain of links while the leader visits every target, as one MILP.

@@ -5,7 +5,13 @@
 //! ([`SolveObserver`], used by `solve-mps`). It keeps the latest phase, incumbent, bound, gap and
 //! node count; a background thread prints one log line every `interval` (so lines keep coming
 //! even while a solver reports nothing), and the terminal spinner redraws itself.
+//!
+//! With an [`Interrupt`] ([`Progress::watch_interrupts`]) it is also where a first Ctrl-C shows:
+//! the solve's observer asks the backend to stop, and the progress line says
+//! `stopping… (Ctrl-C again to abort)` (with what the command waits for, when the backend cannot
+//! stop a running solve).
 
+use crate::interrupt::Interrupt;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rccs::backends::{relative_gap, SolveEvent, SolveObserver};
 use rccs::ir::ModelStatistics;
@@ -54,6 +60,8 @@ struct State {
     nodes: Option<u64>,
     /// Whether incumbents of all phases compare (pipeline: minimisation).
     minimise_across_phases: bool,
+    /// Set once an interrupt came: what the progress line says from then on.
+    stopping: Option<String>,
 }
 
 impl State {
@@ -71,6 +79,9 @@ impl State {
     fn line(&self, elapsed_s: f64) -> String {
         let inc = self.shown_incumbent();
         let mut s = format!("{elapsed_s:7.1} s");
+        if let Some(note) = &self.stopping {
+            s.push_str(&format!("  {note}"));
+        }
         if !self.phase.is_empty() {
             s.push_str(&format!("  phase {}", self.phase));
         }
@@ -89,6 +100,9 @@ impl State {
     fn message(&self) -> String {
         let inc = self.shown_incumbent();
         let mut s = String::new();
+        if let Some(note) = &self.stopping {
+            s.push_str(&format!("{note} | "));
+        }
         if !self.phase.is_empty() {
             s.push_str(&format!("phase {} | ", self.phase));
         }
@@ -109,9 +123,39 @@ impl State {
 pub struct Progress {
     mode: ProgressMode,
     start: Instant,
+    interval: Duration,
     state: Arc<Mutex<State>>,
     bar: Option<ProgressBar>,
     logger: Option<(Sender<()>, JoinHandle<()>)>,
+    interrupt: Option<Interrupt>,
+    /// The line an interrupt shows.
+    stop_note: Option<String>,
+}
+
+/// Shows `note` once (the first caller wins) above the live line and in it from then on.
+fn announce(state: &Mutex<State>, bar: Option<&ProgressBar>, start: Instant, note: &str) {
+    let first = match state.lock() {
+        Ok(mut s) if s.stopping.is_none() => {
+            s.stopping = Some(note.to_string());
+            true
+        }
+        _ => false,
+    };
+    if first {
+        let line = format!("{:7.1} s  {note}", start.elapsed().as_secs_f64());
+        match bar {
+            Some(b) => b.println(line),
+            None => println!("{line}"),
+        }
+    }
+}
+
+/// The line a first interrupt shows; `waiting` says what the command still waits for.
+pub fn stopping_note(waiting: Option<&str>) -> String {
+    match waiting {
+        Some(w) => format!("stopping… (Ctrl-C again to abort): {w}"),
+        None => "stopping… (Ctrl-C again to abort)".to_string(),
+    }
 }
 
 impl Progress {
@@ -123,43 +167,101 @@ impl Progress {
             ..State::default()
         }));
         let mut bar = None;
-        let mut logger = None;
-        match mode {
-            ProgressMode::Quiet => {}
-            ProgressMode::Bar => {
-                let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stdout());
-                let style = ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}")
-                    .unwrap_or_else(|_| ProgressStyle::default_spinner());
-                b.set_style(style);
-                b.set_message("formulating");
-                b.enable_steady_tick(Duration::from_millis(200));
-                bar = Some(b);
-            }
-            ProgressMode::Log => {
-                let (tx, rx) = mpsc::channel::<()>();
-                let shared = Arc::clone(&state);
-                let handle = std::thread::spawn(move || loop {
-                    match rx.recv_timeout(interval) {
-                        Err(RecvTimeoutError::Timeout) => {
-                            let line = match shared.lock() {
-                                Ok(s) => s.line(start.elapsed().as_secs_f64()),
-                                Err(_) => return,
-                            };
-                            println!("{line}");
-                        }
-                        _ => return,
-                    }
-                });
-                logger = Some((tx, handle));
-            }
+        if mode == ProgressMode::Bar {
+            let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stdout());
+            let style = ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner());
+            b.set_style(style);
+            b.set_message("formulating");
+            b.enable_steady_tick(Duration::from_millis(200));
+            bar = Some(b);
         }
-        Progress {
+        let mut progress = Progress {
             mode,
             start,
+            interval,
             state,
             bar,
-            logger,
+            logger: None,
+            interrupt: None,
+            stop_note: None,
+        };
+        if mode == ProgressMode::Log {
+            progress.spawn_watcher(None);
         }
+        progress
+    }
+
+    /// Polls `interrupt` from now on: a first signal makes the progress line say `note` (see
+    /// [`stopping_note`]) and [`PipelineObserver::stop_requested`] return `true`.
+    pub fn watch_interrupts(&mut self, interrupt: Interrupt, note: String) {
+        self.interrupt = Some(interrupt.clone());
+        self.stop_note = Some(note.clone());
+        if self.mode == ProgressMode::Quiet {
+            return;
+        }
+        self.stop_watcher();
+        self.spawn_watcher(Some((interrupt, note)));
+    }
+
+    /// The background thread: a log line every interval (log mode), and the stopping note as soon
+    /// as an interrupt comes (both modes).
+    fn spawn_watcher(&mut self, interrupt: Option<(Interrupt, String)>) {
+        let (tx, rx) = mpsc::channel::<()>();
+        let shared = Arc::clone(&self.state);
+        let (mode, start, interval) = (self.mode, self.start, self.interval);
+        let bar = self.bar.clone();
+        let poll = interval.min(Duration::from_millis(100));
+        let handle = std::thread::spawn(move || {
+            let mut last_line = Instant::now();
+            loop {
+                match rx.recv_timeout(poll) {
+                    Err(RecvTimeoutError::Timeout) => {}
+                    _ => return,
+                }
+                if let Some((i, note)) = &interrupt {
+                    if i.requested() {
+                        announce(&shared, bar.as_ref(), start, note);
+                    }
+                }
+                match (&bar, mode) {
+                    (Some(b), _) => {
+                        if let Ok(s) = shared.lock() {
+                            b.set_message(s.message());
+                        }
+                    }
+                    (None, ProgressMode::Log) if last_line.elapsed() >= interval => {
+                        last_line = Instant::now();
+                        let line = match shared.lock() {
+                            Ok(s) => s.line(start.elapsed().as_secs_f64()),
+                            Err(_) => return,
+                        };
+                        println!("{line}");
+                    }
+                    _ => {}
+                }
+            }
+        });
+        self.logger = Some((tx, handle));
+    }
+
+    fn stop_watcher(&mut self) {
+        if let Some((tx, handle)) = self.logger.take() {
+            drop(tx);
+            let _ = handle.join();
+        }
+    }
+
+    /// Whether an interrupt asked the solve to stop (announced on the progress line the first
+    /// time, if the watcher has not yet).
+    pub fn interrupted(&self) -> bool {
+        let interrupted = self.interrupt.as_ref().is_some_and(Interrupt::requested);
+        if interrupted && self.mode != ProgressMode::Quiet {
+            if let Some(note) = &self.stop_note {
+                announce(&self.state, self.bar.as_ref(), self.start, note);
+            }
+        }
+        interrupted
     }
 
     fn update(&self, f: impl FnOnce(&mut State)) {
@@ -250,12 +352,9 @@ impl Progress {
 
     /// Stops the display (clears the live line, stops the log thread).
     pub fn finish(&mut self) {
+        self.stop_watcher();
         if let Some(b) = self.bar.take() {
             b.finish_and_clear();
-        }
-        if let Some((tx, handle)) = self.logger.take() {
-            drop(tx);
-            let _ = handle.join();
         }
     }
 }
@@ -281,10 +380,18 @@ impl PipelineObserver for Progress {
             opt_num(Some(objective), 6)
         ));
     }
+
+    fn stop_requested(&mut self) -> bool {
+        self.interrupted()
+    }
 }
 
 impl SolveObserver for Progress {
     fn observe(&mut self, event: &SolveEvent<'_>) {
         self.on_event(event);
+    }
+
+    fn stop_requested(&mut self) -> bool {
+        self.interrupted()
     }
 }

@@ -121,6 +121,10 @@ pub fn plan_markdown(
     s.push_str("## Result\n\n| | |\n|---|---|\n");
     let rows: Vec<(&str, String)> = vec![
         ("status", outcome.status.to_string()),
+        (
+            "stopped early",
+            outcome.stop_reason.map_or("no".into(), |r| r.to_string()),
+        ),
         ("objective", opt_num(outcome.objective, 6)),
         ("dual bound", opt_num(outcome.bound, 6)),
         ("gap", opt_pct(outcome.gap)),

@@ -95,6 +95,7 @@ fn help_documents_commands_and_exit_codes() {
         "1  no plan",
         "2  bad input",
         "3  internal failure",
+        "130 interrupted",
     ] {
         assert!(out.contains(word), "--help lacks {word:?}:\n{out}");
     }
@@ -114,6 +115,8 @@ fn help_documents_commands_and_exit_codes() {
         "--chain",
         "--heading",
         "--no-facing",
+        "--node-limit",
+        "--memory-limit",
         "Exit codes",
     ] {
         assert!(out.contains(word), "plan --help lacks {word:?}:\n{out}");

@@ -31,13 +31,16 @@
 //! - [`builder`]: [`ModelBuilder`], which validates and assembles a model;
 //! - [`matrix`]: [`CompressedMatrix`] (CSR / CSC) and its assembly from triplets;
 //! - [`mps`]: the free-MPS reader and writer;
-//! - [`check`]: the exact solution checker.
+//! - [`check`]: the exact solution checker;
+//! - [`files`]: size-capped reads and atomic writes, shared by every reader and writer of the
+//!   workspace.
 
 #![warn(missing_docs)]
 
 pub mod builder;
 pub mod check;
 pub mod error;
+pub mod files;
 pub mod matrix;
 pub mod model;
 pub mod mps;

@@ -15,6 +15,8 @@
 #![warn(missing_docs)]
 
 pub use rccs_ir as ir;
+/// Size-capped reads and atomic writes ([`rccs_ir::files`]).
+pub use rccs_ir::files;
 
 pub mod fmt;
 pub mod formulation;

@@ -318,29 +318,36 @@ impl Plan {
         })
     }
 
-    /// Reads a plan JSON file.
+    /// Reads a plan JSON file; a file over [`crate::files::limits::PLAN`] is refused before it is
+    /// read.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Plan, PlanError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| PlanError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = crate::files::read_to_string_capped(path, crate::files::limits::PLAN).map_err(
+            |source| PlanError::Io {
+                path: path.display().to_string(),
+                source,
+            },
+        )?;
         Plan::from_json(&text, &path.display().to_string())
     }
 
-    /// Writes the plan as pretty JSON ([`Plan::to_json`]) to `path`.
+    /// Writes the plan as pretty JSON ([`Plan::to_json`]) to `path`, atomically
+    /// ([`crate::files::write_atomic`]).
     pub fn write_json(&self, path: impl AsRef<Path>) -> Result<(), PlanError> {
         let path = path.as_ref();
-        std::fs::write(path, self.to_json()).map_err(|source| PlanError::Io {
-            path: path.display().to_string(),
-            source,
+        crate::files::write_atomic(path, self.to_json().as_bytes()).map_err(|source| {
+            PlanError::Io {
+                path: path.display().to_string(),
+                source,
+            }
         })
     }
 
-    /// Writes the plan as CSV ([`Plan::to_csv`]) to `path`.
+    /// Writes the plan as CSV ([`Plan::to_csv`]) to `path`, atomically
+    /// ([`crate::files::write_atomic`]).
     pub fn write_csv(&self, path: impl AsRef<Path>) -> Result<(), PlanError> {
         let path = path.as_ref();
-        std::fs::write(path, self.to_csv()).map_err(|source| PlanError::Io {
+        crate::files::write_atomic(path, self.to_csv().as_bytes()).map_err(|source| PlanError::Io {
             path: path.display().to_string(),
             source,
         })

@@ -30,8 +30,11 @@
 //! - `unbounded`: the root relaxation has a re-checked recession direction of negative cost (the
 //!   MILP is then unbounded or infeasible: with rational data a feasible MILP whose relaxation is
 //!   unbounded is unbounded; this is the "infeasible or unbounded" case of [`SolveStatus::Unbounded`]);
-//! - `feasible` / `no_solution`: a limit (time, nodes, stop request) or dropped nodes left the gap
-//!   open.
+//! - `feasible` / `no_solution`: a limit (time, nodes, stop request, memory) or dropped nodes left
+//!   the gap open. The node limit is the tighter of [`BnbSettings::node_limit`] and
+//!   [`SolveOptions::node_limit`]; the memory limit ([`SolveOptions::memory_limit`]) bounds the
+//!   open nodes' storage (each node and its bound changes): the search stops once they hold more
+//!   (a warning in the log says so). The model, the LP workers and the incumbent are not counted.
 //!
 //! The reported bound is the minimum of the safe bounds of every open, pruned and dropped node
 //! (capped by the incumbent and, after restarts, by their cutoffs: every point outside a
@@ -181,6 +184,14 @@ impl Backend for BnbBackend {
         true
     }
 
+    fn supports_node_limit(&self) -> bool {
+        true
+    }
+
+    fn supports_memory_limit(&self) -> bool {
+        true
+    }
+
     fn solver_version(&self) -> Option<String> {
         Some(format!(
             "rccs bnb {} (clarabel 0.11)",
@@ -271,10 +282,16 @@ fn solve(
         },
     };
     let mut incumbent: Option<Solution> = None;
+    // The tighter of the backend's own node limit and the solve's.
+    let node_limit = match (settings.node_limit, options.node_limit) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    };
     let limits = Limits {
-        nodes: settings.node_limit,
+        nodes: node_limit,
         gap,
         deadline,
+        memory: options.memory_limit,
     };
     // Each pass: the root (LP and heuristics), then the tree. A pass ends early in a restart when
     // an incumbent lets reduced-cost fixing with the root's duals fix enough integers: the next

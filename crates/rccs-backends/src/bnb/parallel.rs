@@ -166,9 +166,18 @@ pub(crate) fn search(
                 if done
                     || st.restart
                     || cfg.limits.gap_closed(st.inc_value(), global)
+                    || cfg.limits.memory_reached(&st.queue)
                     || cfg.limits.reached(st.nodes)
                     || recorder.should_stop()
                 {
+                    if cfg.limits.memory_reached(&st.queue) {
+                        log::warn!(
+                            "bnb stopped at its memory limit: {} open nodes hold {} bytes, more than the limit of {} bytes",
+                            st.queue.len(),
+                            st.queue.bytes(),
+                            cfg.limits.memory.unwrap_or(0)
+                        );
+                    }
                     stopping = true;
                     stop.store(true, Ordering::Relaxed);
                 }

@@ -64,6 +64,12 @@ impl Ord for Item {
     }
 }
 
+/// The memory one open node holds: the node itself and its bound changes.
+fn node_bytes(node: &Node) -> u64 {
+    (std::mem::size_of::<Item>() + node.changes.capacity() * std::mem::size_of::<BoundChange>())
+        as u64
+}
+
 /// Open nodes in best-bound order plus the plunge list.
 #[derive(Default)]
 pub(crate) struct NodeQueue {
@@ -71,6 +77,8 @@ pub(crate) struct NodeQueue {
     plunge: Vec<Node>,
     /// Smallest bound among nodes discarded by the cutoff (`+inf` if none).
     pub pruned_min: f64,
+    /// The memory the open nodes hold ([`node_bytes`] summed).
+    bytes: u64,
 }
 
 impl NodeQueue {
@@ -80,7 +88,14 @@ impl NodeQueue {
             heap: BinaryHeap::new(),
             plunge: Vec::new(),
             pruned_min: f64::INFINITY,
+            bytes: 0,
         }
+    }
+
+    /// The memory the open nodes hold, in bytes (nodes and their bound changes; the containers'
+    /// spare capacity not counted).
+    pub fn bytes(&self) -> u64 {
+        self.bytes
     }
 
     /// Number of open nodes.
@@ -95,11 +110,13 @@ impl NodeQueue {
 
     /// Adds a node to best-bound order.
     pub fn push(&mut self, node: Node) {
+        self.bytes += node_bytes(&node);
         self.heap.push(Item(node));
     }
 
     /// Adds a node to the plunge list (taken first by the next [`NodeQueue::take`]).
     pub fn push_plunge(&mut self, node: Node) {
+        self.bytes += node_bytes(&node);
         self.plunge.push(node);
     }
 
@@ -132,6 +149,8 @@ impl NodeQueue {
             }
         }
         self.plunge = plunge;
+        self.bytes = self.heap.iter().map(|i| node_bytes(&i.0)).sum::<u64>()
+            + self.plunge.iter().map(node_bytes).sum::<u64>();
     }
 
     /// Takes up to `k` nodes: the plunge list first (in order), then best bound. Plunge nodes not
@@ -151,6 +170,8 @@ impl NodeQueue {
                 None => break,
             }
         }
+        let taken: u64 = out.iter().map(node_bytes).sum();
+        self.bytes = self.bytes.saturating_sub(taken);
         out
     }
 }
@@ -164,12 +185,19 @@ pub(crate) struct Limits {
     pub gap: f64,
     /// Wall-clock deadline.
     pub deadline: Option<Instant>,
+    /// Stop once the open nodes hold more than this many bytes ([`NodeQueue::bytes`]).
+    pub memory: Option<u64>,
 }
 
 impl Limits {
     /// True once `nodes` have been evaluated or the deadline has passed.
     pub fn reached(&self, nodes: u64) -> bool {
         self.nodes.is_some_and(|l| nodes >= l) || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// True once the open nodes of `queue` hold more than the memory limit.
+    pub fn memory_reached(&self, queue: &NodeQueue) -> bool {
+        self.memory.is_some_and(|m| queue.bytes() > m)
     }
 
     /// True when `incumbent` and `bound` (internal, minimisation) are within the relative gap, or

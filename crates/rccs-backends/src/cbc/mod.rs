@@ -20,7 +20,8 @@
 //! lock), `ratioGap` = `g / (1 + g)` for a requested gap `g` (CBC measures the gap against
 //! `max(|objective|, |bound|)`, the shared convention against `|objective|`; this choice makes CBC's stop
 //! imply the shared gap is at most `g`), and `randomSeed`/`randomCbcSeed` = `1 + seed mod (2³¹ − 2)`
-//! (CBC reads 0 as "seed from the time of day", so 0 is never passed).
+//! (CBC reads 0 as "seed from the time of day", so 0 is never passed); `maxNodes` =
+//! [`SolveOptions::node_limit`] where one is given.
 //!
 //! **Threads.** CBC always runs its serial search; [`SolveOptions::threads`] is not honoured. Measured
 //! with this CBC 2.10.8 build: `threads 1` does not mean "serial" but starts CBC's threaded tree search
@@ -115,6 +116,10 @@ impl Backend for CbcBackend {
 
     fn solver_version(&self) -> Option<String> {
         Some(Self::version())
+    }
+
+    fn supports_node_limit(&self) -> bool {
+        true
     }
 
     fn run(
@@ -264,6 +269,10 @@ fn configure(
     ];
     if let Some(s) = seconds {
         params.push(("sec", format!("{s:.6}")));
+    }
+    if let Some(nodes) = options.node_limit {
+        // CBC reads an int; a larger limit is no limit in practice.
+        params.push(("maxNodes", nodes.min(i32::MAX as u64).to_string()));
     }
     for (name, value) in params {
         let (Ok(n), Ok(v)) = (CString::new(name), CString::new(value.as_str())) else {

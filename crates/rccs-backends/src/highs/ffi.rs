@@ -122,6 +122,11 @@ impl Highs {
         // HiGHS seeds are in [0, i32::MAX].
         let seed = options.seed % (i32::MAX as u64 + 1);
         self.set_int(c"random_seed", to_highs_int(seed as usize, "random_seed")?)?;
+        if let Some(nodes) = options.node_limit {
+            // HiGHS counts nodes in its int type; a larger limit is no limit in practice.
+            let nodes = HighsInt::try_from(nodes).unwrap_or(HighsInt::MAX);
+            self.set_int(c"mip_max_nodes", nodes)?;
+        }
         Ok(())
     }
 

@@ -62,6 +62,10 @@ impl Backend for HighsBackend {
         true
     }
 
+    fn supports_node_limit(&self) -> bool {
+        true
+    }
+
     fn zero_objective_speeds_feasibility(&self) -> bool {
         true
     }

@@ -10,6 +10,7 @@ pub mod csv;
 pub mod summary;
 
 use crate::record::{Results, ResultsError};
+use rccs::files::{remove_stale_temporaries, write_atomic};
 use std::path::{Path, PathBuf};
 
 pub use charts::{ChartError, ChartFile, ChartKind};
@@ -83,10 +84,12 @@ pub enum ReadError {
 /// directory), so that [`write_outputs`] can re-render summary, CSV and charts without solving
 /// (`rccs-bench report`).
 pub fn read_results(path: &Path) -> Result<Results, ReadError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ReadError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = rccs::files::read_to_string_capped(path, rccs::files::limits::RESULTS).map_err(
+        |source| ReadError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
+    )?;
     let mut results = Results::from_json(&text).map_err(|source| ReadError::Results {
         path: path.to_path_buf(),
         source,
@@ -174,21 +177,25 @@ pub fn write_outputs(results: &mut Results, dir: &Path) -> Result<Written, Outpu
     std::fs::create_dir_all(&charts_dir).map_err(io(&charts_dir))?;
     for c in &charts {
         let path = dir.join(&c.path);
-        std::fs::write(&path, &c.svg).map_err(io(&path))?;
+        write_atomic(&path, c.svg.as_bytes()).map_err(io(&path))?;
         files.push(path);
     }
 
     let json = serde_json::to_string_pretty(&*results)?;
     let path = dir.join("results.json");
-    std::fs::write(&path, json + "\n").map_err(io(&path))?;
+    write_atomic(&path, (json + "\n").as_bytes()).map_err(io(&path))?;
     files.push(path);
 
     let path = dir.join("results.csv");
-    std::fs::write(&path, csv::to_csv(&results.runs)).map_err(io(&path))?;
+    write_atomic(&path, csv::to_csv(&results.runs).as_bytes()).map_err(io(&path))?;
     files.push(path);
 
     let path = dir.join("summary.md");
-    std::fs::write(&path, summary::summary_markdown(results, &charts)).map_err(io(&path))?;
+    write_atomic(
+        &path,
+        summary::summary_markdown(results, &charts).as_bytes(),
+    )
+    .map_err(io(&path))?;
     files.push(path);
 
     Ok(Written { files, charts })

@@ -4,9 +4,11 @@
 use crate::args::{describe_formulation, FormulationArgs, SolverArgs};
 use crate::commands::{load_scenario, pipeline_error, safe_dir_name};
 use crate::exit::{CliError, Exit, OrExit};
-use crate::progress::{Progress, ProgressMode};
+use crate::interrupt::Interrupt;
+use crate::progress::{stopping_note, Progress, ProgressMode};
 use crate::report::{plan_markdown, PlanReport};
 use clap::Args;
+use rccs::files::{remove_stale_temporaries, write_atomic};
 use rccs::model::fmt::{num, opt_num, opt_pct};
 use rccs::pipeline::{
     check_share, run_pipeline, PipelineOptions, PlanOutcome, PlanSettings, Strategy,
@@ -65,8 +67,9 @@ pub struct PlanArgs {
     pub progress_interval: f64,
 }
 
-/// Every file `plan` may write; stale copies from an earlier run are removed first, so the
-/// directory never mixes two runs.
+/// Every file `plan` may write. Before solving, the copies an earlier run left in the output
+/// directory (and the temporary files of a run killed while writing) are removed, so the
+/// directory never mixes two runs; each file is then written atomically, `report.json` last.
 const OUTPUT_FILES: [&str; 9] = [
     "plan.json",
     "plan.csv",
@@ -97,8 +100,9 @@ struct RejectedPlan<'a> {
     plan: &'a Plan,
 }
 
+/// Writes one output file atomically ([`write_atomic`]: a temporary file renamed into place).
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).or_exit_with(Exit::Internal, || {
+    write_atomic(path, text.as_bytes()).or_exit_with(Exit::Internal, || {
         format!("cannot write {}", path.display())
     })
 }
@@ -112,6 +116,7 @@ fn share_flag(flag: &str, value: f64) -> Result<(), CliError> {
 pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     share_flag("--restricted-share", args.restricted_share)?;
     share_flag("--probe-share", args.probe_share)?;
+    args.solver.check_limits().map_err(CliError::bad_input)?;
     let scenario = load_scenario(&args.scenario)?;
     let formulation = args.formulation.options(&scenario);
     formulation.validate().or_exit(Exit::BadInput)?;
@@ -127,6 +132,8 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         restricted_share: args.restricted_share,
         probe_share: args.probe_share,
         verbosity: args.solver.solver_log,
+        node_limit: args.solver.node_limit,
+        memory_limit: args.solver.memory_limit,
         ..PipelineOptions::default()
     };
     let out = args
@@ -137,14 +144,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     std::fs::create_dir_all(&out).or_exit_with(Exit::BadInput, || {
         format!("cannot create the output directory {}", out.display())
     })?;
-    for f in OUTPUT_FILES {
-        let p = out.join(f);
-        if p.is_file() {
-            std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
-                format!("cannot replace {} from an earlier run", p.display())
-            })?;
-        }
-    }
+    clear_earlier_run(&out)?;
 
     let mode = ProgressMode::detect(args.quiet);
     if mode != ProgressMode::Quiet {
@@ -168,14 +168,51 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     }
     let interval = Duration::try_from_secs_f64(args.progress_interval.max(0.05))
         .unwrap_or(Duration::from_secs(5));
+    let interrupt = Interrupt::install(mode == ProgressMode::Quiet).map_err(CliError::internal)?;
     let mut progress = Progress::start(mode, interval, true);
+    progress.watch_interrupts(
+        interrupt.clone(),
+        stopping_note(waiting_note(args).as_deref()),
+    );
     let result = run_pipeline(&scenario, &options, &mut progress);
     progress.finish();
     let outcome = result.map_err(|e| pipeline_error(e, &args.scenario))?;
 
     let settings = PlanSettings::new(&scenario.name, &options);
     let scenario_file = args.scenario.display().to_string();
-    write_outputs(&scenario, &outcome, &settings, scenario_file, &out)
+    let exit = write_outputs(&scenario, &outcome, &settings, scenario_file, &out)?;
+    // Interrupted without a verified plan: 130, as the shell reports a command Ctrl-C ended.
+    Ok(match exit {
+        Exit::NoPlan if interrupt.requested() => Exit::Interrupted,
+        other => other,
+    })
+}
+
+/// What an interrupted run still waits for, on a backend that cannot stop a running solve.
+fn waiting_note(args: &PlanArgs) -> Option<String> {
+    let backend = args.solver.backend;
+    (!backend.capabilities().stops_on_request).then(|| {
+        format!(
+            "{backend} cannot stop a running solve, waiting for the current phase to end (at most the {} s time limit)",
+            num(args.solver.time_limit.as_secs_f64(), 3)
+        )
+    })
+}
+
+/// Removes the files of an earlier run from `out` (see [`OUTPUT_FILES`]).
+fn clear_earlier_run(out: &Path) -> Result<(), CliError> {
+    for f in OUTPUT_FILES {
+        let p = out.join(f);
+        if p.is_file() {
+            std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
+                format!("cannot replace {} from an earlier run", p.display())
+            })?;
+        }
+    }
+    remove_stale_temporaries(out, &OUTPUT_FILES).or_exit_with(Exit::BadInput, || {
+        format!("cannot clear the temporary files in {}", out.display())
+    })?;
+    Ok(())
 }
 
 /// Writes every output file, prints the summary and picks the exit code.
@@ -232,7 +269,6 @@ fn write_outputs(
     };
     files.extend(["report.json".to_string(), "report.md".to_string()]);
     let report = PlanReport::new(outcome, settings, scenario_file, files);
-    write_file(&out.join("report.json"), &report.to_json())?;
     let md = plan_markdown(
         &report,
         scenario,
@@ -241,6 +277,8 @@ fn write_outputs(
         trace_written,
     );
     write_file(&out.join("report.md"), &md)?;
+    // Last: the report lists the files of the run, so it is only there once they all are.
+    write_file(&out.join("report.json"), &report.to_json())?;
 
     print_summary(outcome, settings, out, &figures, trace_written);
 
@@ -315,7 +353,10 @@ fn print_summary(
         ),
         _ => format!("{}: no plan", outcome.status),
     };
-    println!("{}: {head}", settings.scenario);
+    let stopped = outcome
+        .stop_reason
+        .map_or(String::new(), |r| format!(" (stopped: {r})"));
+    println!("{}: {head}{stopped}", settings.scenario);
     let phases: Vec<String> = outcome
         .phases
         .iter()

@@ -2,7 +2,8 @@
 
 use crate::args::SolverArgs;
 use crate::exit::{CliError, Exit, OrExit};
-use crate::progress::{Progress, ProgressMode};
+use crate::interrupt::Interrupt;
+use crate::progress::{stopping_note, Progress, ProgressMode};
 use crate::report::MpsReport;
 use clap::Args;
 use rccs::backends::{SolveOptions, SolveStatus, Verbosity};
@@ -31,13 +32,14 @@ pub struct SolveMpsArgs {
     pub progress_interval: f64,
 }
 
-/// Runs `rccs solve-mps`: exit 0 with a solution, 1 without one.
+/// Runs `rccs solve-mps`: exit 0 with a solution, 1 without one, 130 when interrupted without one.
 pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
     if args.json && args.solver.solver_log != Verbosity::Quiet {
         return Err(CliError::bad_input(
             "--json prints only JSON on stdout, so it cannot be combined with --solver-log",
         ));
     }
+    args.solver.check_limits().map_err(CliError::bad_input)?;
     let model = read_mps_file(&args.file).or_exit(Exit::BadInput)?;
     let stats = model.statistics();
     let options = SolveOptions {
@@ -46,13 +48,20 @@ pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
         threads: args.solver.threads as usize,
         seed: args.solver.seed,
         verbosity: args.solver.solver_log,
+        node_limit: args.solver.node_limit,
+        memory_limit: args.solver.memory_limit,
         ..SolveOptions::default()
     };
     let mode = ProgressMode::detect(args.quiet || args.json);
     let interval = Duration::try_from_secs_f64(args.progress_interval.max(0.05))
         .unwrap_or(Duration::from_secs(5));
     let backend = args.solver.backend.backend();
+    let interrupt = Interrupt::install(mode == ProgressMode::Quiet).map_err(CliError::internal)?;
     let mut progress = Progress::start(mode, interval, false);
+    let kind = args.solver.backend;
+    let waiting = (!kind.capabilities().stops_on_request)
+        .then(|| format!("{kind} cannot stop a running solve, waiting for it to end"));
+    progress.watch_interrupts(interrupt.clone(), stopping_note(waiting.as_deref()));
     progress.begin_phase("solve", &stats);
     let result = backend.solve(&model, &options, &mut progress);
     progress.finish();
@@ -86,6 +95,7 @@ pub fn run(args: &SolveMpsArgs) -> Result<Exit, CliError> {
     }
     Ok(match report.status {
         SolveStatus::Optimal | SolveStatus::Feasible => Exit::Success,
+        SolveStatus::NoSolution if interrupt.requested() => Exit::Interrupted,
         SolveStatus::Infeasible | SolveStatus::Unbounded | SolveStatus::NoSolution => Exit::NoPlan,
     })
 }

@@ -119,20 +119,25 @@ impl MpsError {
     }
 }
 
-/// Reads a free-MPS file (see the [module docs](self) for the conventions).
+/// Reads a free-MPS file (see the [module docs](self) for the conventions); a file over
+/// [`crate::files::limits::MPS`] is refused before it is read.
 pub fn read_mps_file(path: impl AsRef<Path>) -> Result<MilpModel, MpsError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| MpsError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text =
+        crate::files::read_to_string_capped(path, crate::files::limits::MPS).map_err(|source| {
+            MpsError::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        })?;
     read_mps_str(&text, &path.display().to_string())
 }
 
-/// Writes `model` to `path` as free MPS (see [`write_mps`]).
+/// Writes `model` to `path` as free MPS (see [`write_mps`]), atomically
+/// ([`crate::files::write_atomic`]).
 pub fn write_mps_file(model: &MilpModel, path: impl AsRef<Path>) -> Result<(), MpsError> {
     let path = path.as_ref();
-    std::fs::write(path, write_mps(model)).map_err(|source| MpsError::Io {
+    crate::files::write_atomic(path, write_mps(model).as_bytes()).map_err(|source| MpsError::Io {
         path: path.to_path_buf(),
         source,
     })

@@ -334,13 +334,15 @@ impl Scenario {
         validate::validate(&file, Some(text), origin)
     }
 
-    /// Reads, parses and validates a scenario file; the path's display form is the origin.
+    /// Reads, parses and validates a scenario file; the path's display form is the origin. A file
+    /// over [`crate::files::limits::SCENARIO`] is refused before it is read.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = crate::files::read_to_string_capped(path, crate::files::limits::SCENARIO)
+            .map_err(|source| ScenarioError::Io {
+                path: path.to_path_buf(),
+                source,
+            })?;
         Scenario::from_toml_str(&text, &path.display().to_string())
     }
 
