@@ -6,22 +6,45 @@
 //! rccs-bench list [EXPERIMENT.toml]              # validate and print the runs, no solving
 //! rccs-bench report RESULTS.json [--out DIR]      # re-write summary.md, results.csv and charts from results.json
 //! ```
+//!
+//! `run` clears the outputs of an earlier experiment in its directory first (results.json, .csv,
+//! summary.md, charts/, plans/, the checkpoint), and writes every file atomically. The first
+//! Ctrl-C (SIGINT, SIGTERM) stops the running run as its time limit would and starts no other:
+//! results.json then holds every finished run, the cut one (stop reason `interrupted`) and the
+//! ids of those not run (`not_run`), and the command exits 130; `run --resume` continues it in
+//! the same directory, keeping the finished runs. A second Ctrl-C exits at once (130; the
+//! checkpoint results.partial.json keeps the finished runs' records).
+//!
+//! Exit codes: 0 all runs done, 1 an error (a bad experiment, a failed run, unwritable output),
+//! 130 interrupted.
 
+mod interrupt;
 mod progress;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
+use interrupt::Interrupt;
 use progress::{ProgressMode, ProgressObserver};
 use rccs_bench::experiment::strategy_name;
 use rccs_bench::output::charts::safe_name;
-use rccs_bench::{output, CheckpointObserver, Executor, Experiment, ExperimentPlan, ObserverMode};
+use rccs_bench::{
+    output, CheckpointObserver, Executor, Experiment, ExperimentPlan, Observe, ObserverMode,
+};
 use std::path::{Path, PathBuf};
+use std::process::ExitCode;
 use std::time::Duration;
 
 /// Solver comparisons for rccs: experiments of scenarios × backends × formulations × pipeline
 /// variants × repetitions.
 #[derive(Debug, Parser)]
-#[command(name = "rccs-bench", version, about)]
+#[command(
+    name = "rccs-bench",
+    version,
+    about,
+    after_help = "Exit codes: 0 done, 1 error (bad experiment, failed run, unwritable output), \
+130 interrupted (Ctrl-C, SIGTERM). The first Ctrl-C stops the running run and keeps every \
+finished one in results.json; `run --resume` continues it; a second Ctrl-C exits at once."
+)]
 struct Cli {
     /// Show the libraries' log on stderr: -v info, -vv debug, -vvv trace (warnings always).
     /// `RUST_LOG` overrides it.
@@ -33,7 +56,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Run an experiment and write results.json, results.csv, summary.md, charts/ and plans/.
+    /// Run an experiment and write results.json, results.csv, summary.md, charts/ and plans/
+    /// (clearing an earlier experiment's outputs there first, unless --resume).
     Run {
         /// The experiment file (TOML); default: the workspace's benches/experiments/default.toml.
         #[arg(value_name = "EXPERIMENT.toml")]
@@ -47,6 +71,10 @@ enum Command {
         /// Seconds between progress lines when stdout is not a terminal.
         #[arg(long, value_name = "S", default_value_t = 10.0)]
         progress_interval: f64,
+        /// Continue an interrupted experiment in its output directory: keep the runs its
+        /// results.json holds as finished, run the cut one and those not run.
+        #[arg(long)]
+        resume: bool,
     },
     /// Validate an experiment and list its runs without solving.
     List {
@@ -104,7 +132,39 @@ fn init_logging(verbose: u8) {
         .try_init();
 }
 
-fn main() -> Result<()> {
+/// Stops the experiment at the first signal and says so.
+struct StopOnSignal {
+    interrupt: Interrupt,
+    announced: bool,
+}
+
+impl Observe for StopOnSignal {
+    fn stop_requested(&mut self) -> bool {
+        let stop = self.interrupt.requested();
+        if stop && !self.announced {
+            self.announced = true;
+            println!(
+                "stopping… (Ctrl-C again to abort): the running run ends as at its time limit, no other starts"
+            );
+        }
+        stop
+    }
+}
+
+/// The exit status of an interrupted experiment (128 + SIGINT).
+const INTERRUPTED: u8 = interrupt::INTERRUPTED_EXIT;
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("Error: {e:?}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<ExitCode> {
     let cli = Cli::parse();
     init_logging(cli.verbose);
     match cli.command {
@@ -146,6 +206,7 @@ fn main() -> Result<()> {
             out,
             quiet,
             progress_interval,
+            resume,
         } => {
             let plan = load(experiment)?;
             if !(progress_interval.is_finite() && progress_interval > 0.0) {
@@ -156,11 +217,44 @@ fn main() -> Result<()> {
             let dir = out.unwrap_or_else(|| {
                 PathBuf::from("bench-out").join(safe_name(&plan.experiment.name))
             });
-            // Fail before solving if the results could not be written.
-            output::prepare_dir(&dir)
-                .with_context(|| format!("cannot use output directory {}", dir.display()))?;
+            let previous_path = dir.join("results.json");
+            let previous = if resume {
+                if !previous_path.is_file() {
+                    anyhow::bail!(
+                        "nothing to resume: {} does not exist (an experiment killed before it wrote its results leaves only {}, which holds no plans); run it without --resume",
+                        previous_path.display(),
+                        output::CHECKPOINT_FILE
+                    );
+                }
+                Some(output::read_results(&previous_path)?)
+            } else {
+                // Fail before solving if the results could not be written.
+                output::prepare_dir(&dir)
+                    .with_context(|| format!("cannot use output directory {}", dir.display()))?;
+                None
+            };
             let checkpoint = dir.join(output::CHECKPOINT_FILE);
-            let mut executor = Executor::new(plan)
+            let interrupt = Interrupt::install(quiet).map_err(anyhow::Error::msg)?;
+            let mut executor = Executor::new(plan);
+            if let Some(previous) = previous {
+                executor = executor
+                    .resume(previous)
+                    .with_context(|| format!("cannot resume {}", previous_path.display()))?;
+                println!(
+                    "resuming {}: {} of {} runs are kept from the interrupted execution",
+                    dir.display(),
+                    executor.kept_runs(),
+                    executor.plan().runs.len()
+                );
+            }
+            let mut executor = executor
+                .add_observer(
+                    StopOnSignal {
+                        interrupt: interrupt.clone(),
+                        announced: false,
+                    },
+                    ObserverMode::Always,
+                )
                 .add_observer(CheckpointObserver::new(&checkpoint), ObserverMode::Always);
             if !quiet {
                 executor = executor.add_observer(
@@ -173,11 +267,22 @@ fn main() -> Result<()> {
             }
             let mut results = executor.run();
             write(&mut results, &dir)?;
+            if !results.is_complete() {
+                println!(
+                    "interrupted: {} run(s) finished, cut: {:?}, not run: {}; continue with `rccs-bench run {} --out {} --resume`",
+                    results.runs.iter().filter(|r| !r.interrupted()).count(),
+                    results.cut_runs(),
+                    results.not_run.len(),
+                    results.experiment_origin,
+                    dir.display()
+                );
+                return Ok(ExitCode::from(INTERRUPTED));
+            }
             let failed = results.runs.iter().filter(|r| r.error.is_some()).count();
             if failed > 0 {
                 anyhow::bail!("{failed} run(s) failed; see summary.md");
             }
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }

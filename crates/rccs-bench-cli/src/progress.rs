@@ -239,6 +239,19 @@ impl Observe for ProgressObserver {
         }
     }
 
+    fn observe_run_kept(&mut self, run: &RunSpec, r: &RunRecord) {
+        self.print(&format!(
+            "[{}/{}] {}: {} (kept from the interrupted execution)",
+            run.id + 1,
+            self.total,
+            run.label(),
+            r.status().map_or("error", |s| s.as_str())
+        ));
+        if let Some(b) = &self.bar {
+            b.set_position(run.id as u64 + 1);
+        }
+    }
+
     fn observe_final(&mut self, results: &Results) {
         self.stop_heartbeat();
         if let Some(b) = self.bar.take() {

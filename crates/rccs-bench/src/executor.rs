@@ -13,6 +13,11 @@
 //!
 //! Runs are sequential (a benchmark that runs two solvers at once measures their contention); a
 //! failing run (a formulation or backend error) is recorded with its error and the experiment goes on.
+//!
+//! An observer's [`Observe::stop_requested`] (the binary's first Ctrl-C) stops the running run as
+//! its time limit would (it is kept, with stop reason `interrupted`) and starts no other; the
+//! results list the runs not started ([`Results::not_run`]). [`Executor::resume`] continues such
+//! results: it keeps every run that finished and runs the others.
 
 use crate::environment::Environment;
 use crate::experiment::{ExperimentPlan, RunSpec};
@@ -27,6 +32,8 @@ use std::time::{Duration, Instant};
 pub struct Executor {
     plan: ExperimentPlan,
     observers: Observers,
+    /// Finished runs of an earlier execution, with their plans, by run id.
+    kept: Vec<Option<(RunRecord, Option<rccs::plan::Plan>)>>,
 }
 
 impl Executor {
@@ -35,7 +42,43 @@ impl Executor {
         Executor {
             plan,
             observers: Observers::new(),
+            kept: Vec::new(),
         }
+    }
+
+    /// Continues `previous`, the results of an interrupted execution of the same experiment:
+    /// its runs that finished (not cut by the interrupt, the same spec and settings) are kept with
+    /// their plans, the others run. An error when `previous` is of another experiment.
+    pub fn resume(mut self, previous: Results) -> Result<Executor, ResumeError> {
+        if previous.experiment != self.plan.experiment {
+            return Err(ResumeError::OtherExperiment {
+                found: previous.experiment.name.clone(),
+                expected: self.plan.experiment.name.clone(),
+            });
+        }
+        let mut kept: Vec<Option<(RunRecord, Option<rccs::plan::Plan>)>> =
+            vec![None; self.plan.runs.len()];
+        let plans = previous.plans.into_iter().chain(std::iter::repeat(None));
+        for (record, plan) in previous.runs.into_iter().zip(plans) {
+            let Some(spec) = self.plan.runs.get(record.id) else {
+                continue;
+            };
+            let finished = !record.interrupted()
+                && spec
+                    .backend_kind()
+                    .is_some_and(|b| record.is_run_of(spec, &settings_of(&self.plan, spec, b)));
+            if finished {
+                let id = record.id;
+                kept[id] = Some((record, plan));
+            }
+        }
+        self.kept = kept;
+        Ok(self)
+    }
+
+    /// How many runs [`Executor::resume`] keeps.
+    pub fn kept_runs(&self) -> usize {
+        self.kept.iter().flatten().count()
     }
 
     /// Adds an observer with its [`ObserverMode`].
@@ -62,10 +105,24 @@ impl Executor {
         let total = self.plan.runs.len();
         let mut runs = Vec::with_capacity(total);
         let mut plans = Vec::with_capacity(total);
+        let mut not_run = Vec::new();
+        let mut stopped = false;
         for spec in &self.plan.runs {
+            if let Some((record, plan)) = self.kept.get_mut(spec.id).and_then(Option::take) {
+                self.observers.observe_run_kept(spec, &record);
+                runs.push(record);
+                plans.push(plan);
+                continue;
+            }
+            stopped = stopped || self.observers.stop_requested();
+            if stopped {
+                not_run.push(spec.id);
+                continue;
+            }
             self.observers.observe_run_start(spec, total);
             let (record, plan) = run_one(&self.plan, spec, &mut self.observers);
             self.observers.observe_run_end(spec, &record);
+            stopped = record.interrupted();
             runs.push(record);
             plans.push(plan);
         }
@@ -77,6 +134,7 @@ impl Executor {
             environment,
             skipped_backends: self.plan.skipped_backends.clone(),
             runs,
+            not_run,
             plans,
         };
         self.observers.observe_final(&results);
@@ -155,6 +213,33 @@ impl PipelineObserver for RunAdapter<'_> {
             SolveEvent::Started { .. } | SolveEvent::Finished { .. } => {}
         }
     }
+
+    fn stop_requested(&mut self) -> bool {
+        self.observers.stop_requested()
+    }
+}
+
+/// Why [`Executor::resume`] refused earlier results.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ResumeError {
+    /// The results are of another experiment (or the experiment file changed since).
+    #[error(
+        "the results are of experiment '{found}' as it was then, not of '{expected}' as it is now \
+         (the experiment file changed, or this is another experiment's directory); run it again \
+         without --resume"
+    )]
+    OtherExperiment {
+        /// The results' experiment name.
+        found: String,
+        /// This experiment's name.
+        expected: String,
+    },
+}
+
+/// The settings `spec` runs with on `backend`.
+fn settings_of(plan: &ExperimentPlan, spec: &RunSpec, backend: BackendKind) -> PlanSettings {
+    let options = pipeline_options(plan, spec, backend);
+    PlanSettings::new(&plan.scenarios[spec.scenario_index].scenario.name, &options)
 }
 
 /// The pipeline options of one run on `backend`: the spec's limit, seed, formulation and variant,

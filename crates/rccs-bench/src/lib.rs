@@ -35,7 +35,7 @@ pub mod output;
 pub mod record;
 
 pub use environment::{Build, Environment, Machine};
-pub use executor::Executor;
+pub use executor::{Executor, ResumeError};
 pub use experiment::{Experiment, ExperimentError, ExperimentPlan, RunGroup, RunSpec};
 pub use observers::{CheckpointObserver, Observe, ObserverMode, Observers, RunProgress};
 pub use record::{GapAt, Results, ResultsError, RunRecord};

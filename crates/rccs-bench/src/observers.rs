@@ -48,6 +48,16 @@ pub trait Observe {
     fn observe_run_end(&mut self, run: &RunSpec, record: &RunRecord) {
         let _ = (run, record);
     }
+    /// A run finished by an earlier, interrupted execution of the experiment is kept as it was
+    /// ([`Executor::resume`](crate::Executor::resume)), not run again.
+    fn observe_run_kept(&mut self, run: &RunSpec, record: &RunRecord) {
+        let _ = (run, record);
+    }
+    /// Polled while a run solves and between runs; `true` stops the running run (as its time
+    /// limit would) and starts no other: the experiment ends interrupted.
+    fn stop_requested(&mut self) -> bool {
+        false
+    }
     /// After the last run.
     fn observe_final(&mut self, results: &Results) {
         let _ = results;
@@ -136,6 +146,13 @@ impl Observe for Observers {
             }
         }
     }
+    fn observe_run_kept(&mut self, run: &RunSpec, record: &RunRecord) {
+        for (o, m) in &mut self.observers {
+            if *m != ObserverMode::Never {
+                o.observe_run_kept(run, record);
+            }
+        }
+    }
     fn observe_final(&mut self, results: &Results) {
         for (o, m) in &mut self.observers {
             if *m != ObserverMode::Never {
@@ -143,10 +160,21 @@ impl Observe for Observers {
             }
         }
     }
+    /// Whether any observer asks to stop (every one is polled, so each sees the request).
+    fn stop_requested(&mut self) -> bool {
+        let mut stop = false;
+        for (o, m) in &mut self.observers {
+            if *m != ObserverMode::Never {
+                stop |= o.stop_requested();
+            }
+        }
+        stop
+    }
 }
 
 /// Writes the records finished so far to a JSON file after every run (`results.partial.json` in
-/// the binary), so that an interrupted experiment keeps its finished runs. Write errors are
+/// the binary; atomically, so a kill never leaves it truncated), so that an experiment killed
+/// before it could write its results keeps the records of its finished runs. Write errors are
 /// logged once (`log::warn!`); they do not stop the experiment.
 pub struct CheckpointObserver {
     path: PathBuf,
@@ -165,9 +193,8 @@ impl CheckpointObserver {
     }
 }
 
-impl Observe for CheckpointObserver {
-    fn observe_run_end(&mut self, _run: &RunSpec, record: &RunRecord) {
-        self.records.push(record.clone());
+impl CheckpointObserver {
+    fn write(&mut self) {
         let written = serde_json::to_string_pretty(&self.records)
             .map_err(|e| e.to_string())
             .and_then(|text| {
@@ -179,6 +206,17 @@ impl Observe for CheckpointObserver {
                 self.warned = true;
             }
         }
+    }
+}
+
+impl Observe for CheckpointObserver {
+    fn observe_run_end(&mut self, _run: &RunSpec, record: &RunRecord) {
+        self.records.push(record.clone());
+        self.write();
+    }
+    fn observe_run_kept(&mut self, _run: &RunSpec, record: &RunRecord) {
+        self.records.push(record.clone());
+        self.write();
     }
 }
 

@@ -4,7 +4,7 @@ use crate::environment::Environment;
 use crate::experiment::{Experiment, RunSpec};
 use rccs::backends::{relative_gap, SolveStatus};
 use rccs::pipeline::{
-    ModelSummary, PhaseOutcome, PipelineTracePoint, PlanOutcome, PlanSettings, Strategy,
+    ModelSummary, PhaseOutcome, PipelineTracePoint, PlanOutcome, PlanSettings, StopReason, Strategy,
 };
 use rccs::plan::Plan;
 use serde::{Deserialize, Serialize};
@@ -78,6 +78,25 @@ impl RunRecord {
     /// Final status (of the full model); `None` if the run failed with an error.
     pub fn status(&self) -> Option<SolveStatus> {
         self.outcome.as_ref().map(|o| o.status)
+    }
+
+    /// Whether the run was cut short by an interrupt (its outcome's `stop_reason` is
+    /// `interrupted`): it is kept in `results.json` with what it found, and run again by
+    /// `--resume`.
+    pub fn interrupted(&self) -> bool {
+        self.outcome
+            .as_ref()
+            .is_some_and(|o| o.stop_reason == Some(StopReason::Interrupted))
+    }
+
+    /// Whether the record describes the same run as `spec` with `settings` (for
+    /// [`Executor::resume`](crate::Executor::resume)).
+    pub fn is_run_of(&self, spec: &RunSpec, settings: &PlanSettings) -> bool {
+        self.id == spec.id
+            && self.group == spec.group
+            && self.repetition == spec.repetition
+            && self.formulation == spec.formulation
+            && &self.settings == settings
     }
 
     /// Whether the run ended with a plan that passed the verifier.
@@ -282,8 +301,13 @@ pub struct Results {
     /// Backends the experiment names that this build lacks, left out.
     #[serde(default)]
     pub skipped_backends: Vec<String>,
-    /// One record per run, in execution order.
+    /// One record per run, in execution order (of an interrupted experiment: the runs that
+    /// finished, and the one that was cut, [`RunRecord::interrupted`]).
     pub runs: Vec<RunRecord>,
+    /// Ids of the runs an interrupted experiment did not start (empty once it is complete);
+    /// `rccs-bench run --resume` runs them and the cut one.
+    #[serde(default)]
+    pub not_run: Vec<usize>,
     /// The verified plan of each run (written to `plans/`, not into `results.json`).
     #[serde(skip)]
     pub plans: Vec<Option<Plan>>,
@@ -320,6 +344,20 @@ impl Results {
                 expected: SCHEMA_VERSION,
             }),
         }
+    }
+
+    /// Whether every run of the experiment ran to its end (none cut, none left out).
+    pub fn is_complete(&self) -> bool {
+        self.not_run.is_empty() && !self.runs.iter().any(RunRecord::interrupted)
+    }
+
+    /// The ids of the runs an interrupt cut short.
+    pub fn cut_runs(&self) -> Vec<usize> {
+        self.runs
+            .iter()
+            .filter(|r| r.interrupted())
+            .map(|r| r.id)
+            .collect()
     }
 
     /// The distinct scenario names, in first-run order.

@@ -2,8 +2,11 @@
 //! the verified plans `plans/run-<id>.json`.
 //!
 //! Stale outputs of an earlier experiment in the same directory (these files, the checkpoint
-//! `results.partial.json`, and the `charts/` and `plans/` folders) are removed first, so a
-//! directory never mixes two experiments.
+//! `results.partial.json`, and the `charts/` and `plans/` folders) are removed before it runs
+//! ([`prepare_dir`]; not when it resumes an interrupted one), so a directory never mixes two
+//! experiments. Every file is written atomically ([`rccs::files::write_atomic`]) and
+//! `results.json`, which lists the plan files, after the plans and charts: a run killed while it
+//! writes leaves complete files, and a `results.json` that describes them.
 
 pub mod charts;
 pub mod csv;
@@ -146,14 +149,37 @@ pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
             std::fs::remove_dir_all(&p).map_err(io(&p))?;
         }
     }
+    let names: Vec<&str> = TOP_FILES
+        .iter()
+        .chain(&[CHECKPOINT_FILE])
+        .copied()
+        .collect();
+    remove_stale_temporaries(dir, &names).map_err(io(dir))?;
+    Ok(())
+}
+
+/// Removes the files of `sub` (a folder of `dir`) that are not in `keep`.
+fn remove_others(dir: &Path, sub: &str, keep: &[PathBuf]) -> Result<(), OutputError> {
+    let folder = dir.join(sub);
+    let Ok(entries) = std::fs::read_dir(&folder) else {
+        return Ok(());
+    };
+    for entry in entries {
+        let path = entry.map_err(io(&folder))?.path();
+        if path.is_file() && !keep.iter().any(|k| k == &path) {
+            std::fs::remove_file(&path).map_err(io(&path))?;
+        }
+    }
     Ok(())
 }
 
 /// Writes every output of `results` into `dir` (see the [module docs](self)) and returns what it
-/// wrote. Sets each record's `plan_file` to the plan it writes, so call it on the results you
-/// keep: `results.json` lists the plan files.
+/// wrote: the plans, the charts, then `results.json`, `results.csv` and `summary.md`; files of
+/// `plans/` and `charts/` it did not write are removed, and so is the checkpoint. Sets each
+/// record's `plan_file` to the plan it writes, so call it on the results you keep:
+/// `results.json` lists the plan files.
 pub fn write_outputs(results: &mut Results, dir: &Path) -> Result<Written, OutputError> {
-    prepare_dir(dir)?;
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
     let mut files = Vec::new();
     let plans_dir = dir.join("plans");
     for (record, plan) in results.runs.iter_mut().zip(&results.plans) {
@@ -172,14 +198,19 @@ pub fn write_outputs(results: &mut Results, dir: &Path) -> Result<Written, Outpu
         files.push(path);
     }
 
+    remove_others(dir, "plans", &files)?;
+
     let charts = charts::charts(results)?;
     let charts_dir = dir.join("charts");
     std::fs::create_dir_all(&charts_dir).map_err(io(&charts_dir))?;
+    let mut chart_files = Vec::new();
     for c in &charts {
         let path = dir.join(&c.path);
         write_atomic(&path, c.svg.as_bytes()).map_err(io(&path))?;
-        files.push(path);
+        chart_files.push(path);
     }
+    remove_others(dir, "charts", &chart_files)?;
+    files.extend(chart_files);
 
     let json = serde_json::to_string_pretty(&*results)?;
     let path = dir.join("results.json");
@@ -197,6 +228,12 @@ pub fn write_outputs(results: &mut Results, dir: &Path) -> Result<Written, Outpu
     )
     .map_err(io(&path))?;
     files.push(path);
+
+    // The results are complete on disk: the checkpoint has served.
+    let checkpoint = dir.join(CHECKPOINT_FILE);
+    if checkpoint.is_file() {
+        std::fs::remove_file(&checkpoint).map_err(io(&checkpoint))?;
+    }
 
     Ok(Written { files, charts })
 }

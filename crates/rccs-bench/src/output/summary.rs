@@ -180,6 +180,25 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
             .unwrap_or_default(),
         env.build.backends_compiled_in.join(", ")
     );
+    if !results.is_complete() {
+        let ids = |v: Vec<usize>| {
+            if v.is_empty() {
+                "none".to_string()
+            } else {
+                v.iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
+        };
+        let _ = writeln!(
+            md,
+            "- **Interrupted:** {} run(s) finished; cut short (kept, stop reason `interrupted`): {}; not run: {}. `rccs-bench run EXPERIMENT --resume` continues it.",
+            results.runs.iter().filter(|r| !r.interrupted()).count(),
+            ids(results.cut_runs()),
+            ids(results.not_run.clone())
+        );
+    }
     if env.build.profile != "release" {
         let _ = writeln!(
             md,
