@@ -62,6 +62,10 @@ pub struct PlanArgs {
     /// Print only the final summary (no live progress).
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Also simulate the verified plan (`rccs simulate` with its defaults: K_p = 6.5, dt = 5 ms,
+    /// no noise) and write its files into the same directory.
+    #[arg(long)]
+    pub simulate: bool,
     /// Seconds between progress lines when stdout is not a terminal.
     #[arg(long, value_name = "S", default_value_t = 5.0, hide = true)]
     pub progress_interval: f64,
@@ -181,6 +185,10 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     let settings = PlanSettings::new(&scenario.name, &options);
     let scenario_file = args.scenario.display().to_string();
     let exit = write_outputs(&scenario, &outcome, &settings, scenario_file, &out)?;
+    if let (true, Some(plan)) = (args.simulate, &outcome.plan) {
+        let options = rccs::sim::SimOptions::default();
+        crate::commands::simulate::simulate_into(&scenario, plan, "plan.json", &options, &out)?;
+    }
     // Interrupted without a verified plan: 130, as the shell reports a command Ctrl-C ended.
     Ok(match exit {
         Exit::NoPlan if interrupt.requested() => Exit::Interrupted,
@@ -199,9 +207,11 @@ fn waiting_note(args: &PlanArgs) -> Option<String> {
     })
 }
 
-/// Removes the files of an earlier run from `out` (see [`OUTPUT_FILES`]).
+/// Removes the files of an earlier run from `out` ([`OUTPUT_FILES`] and those of
+/// `--simulate`) and the temporary files of a run killed while writing them.
 fn clear_earlier_run(out: &Path) -> Result<(), CliError> {
-    for f in OUTPUT_FILES {
+    let sim_files = &crate::commands::simulate::OUTPUT_FILES;
+    for f in OUTPUT_FILES.iter().chain(sim_files) {
         let p = out.join(f);
         if p.is_file() {
             std::fs::remove_file(&p).or_exit_with(Exit::BadInput, || {
@@ -209,7 +219,8 @@ fn clear_earlier_run(out: &Path) -> Result<(), CliError> {
             })?;
         }
     }
-    remove_stale_temporaries(out, &OUTPUT_FILES).or_exit_with(Exit::BadInput, || {
+    let all: Vec<&str> = OUTPUT_FILES.iter().chain(sim_files).copied().collect();
+    remove_stale_temporaries(out, &all).or_exit_with(Exit::BadInput, || {
         format!("cannot clear the temporary files in {}", out.display())
     })?;
     Ok(())
