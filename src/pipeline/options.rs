@@ -2,7 +2,7 @@
 //! the [`PipelineError`] of a run.
 
 use rccs_backends::{BackendError, BackendKind, Verbosity};
-use rccs_model::formulation::{FormulationError, FormulationOptions};
+use rccs_model::formulation::{FormulationError, FormulationOptions, ModelSizeLimit};
 use rccs_model::verify::VerifyOptions;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -135,6 +135,11 @@ pub struct PipelineOptions {
     /// Bound in bytes on each solve's search memory ([`rccs_backends::SolveOptions::memory_limit`],
     /// `--memory-limit`; bnb only, others refuse it). `None` (default): no bound.
     pub memory_limit: Option<u64>,
+    /// The largest model the run may build (`--model-limit`): a scenario whose full model would
+    /// be larger is refused before it is built ([`FamilySet::formulate_within`]
+    /// (rccs_model::formulation::FamilySet::formulate_within),
+    /// [`FormulationError::TooLarge`](rccs_model::formulation::FormulationError::TooLarge)).
+    pub model_limit: ModelSizeLimit,
 }
 
 impl Default for PipelineOptions {
@@ -157,6 +162,7 @@ impl Default for PipelineOptions {
             verbosity: Verbosity::Quiet,
             node_limit: None,
             memory_limit: None,
+            model_limit: ModelSizeLimit::default(),
         }
     }
 }

@@ -19,7 +19,9 @@ use super::planner::{
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::portfolio::solve_portfolio;
 use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, SolveStatus};
-use rccs_model::formulation::{formulate, Formulation, FormulationError, FormulationOptions};
+use rccs_model::formulation::{
+    formulate, formulate_within, Formulation, FormulationError, FormulationOptions, ModelSizeLimit,
+};
 use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
 use rccs_model::scenario::Scenario;
@@ -36,7 +38,7 @@ pub(super) fn run_plan(
     observer: &mut dyn PipelineObserver,
     start: Instant,
 ) -> Result<PlanOutcome, PipelineError> {
-    let mut models = Formulations::new(scenario, options.formulation)?;
+    let mut models = Formulations::new(scenario, options.formulation, &options.model_limit)?;
     let statistics = models.full.statistics();
     let mut tracker = Tracker::new(models.full.model.objective().sense);
     let mut skip_restricted = false;
@@ -100,11 +102,16 @@ struct Formulations<'s> {
 }
 
 impl<'s> Formulations<'s> {
-    fn new(scenario: &'s Scenario, requested: FormulationOptions) -> Result<Self, PipelineError> {
+    /// The full model, refused before it is built when larger than `limit`.
+    fn new(
+        scenario: &'s Scenario,
+        requested: FormulationOptions,
+        limit: &ModelSizeLimit,
+    ) -> Result<Self, PipelineError> {
         Ok(Formulations {
             scenario,
             requested,
-            full: formulate(scenario, &requested)?,
+            full: formulate_within(scenario, &requested, limit)?,
             restricted: None,
         })
     }

@@ -4,7 +4,7 @@ use clap::Args;
 use rccs::backends::{BackendKind, Verbosity};
 use rccs::formulation::{
     ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
-    NoFacingEncoding,
+    ModelSizeLimit, NoFacingEncoding,
 };
 use rccs::scenario::Scenario;
 use std::time::Duration;
@@ -184,6 +184,10 @@ pub struct FormulationArgs {
     /// `[formulation]`, else rotation.
     #[arg(long, value_name = "WHEN")]
     pub links: Option<LinkWindow>,
+    /// The largest model to build, ROWS,VARIABLES,NONZEROS: a scenario whose model would be
+    /// larger (estimated from its one- and two-step models) is refused before it is built.
+    #[arg(long, value_name = "ROWS,VARS,NONZEROS", default_value_t = ModelSizeLimit::default())]
+    pub model_limit: ModelSizeLimit,
 }
 
 impl FormulationArgs {

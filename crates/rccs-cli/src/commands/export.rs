@@ -4,7 +4,7 @@ use crate::args::{describe_formulation, FormulationArgs};
 use crate::commands::{formulation_error, load_scenario};
 use crate::exit::{CliError, Exit, OrExit};
 use clap::Args;
-use rccs::formulation::formulate;
+use rccs::formulation::formulate_within;
 use rccs::ir::mps::write_mps_file;
 use std::path::PathBuf;
 
@@ -26,7 +26,8 @@ pub struct ExportArgs {
 pub fn run(args: &ExportArgs) -> Result<Exit, CliError> {
     let scenario = load_scenario(&args.scenario)?;
     let options = args.formulation.options(&scenario);
-    let f = formulate(&scenario, &options).map_err(|e| formulation_error(e, &args.scenario))?;
+    let f = formulate_within(&scenario, &options, &args.formulation.model_limit)
+        .map_err(|e| formulation_error(e, &args.scenario))?;
     write_mps_file(&f.model, &args.mps).or_exit(Exit::BadInput)?;
     let t = f.statistics().total;
     println!(

@@ -6,7 +6,7 @@ use crate::commands::{formulation_exit, load_scenario};
 use crate::exit::{CliError, Exit};
 use crate::report::ModelSummary;
 use clap::Args;
-use rccs::formulation::{formulate, FormulationOptions};
+use rccs::formulation::{formulate_within, FormulationOptions};
 use rccs::geometry::{ConvexPolygon, Vec2};
 use rccs::model::fmt::num;
 use rccs::scenario::links::{link_geometry, LinkEnd};
@@ -140,10 +140,11 @@ pub fn run(args: &InspectArgs) -> Result<Exit, CliError> {
     let s = load_scenario(&args.scenario)?;
     let options = args.formulation.options(&s);
     let links = check_chain(&s);
-    let (model, formulation_err) = match formulate(&s, &options) {
-        Ok(f) => (Some(f.statistics()), None),
-        Err(e) => (None, Some(e)),
-    };
+    let (model, formulation_err) =
+        match formulate_within(&s, &options, &args.formulation.model_limit) {
+            Ok(f) => (Some(f.statistics()), None),
+            Err(e) => (None, Some(e)),
+        };
     let p = &s.params;
     let derived = Derived {
         shrink_distance: s.shrink_distance(),

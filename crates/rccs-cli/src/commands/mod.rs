@@ -23,7 +23,9 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, CliError> {
 /// user's input (2); anything else is a bug of a constraint family (3).
 pub fn formulation_exit(e: &FormulationError) -> Exit {
     match e {
-        FormulationError::Options(_) | FormulationError::InitialDataRejected(_) => Exit::BadInput,
+        FormulationError::Options(_)
+        | FormulationError::InitialDataRejected(_)
+        | FormulationError::TooLarge { .. } => Exit::BadInput,
         FormulationError::UnboundedIndicatorRow { .. }
         | FormulationError::Geometry(_)
         | FormulationError::Ir(_) => Exit::Internal,

@@ -138,6 +138,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         verbosity: args.solver.solver_log,
         node_limit: args.solver.node_limit,
         memory_limit: args.solver.memory_limit,
+        model_limit: args.formulation.model_limit,
         ..PipelineOptions::default()
     };
     let out = args

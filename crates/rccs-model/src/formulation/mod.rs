@@ -91,6 +91,7 @@ pub mod heading;
 pub mod los;
 mod options;
 pub mod segments;
+pub mod size;
 pub mod targets;
 
 pub use decode::EncodeError;
@@ -102,6 +103,7 @@ pub use options::{
     ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
     NoFacingEncoding, ParseOptionError,
 };
+pub use size::{ModelSize, ModelSizeLimit};
 
 use crate::ir::{IrError, MilpModel, ModelStatistics, VarId};
 use crate::scenario::Scenario;
@@ -126,6 +128,17 @@ pub enum FormulationError {
     /// Geometry failed (e.g. an empty shrunk cone).
     #[error("geometry: {0}")]
     Geometry(String),
+    /// The model would exceed the size limit ([`FamilySet::formulate_within`]); it was not built.
+    #[error("{message}")]
+    TooLarge {
+        /// The estimated size ([`FamilySet::estimate_size`]; a lower bound when the one-step model
+        /// alone exceeds the limit).
+        estimate: ModelSize,
+        /// The limit.
+        limit: ModelSizeLimit,
+        /// What is too large, the limit and the scenario fields the size grows with.
+        message: String,
+    },
     /// The assembled model failed IR validation (a bug in a family).
     #[error("the formulated model is invalid: {0}")]
     Ir(#[from] IrError),
@@ -211,6 +224,17 @@ pub fn formulate(
     options: &FormulationOptions,
 ) -> Result<Formulation, FormulationError> {
     FamilySet::builtin().formulate(scenario, options)
+}
+
+/// Formulates `scenario` with the built-in families after the size guard
+/// ([`FamilySet::formulate_within`]): a model whose estimated size exceeds `limit` is refused
+/// with [`FormulationError::TooLarge`] before it is built.
+pub fn formulate_within(
+    scenario: &Scenario,
+    options: &FormulationOptions,
+    limit: &ModelSizeLimit,
+) -> Result<Formulation, FormulationError> {
+    FamilySet::builtin().formulate_within(scenario, options, limit)
 }
 
 /// Formulates `scenario` with the families of `families` (built-in ones replaced, removed or

@@ -1,0 +1,169 @@
+//! The oversized-model guard: every file of `scenarios/` and a mission of the generator's largest
+//! size pass the default limit comfortably, the estimate is close to the built model, and a huge
+//! scenario is refused before its model is built with its size and the limit.
+
+use std::path::{Path, PathBuf};
+
+use rccs_model::formulation::{
+    formulate, FamilySet, FormulationError, FormulationOptions, ModelSize, ModelSizeLimit,
+};
+use rccs_model::scenario::Scenario;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn load(path: &Path) -> Scenario {
+    Scenario::from_file(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Every scenario file of `scenarios/` (not `expected.toml`, not `invalid/`).
+fn scenario_files() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(repo().join("scenarios"))
+        .expect("scenarios/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .filter(|p| p.file_name().is_some_and(|n| n != "expected.toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 5, "{files:?}");
+    files
+}
+
+/// The estimate is within 1 % of the built model and never more than 0.5 % above it.
+fn assert_close(name: &str, estimate: ModelSize, built: ModelSize) {
+    for (what, e, b) in [
+        ("rows", estimate.rows, built.rows),
+        ("variables", estimate.variables, built.variables),
+        ("nonzeros", estimate.nonzeros, built.nonzeros),
+    ] {
+        let rel = (e as f64 - b as f64) / b as f64;
+        assert!(
+            (-0.01..=0.005).contains(&rel),
+            "{name}: estimated {e} {what}, built {b} ({:+.3} %)",
+            100.0 * rel
+        );
+    }
+}
+
+#[test]
+fn every_scenario_passes_the_default_limit_by_far_and_is_estimated_closely() {
+    let families = FamilySet::builtin();
+    let limit = ModelSizeLimit::default();
+    for path in scenario_files() {
+        let s = load(&path);
+        let options = FormulationOptions::default();
+        let estimate = families.estimate_size(&s, &options).expect("estimate");
+        let f = families
+            .formulate_within(&s, &options, &limit)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let built = ModelSize::of(&f.statistics());
+        assert_close(&s.name, estimate, built);
+        // 100 times below the limit: the default leaves room for much larger missions.
+        let hundredfold = ModelSize {
+            rows: built.rows * 100,
+            variables: built.variables * 100,
+            nonzeros: built.nonzeros * 100,
+        };
+        assert!(
+            limit.exceeded(&hundredfold).is_empty(),
+            "{}: {built}",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn the_largest_generated_mission_passes_with_room_to_spare() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mission_6r_5t_8o.toml");
+    let s = load(&path);
+    assert_eq!(
+        (s.relay_indices().len(), s.targets.len(), s.obstacles.len()),
+        (6, 5, 8)
+    );
+    assert_eq!(s.params.max_horizon, 24);
+    let options = FormulationOptions::default();
+    let estimate = FamilySet::builtin()
+        .estimate_size(&s, &options)
+        .expect("estimate");
+    let quadruple = ModelSize {
+        rows: estimate.rows * 4,
+        variables: estimate.variables * 4,
+        nonzeros: estimate.nonzeros * 4,
+    };
+    assert!(
+        ModelSizeLimit::default().exceeded(&quadruple).is_empty(),
+        "{estimate}"
+    );
+    // The estimate against the built model, at a horizon a debug test can afford.
+    let mut shorter = s.clone();
+    shorter.params.max_horizon = 6;
+    let built = ModelSize::of(
+        &formulate(&shorter, &options)
+            .expect("formulates")
+            .statistics(),
+    );
+    let estimate = FamilySet::builtin()
+        .estimate_size(&shorter, &options)
+        .expect("estimate");
+    assert_close("mission at N̄ = 6", estimate, built);
+}
+
+#[test]
+fn a_huge_scenario_is_refused_before_it_is_built_with_its_size_and_the_limit() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/huge_500_steps_10_relays.toml");
+    let s = load(&path);
+    assert_eq!((s.params.max_horizon, s.relay_indices().len()), (500, 10));
+    let limit = ModelSizeLimit::default();
+    let err = FamilySet::builtin()
+        .formulate_within(&s, &FormulationOptions::default(), &limit)
+        .expect_err("refused");
+    let FormulationError::TooLarge {
+        estimate,
+        limit: l,
+        ref message,
+    } = err
+    else {
+        panic!("{err:?}");
+    };
+    assert_eq!(l, limit);
+    // Tens of millions of rows would have been built.
+    assert!(estimate.rows > 10_000_000, "{estimate}");
+    let text = err.to_string();
+    assert_eq!(&text, message);
+    for fragment in [
+        format!("about {} rows", estimate.rows),
+        format!("{} rows (limit 2000000)", estimate.rows),
+        format!("{} nonzeros (limit 20000000)", estimate.nonzeros),
+        "params.max_horizon = 500".to_string(),
+        "10 relays".to_string(),
+        "--model-limit".to_string(),
+    ] {
+        assert!(text.contains(&fragment), "{fragment:?} not in {text}");
+    }
+}
+
+#[test]
+fn a_one_step_model_over_the_limit_is_refused_as_a_lower_bound() {
+    let s = Scenario::paper_4x3();
+    let tiny = ModelSizeLimit {
+        rows: 10,
+        variables: 1_000_000,
+        nonzeros: 1_000_000,
+    };
+    let err = FamilySet::builtin()
+        .formulate_within(&s, &FormulationOptions::default(), &tiny)
+        .expect_err("refused");
+    let text = err.to_string();
+    assert!(text.contains("at least"), "{text}");
+    assert!(text.contains("rows (limit 10)"), "{text}");
+    assert!(
+        !text.contains("variables (limit"),
+        "only the rows are over: {text}"
+    );
+    // Without a limit the same scenario formulates.
+    assert!(FamilySet::builtin()
+        .formulate_within(&s, &FormulationOptions::default(), &ModelSizeLimit::NONE)
+        .is_ok());
+}
