@@ -176,6 +176,7 @@ fn sigint_after_a_verified_plan_writes_it_and_exits_0() {
             "600",
             "--progress-interval",
             "1",
+            "--simulate",
             "--out",
             s(&dir),
         ],
@@ -226,6 +227,10 @@ fn sigint_after_a_verified_plan_writes_it_and_exits_0() {
     assert!(std::fs::read_to_string(dir.join("report.md"))
         .expect("report.md")
         .contains("| stopped early | interrupted |"));
+    // `--simulate` still simulates the plan that was kept.
+    let sim = read_json(&dir.join("sim.json"));
+    assert!(sim.is_object(), "{sim}");
+    assert!(dir.join("tracking.svg").is_file());
 }
 
 /// The plain full model of the paper mission has no incumbent for minutes: SIGINT right after
@@ -406,6 +411,19 @@ fn an_abort_between_write_and_rename_leaves_no_partial_json() {
         "{}",
         String::from_utf8_lossy(&v.stdout)
     );
+
+    // With --simulate, aborted before sim.json (written after the report): the plan and the
+    // report are complete, no partial sim.json.
+    let mut sim_args = args.to_vec();
+    sim_args.push("--simulate");
+    let mut aborted = Running::spawn(&sim_args, &[("RCCS_FAULT_ABORT_BEFORE_RENAME", "sim.json")]);
+    let status = aborted.wait(Duration::from_secs(300));
+    assert_eq!(status.code(), None, "aborted by a signal (SIGABRT)");
+    assert!(!dir.join("sim.json").exists());
+    assert!(dir.join("report.json").is_file());
+    every_json_parses(&dir);
+    let v = verify(scenario, &dir.join("plan.json"));
+    assert_eq!(v.status.code(), Some(0));
 
     // The next run clears the temporary files the aborted ones left.
     let mut again = Running::spawn(&args, &[]);
