@@ -9,9 +9,18 @@
 //! solve. A second signal ends the process with `_exit(130)` (128 + SIGINT): no destructor runs
 //! while solver threads may still be working, and the files already written stay whole (every
 //! output is renamed into place complete).
+//!
+//! CBC's solver library installs its own SIGINT handler while it solves (`signal(SIGINT, …)` in
+//! `CbcMain1`), which would take Ctrl-C away from this one: the run would go on to its next
+//! phase and a second Ctrl-C would not exit. [`Interrupt::install`] therefore also starts a
+//! thread that puts this handler back within [`REASSERT_EVERY`] whenever a library replaced it.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
+use std::time::Duration;
+
+/// How often the handler is checked and put back if a library replaced it.
+pub const REASSERT_EVERY: Duration = Duration::from_millis(20);
 
 /// The exit status of an interrupted command: 128 + SIGINT.
 pub const INTERRUPTED_EXIT: u8 = 130;
@@ -49,6 +58,7 @@ impl Interrupt {
             }
         })
         .map_err(|e| format!("cannot install the Ctrl-C handler: {e}"))?;
+        keep_sigint_handler()?;
         let _ = SIGNALS.set(Arc::clone(&signals));
         Ok(Interrupt { signals })
     }
@@ -57,4 +67,35 @@ impl Interrupt {
     pub fn requested(&self) -> bool {
         self.signals.load(Ordering::SeqCst) > 0
     }
+}
+
+/// Saves the SIGINT disposition just installed and starts the thread that restores it whenever
+/// it changes (see the module documentation).
+fn keep_sigint_handler() -> Result<(), String> {
+    // SAFETY: sigaction with a null new action only reads the current disposition into `saved`,
+    // a zeroed sigaction struct (a valid bit pattern for it).
+    let mut saved: libc::sigaction = unsafe { std::mem::zeroed() };
+    if unsafe { libc::sigaction(libc::SIGINT, std::ptr::null(), &mut saved) } != 0 {
+        return Err(format!(
+            "cannot read the SIGINT handler: {}",
+            std::io::Error::last_os_error()
+        ));
+    }
+    std::thread::Builder::new()
+        .name("rccs-sigint".to_string())
+        .spawn(move || loop {
+            std::thread::sleep(REASSERT_EVERY);
+            // SAFETY: as above for the read; the write installs the disposition read from the
+            // kernel after ctrlc set it, unchanged.
+            let mut now: libc::sigaction = unsafe { std::mem::zeroed() };
+            unsafe {
+                if libc::sigaction(libc::SIGINT, std::ptr::null(), &mut now) == 0
+                    && now.sa_sigaction != saved.sa_sigaction
+                {
+                    libc::sigaction(libc::SIGINT, &saved, std::ptr::null_mut());
+                }
+            }
+        })
+        .map(|_| ())
+        .map_err(|e| format!("cannot start the signal thread: {e}"))
 }
