@@ -167,3 +167,65 @@ fn a_one_step_model_over_the_limit_is_refused_as_a_lower_bound() {
         .formulate_within(&s, &FormulationOptions::default(), &ModelSizeLimit::NONE)
         .is_ok());
 }
+
+/// A scenario with `relays` relays in a row along a corridor, N̄ = `steps`, one target.
+fn relays_in_a_row(relays: usize, steps: usize) -> Scenario {
+    let mut t = format!(
+        "name = \"row-{relays}\"\n[region]\nmin = [0.0, 0.0]\nmax = [{:.1}, 3.0]\n\
+         [params]\nmax_horizon = {steps}\n[base]\nposition = [0.3, 1.5]\nheading_deg = 0.0\n",
+        0.6 + 0.5 * (relays + 1) as f64
+    );
+    for i in 0..=relays {
+        let table = if i < relays { "[[relays]]" } else { "[leader]" };
+        t.push_str(&format!(
+            "{table}\nposition = [{:.1}, 1.5]\nheading_deg = 0.0\n",
+            0.3 + 0.5 * (i + 1) as f64
+        ));
+    }
+    t.push_str("[[targets]]\nbox = [1.0, 2.4, 1.4, 2.8]\n");
+    Scenario::from_toml_str(&t, "row.toml").unwrap_or_else(|e| panic!("{e}\n{t}"))
+}
+
+#[test]
+fn the_one_step_size_of_many_relays_is_predicted_from_few() {
+    let options = FormulationOptions::default();
+    let families = FamilySet::builtin();
+    let few = relays_in_a_row(12, 1);
+    assert_eq!(families.predicted_one_step(&few, &options), Ok(None));
+    let s = relays_in_a_row(20, 1);
+    let predicted = families
+        .predicted_one_step(&s, &options)
+        .expect("sub-scenarios build")
+        .expect("predicted above 12 relays");
+    let built = ModelSize::of(&formulate(&s, &options).expect("formulates").statistics());
+    // Rows and nonzeros come from the pairs of agents; a few variables do not.
+    for (what, p, b, tolerance) in [
+        ("rows", predicted.rows, built.rows, 0.05),
+        ("nonzeros", predicted.nonzeros, built.nonzeros, 0.05),
+        ("variables", predicted.variables, built.variables, 0.25),
+    ] {
+        let rel = (p as f64 - b as f64) / b as f64;
+        assert!(rel.abs() < tolerance, "{what}: predicted {p}, built {b}");
+    }
+}
+
+/// 300 relays: the one-step model alone (about 13 million rows) is refused from the prediction,
+/// without building it.
+#[test]
+fn hundreds_of_relays_are_refused_before_even_one_step_is_built() {
+    let s = relays_in_a_row(300, 8);
+    let err = FamilySet::builtin()
+        .formulate_within(
+            &s,
+            &FormulationOptions::default(),
+            &ModelSizeLimit::default(),
+        )
+        .expect_err("refused");
+    let text = err.to_string();
+    assert!(text.contains("for one step alone, about"), "{text}");
+    assert!(text.contains("300 relays"), "{text}");
+    let FormulationError::TooLarge { estimate, .. } = err else {
+        panic!("{err:?}")
+    };
+    assert!(estimate.rows > 5_000_000, "{estimate}");
+}

@@ -311,6 +311,16 @@ impl FamilySet {
         for family in &self.families {
             family.check_initial_data(&check)?;
         }
+        self.build(scenario, options)
+    }
+
+    /// Builds the model of every family without the k = 0 checks (the size probes of
+    /// [`FamilySet::estimate_size`] run it on sub-scenarios whose initial chain may be broken).
+    pub(super) fn build(
+        &self,
+        scenario: &Scenario,
+        options: &FormulationOptions,
+    ) -> Result<Formulation, FormulationError> {
         let mut builder = ModelBuilder::new(scenario.name.clone());
         let mut vars = Variables {
             n_agents: scenario.n_agents(),

@@ -9,6 +9,12 @@
 //! only later): 1 789 rows for the 1 797 of `open_far_target` (−0.45 %), 452 264 for the
 //! 452 576 of a 6-relay, 5-target, 8-obstacle mission at N̄ = 24 (−0.07 %). It is a guard
 //! against models orders of magnitude too large, not a size prediction to the row.
+//!
+//! The one-step model itself grows with the square of the agents (every pair is a link
+//! candidate): 300 relays make 13.5 million rows in one step. Above [`PREDICT_ABOVE`] relays,
+//! [`FamilySet::predicted_one_step`] first predicts it from the one-step models of the scenario
+//! cut to its first 2, 4 and 6 relays (13.39 million rows predicted for those 13.52 million), so
+//! such a scenario is refused without building any large model.
 //! [`FamilySet::formulate_within`] refuses a model whose estimate exceeds a [`ModelSizeLimit`]
 //! before building it, with [`FormulationError::TooLarge`].
 //!
@@ -50,6 +56,13 @@ pub struct ModelSize {
 }
 
 impl ModelSize {
+    /// An empty model.
+    pub const ZERO: ModelSize = ModelSize {
+        rows: 0,
+        variables: 0,
+        nonzeros: 0,
+    };
+
     /// The size of a built model.
     pub fn of(statistics: &ModelStatistics) -> ModelSize {
         let t = &statistics.total;
@@ -165,6 +178,12 @@ impl FromStr for ModelSizeLimit {
     }
 }
 
+/// Scenarios with more relays than this get their one-step size predicted before it is built
+/// ([`FamilySet::formulate_within`]).
+pub const PREDICT_ABOVE: usize = 12;
+/// The relays of the sub-scenarios of the prediction.
+const PROBE_RELAYS: [usize; 3] = [2, 4, 6];
+
 /// `c + k·max(b − a, c − b)` per quantity, saturating (the models only grow with the horizon).
 fn extrapolate(one: ModelSize, two: ModelSize, three: ModelSize, extra_steps: u64) -> ModelSize {
     let f = |a: u64, b: u64, c: u64| {
@@ -253,6 +272,50 @@ impl FamilySet {
         Ok(extrapolate(one, two, three, (n as u64).saturating_sub(3)))
     }
 
+    /// The one-step model's size predicted for a scenario with many relays, from the one-step
+    /// models of sub-scenarios with the first 2, 4 and 6 relays (base, leader, obstacles and
+    /// targets unchanged): a quadratic in the number of agents through the three, as the link
+    /// candidates of every pair of agents make it. `None` for at most [`PREDICT_ABOVE`] relays,
+    /// whose one-step model is cheap to build. Errors are those of building the sub-scenarios'
+    /// models (their k = 0 chain is not checked).
+    pub fn predicted_one_step(
+        &self,
+        scenario: &Scenario,
+        options: &FormulationOptions,
+    ) -> Result<Option<ModelSize>, FormulationError> {
+        let relays = scenario.relay_indices().len();
+        if relays <= PREDICT_ABOVE {
+            return Ok(None);
+        }
+        let mut points = [(0.0, ModelSize::ZERO); 3];
+        for (point, m) in points.iter_mut().zip(PROBE_RELAYS) {
+            let mut sub = scenario.clone();
+            sub.params.max_horizon = 1;
+            let leader = sub.agents[scenario.leader_index()];
+            sub.agents.truncate(1 + m);
+            sub.agents.push(leader);
+            *point = (
+                sub.agents.len() as f64,
+                ModelSize::of(&self.build(&sub, options)?.statistics()),
+            );
+        }
+        let at = scenario.n_agents() as f64;
+        let fit = |get: fn(&ModelSize) -> u64| {
+            let [(x0, s0), (x1, s1), (x2, s2)] = points;
+            let (y0, y1, y2) = (get(&s0) as f64, get(&s1) as f64, get(&s2) as f64);
+            let l0 = (at - x1) * (at - x2) / ((x0 - x1) * (x0 - x2));
+            let l1 = (at - x0) * (at - x2) / ((x1 - x0) * (x1 - x2));
+            let l2 = (at - x0) * (at - x1) / ((x2 - x0) * (x2 - x1));
+            // `as` saturates: negative to 0, beyond u64::MAX to u64::MAX.
+            (y0 * l0 + y1 * l1 + y2 * l2).max(y2) as u64
+        };
+        Ok(Some(ModelSize {
+            rows: fit(|s| s.rows),
+            variables: fit(|s| s.variables),
+            nonzeros: fit(|s| s.nonzeros),
+        }))
+    }
+
     /// [`FamilySet::formulate`], after the size guard: a model whose [estimate]
     /// (FamilySet::estimate_size) exceeds `limit` is refused with [`FormulationError::TooLarge`]
     /// before it is built. The one-step model is checked against the limit before the larger
@@ -272,8 +335,14 @@ impl FamilySet {
             estimate,
             limit: *limit,
         };
-        // The model only grows with N̄: a one-step model over the limit is refused before the
-        // larger ones are built.
+        // The model only grows with N̄ and the relays: a scenario with many relays whose one-step
+        // model would be over the limit is refused before that model is built, then one whose
+        // built one-step model is over the limit before the larger ones are built.
+        if let Some(predicted) = self.predicted_one_step(scenario, options)? {
+            if !limit.exceeded(&predicted).is_empty() {
+                return Err(refuse(predicted, "for one step alone, about"));
+            }
+        }
         let one = self.size_at(scenario, options, 1)?;
         if scenario.params.max_horizon > 1 && !limit.exceeded(&one).is_empty() {
             return Err(refuse(one, "at least"));
