@@ -191,10 +191,10 @@ fn the_one_step_size_of_many_relays_is_predicted_from_few() {
     let options = FormulationOptions::default();
     let families = FamilySet::builtin();
     let few = relays_in_a_row(12, 1);
-    assert_eq!(families.predicted_one_step(&few, &options), Ok(None));
+    assert_eq!(families.predicted_size(&few, &options), Ok(None));
     let s = relays_in_a_row(20, 1);
     let predicted = families
-        .predicted_one_step(&s, &options)
+        .predicted_size(&s, &options)
         .expect("sub-scenarios build")
         .expect("predicted above 12 relays");
     let built = ModelSize::of(&formulate(&s, &options).expect("formulates").statistics());
@@ -209,10 +209,10 @@ fn the_one_step_size_of_many_relays_is_predicted_from_few() {
     }
 }
 
-/// 300 relays: the one-step model alone (about 13 million rows) is refused from the prediction,
-/// without building it.
+/// 300 relays: the model (one step alone has about 13 million rows) is refused from the
+/// prediction, without building any large model.
 #[test]
-fn hundreds_of_relays_are_refused_before_even_one_step_is_built() {
+fn hundreds_of_relays_are_refused_before_a_large_model_is_built() {
     let s = relays_in_a_row(300, 8);
     let err = FamilySet::builtin()
         .formulate_within(
@@ -222,10 +222,51 @@ fn hundreds_of_relays_are_refused_before_even_one_step_is_built() {
         )
         .expect_err("refused");
     let text = err.to_string();
-    assert!(text.contains("for one step alone, about"), "{text}");
+    assert!(
+        text.contains("predicted from its first relays and obstacles"),
+        "{text}"
+    );
     assert!(text.contains("300 relays"), "{text}");
     let FormulationError::TooLarge { estimate, .. } = err else {
         panic!("{err:?}")
     };
     assert!(estimate.rows > 5_000_000, "{estimate}");
+}
+
+/// The paper mission with `n` more small obstacles in a grid beside its area.
+fn paper_with_obstacles(n: usize) -> Scenario {
+    let mut s = Scenario::paper_4x3();
+    s.region.max.x = 4.0 + 2.0 * (n / 5 + 1) as f64;
+    for i in 0..n {
+        let (x, y) = (4.5 + 2.0 * (i / 5) as f64, 0.3 + 0.6 * (i % 5) as f64);
+        s.obstacles.push(
+            rccs_model::geometry::ConvexPolygon::from_box(x, y, x + 0.2, y + 0.2).expect("box"),
+        );
+    }
+    s
+}
+
+#[test]
+fn the_size_with_many_obstacles_is_predicted_from_few() {
+    let options = FormulationOptions::default();
+    let families = FamilySet::builtin();
+    assert_eq!(
+        families.predicted_size(&paper_with_obstacles(38), &options),
+        Ok(None),
+        "40 obstacles"
+    );
+    let s = paper_with_obstacles(58);
+    let predicted = families
+        .predicted_size(&s, &options)
+        .expect("sub-scenarios build")
+        .expect("predicted above 40 obstacles");
+    let estimate = families.estimate_size(&s, &options).expect("estimate");
+    for (what, p, e) in [
+        ("rows", predicted.rows, estimate.rows),
+        ("nonzeros", predicted.nonzeros, estimate.nonzeros),
+        ("variables", predicted.variables, estimate.variables),
+    ] {
+        let rel = (p as f64 - e as f64) / e as f64;
+        assert!(rel.abs() < 0.05, "{what}: predicted {p}, estimated {e}");
+    }
 }

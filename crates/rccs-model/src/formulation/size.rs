@@ -11,10 +11,11 @@
 //! against models orders of magnitude too large, not a size prediction to the row.
 //!
 //! The one-step model itself grows with the square of the agents (every pair is a link
-//! candidate): 300 relays make 13.5 million rows in one step. Above [`PREDICT_ABOVE`] relays,
-//! [`FamilySet::predicted_one_step`] first predicts it from the one-step models of the scenario
-//! cut to its first 2, 4 and 6 relays (13.39 million rows predicted for those 13.52 million), so
-//! such a scenario is refused without building any large model.
+//! candidate) and with the obstacles: 300 relays make 13.5 million rows in one step, 5 000
+//! obstacles 1 million. Above [`PREDICT_ABOVE`] relays or [`PREDICT_OBSTACLES_ABOVE`] obstacles,
+//! [`FamilySet::predicted_size`] first predicts the model from the estimates of the scenario
+//! cut to its first relays and obstacles (13.39 million rows predicted for the 13.52 million of
+//! one step with 300 relays), so such a scenario is refused without building any large model.
 //! [`FamilySet::formulate_within`] refuses a model whose estimate exceeds a [`ModelSizeLimit`]
 //! before building it, with [`FormulationError::TooLarge`].
 //!
@@ -183,6 +184,23 @@ impl FromStr for ModelSizeLimit {
 pub const PREDICT_ABOVE: usize = 12;
 /// The relays of the sub-scenarios of the prediction.
 const PROBE_RELAYS: [usize; 3] = [2, 4, 6];
+/// Scenarios with more obstacles than this get their one-step size predicted before it is built.
+pub const PREDICT_OBSTACLES_ABOVE: usize = 40;
+/// The obstacles of the sub-scenarios of the prediction.
+const PROBE_OBSTACLES: [usize; 2] = [8, 16];
+
+/// The polynomial through the points `(xs[i], ys[i])` (distinct `xs`; Lagrange form) at `x`.
+fn through(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    (0..xs.len())
+        .map(|i| {
+            let weight: f64 = (0..xs.len())
+                .filter(|&j| j != i)
+                .map(|j| (x - xs[j]) / (xs[i] - xs[j]))
+                .product();
+            ys[i] * weight
+        })
+        .sum()
+}
 
 /// `c + k·max(b − a, c − b)` per quantity, saturating (the models only grow with the horizon).
 fn extrapolate(one: ModelSize, two: ModelSize, three: ModelSize, extra_steps: u64) -> ModelSize {
@@ -252,6 +270,27 @@ impl FamilySet {
         ))
     }
 
+    /// The estimate of a sub-scenario of [`FamilySet::predicted_size`], from its one-, two- and
+    /// three-step models built without the k = 0 checks.
+    fn estimate_unchecked(
+        &self,
+        scenario: &Scenario,
+        options: &FormulationOptions,
+    ) -> Result<ModelSize, FormulationError> {
+        let n = scenario.params.max_horizon;
+        let mut sizes = [ModelSize::ZERO; 3];
+        for (steps, size) in (1..=n.min(3)).zip(sizes.iter_mut()) {
+            let mut small = scenario.clone();
+            small.params.max_horizon = steps;
+            *size = ModelSize::of(&self.build(&small, options)?.statistics());
+        }
+        Ok(match n {
+            0 | 1 => sizes[0],
+            2 => sizes[1],
+            _ => extrapolate(sizes[0], sizes[1], sizes[2], (n as u64) - 3),
+        })
+    }
+
     /// The estimate, given the size of the one-step model: the three-step model plus, for each
     /// further step, the larger of the second and third steps' increments.
     fn estimate_from(
@@ -272,47 +311,67 @@ impl FamilySet {
         Ok(extrapolate(one, two, three, (n as u64).saturating_sub(3)))
     }
 
-    /// The one-step model's size predicted for a scenario with many relays, from the one-step
-    /// models of sub-scenarios with the first 2, 4 and 6 relays (base, leader, obstacles and
-    /// targets unchanged): a quadratic in the number of agents through the three, as the link
-    /// candidates of every pair of agents make it. `None` for at most [`PREDICT_ABOVE`] relays,
-    /// whose one-step model is cheap to build. Errors are those of building the sub-scenarios'
-    /// models (their k = 0 chain is not checked).
-    pub fn predicted_one_step(
+    /// The model's size predicted for a scenario with many relays or obstacles, from the
+    /// estimates ([`FamilySet::estimate_size`], the small models built without the k = 0
+    /// checks, which a cut chain may fail) of sub-scenarios: with more than [`PREDICT_ABOVE`] relays, the first 2, 4 and 6 relays and a
+    /// quadratic in the number of agents through them (every pair of agents is a link
+    /// candidate); with more than [`PREDICT_OBSTACLES_ABOVE`] obstacles, the first 8 and 16
+    /// obstacles and a line in the number of obstacles (base, leader and targets unchanged).
+    /// `None` when neither count is that large (the one- to three-step models are then cheap to
+    /// build).
+    pub fn predicted_size(
         &self,
         scenario: &Scenario,
         options: &FormulationOptions,
     ) -> Result<Option<ModelSize>, FormulationError> {
         let relays = scenario.relay_indices().len();
-        if relays <= PREDICT_ABOVE {
+        let obstacles = scenario.obstacles.len();
+        let cut_relays = relays > PREDICT_ABOVE;
+        let cut_obstacles = obstacles > PREDICT_OBSTACLES_ABOVE;
+        if !cut_relays && !cut_obstacles {
             return Ok(None);
         }
-        let mut points = [(0.0, ModelSize::ZERO); 3];
-        for (point, m) in points.iter_mut().zip(PROBE_RELAYS) {
-            let mut sub = scenario.clone();
-            sub.params.max_horizon = 1;
-            let leader = sub.agents[scenario.leader_index()];
-            sub.agents.truncate(1 + m);
-            sub.agents.push(leader);
-            *point = (
-                sub.agents.len() as f64,
-                ModelSize::of(&self.build(&sub, options)?.statistics()),
-            );
+        let relay_counts: Vec<usize> = match cut_relays {
+            true => PROBE_RELAYS.to_vec(),
+            false => vec![relays],
+        };
+        let obstacle_counts: Vec<usize> = match cut_obstacles {
+            true => PROBE_OBSTACLES.to_vec(),
+            false => vec![obstacles],
+        };
+        // sizes[r][o]: the estimate with relay_counts[r] relays, obstacle_counts[o] obstacles.
+        let mut sizes = Vec::new();
+        for &m in &relay_counts {
+            let mut row = Vec::new();
+            for &o in &obstacle_counts {
+                let mut sub = scenario.clone();
+                let leader = sub.agents[scenario.leader_index()];
+                sub.agents.truncate(1 + m);
+                sub.agents.push(leader);
+                sub.obstacles.truncate(o);
+                row.push(self.estimate_unchecked(&sub, options)?);
+            }
+            sizes.push(row);
         }
-        let at = scenario.n_agents() as f64;
-        let fit = |get: fn(&ModelSize) -> u64| {
-            let [(x0, s0), (x1, s1), (x2, s2)] = points;
-            let (y0, y1, y2) = (get(&s0) as f64, get(&s1) as f64, get(&s2) as f64);
-            let l0 = (at - x1) * (at - x2) / ((x0 - x1) * (x0 - x2));
-            let l1 = (at - x0) * (at - x2) / ((x1 - x0) * (x1 - x2));
-            let l2 = (at - x0) * (at - x1) / ((x2 - x0) * (x2 - x1));
-            // `as` saturates: negative to 0, beyond u64::MAX to u64::MAX.
-            (y0 * l0 + y1 * l1 + y2 * l2).max(y2) as u64
+        let xs_obstacles: Vec<f64> = obstacle_counts.iter().map(|&o| o as f64).collect();
+        let xs_agents: Vec<f64> = relay_counts.iter().map(|&m| (m + 2) as f64).collect();
+        let predict = |get: fn(&ModelSize) -> u64| {
+            let per_relay_count: Vec<f64> = sizes
+                .iter()
+                .map(|row| {
+                    let ys: Vec<f64> = row.iter().map(|s| get(s) as f64).collect();
+                    through(&xs_obstacles, &ys, obstacles as f64)
+                })
+                .collect();
+            let y = through(&xs_agents, &per_relay_count, scenario.n_agents() as f64);
+            // Never below the largest probe; `as` saturates (beyond u64::MAX to u64::MAX).
+            let largest = sizes.iter().flatten().map(get).max().unwrap_or(0) as f64;
+            y.max(largest) as u64
         };
         Ok(Some(ModelSize {
-            rows: fit(|s| s.rows),
-            variables: fit(|s| s.variables),
-            nonzeros: fit(|s| s.nonzeros),
+            rows: predict(|s| s.rows),
+            variables: predict(|s| s.variables),
+            nonzeros: predict(|s| s.nonzeros),
         }))
     }
 
@@ -335,12 +394,15 @@ impl FamilySet {
             estimate,
             limit: *limit,
         };
-        // The model only grows with N̄ and the relays: a scenario with many relays whose one-step
-        // model would be over the limit is refused before that model is built, then one whose
-        // built one-step model is over the limit before the larger ones are built.
-        if let Some(predicted) = self.predicted_one_step(scenario, options)? {
+        // A scenario with many relays or obstacles is refused from the prediction before any
+        // large model is built; then one whose one-step model is over the limit before the
+        // larger ones are built (the model only grows with N̄).
+        if let Some(predicted) = self.predicted_size(scenario, options)? {
             if !limit.exceeded(&predicted).is_empty() {
-                return Err(refuse(predicted, "for one step alone, about"));
+                return Err(refuse(
+                    predicted,
+                    "predicted from its first relays and obstacles, about",
+                ));
             }
         }
         let one = self.size_at(scenario, options, 1)?;
@@ -383,6 +445,15 @@ mod tests {
             extrapolate(s(0, 0, 0), s(u64::MAX / 2, 1, 1), s(u64::MAX / 2, 2, 2), 10).rows,
             u64::MAX
         );
+    }
+
+    #[test]
+    fn the_interpolating_polynomial_passes_through_its_points() {
+        assert_eq!(through(&[3.0], &[7.0], 100.0), 7.0);
+        assert_eq!(through(&[1.0, 3.0], &[10.0, 20.0], 7.0), 40.0);
+        // y = x² + 1 through x = 4, 6, 8, at 302.
+        let y = through(&[4.0, 6.0, 8.0], &[17.0, 37.0, 65.0], 302.0);
+        assert!((y - 91_205.0).abs() < 1e-6, "{y}");
     }
 
     #[test]
