@@ -29,8 +29,10 @@ const GEOM_TOL: f64 = 1e-9;
 pub(crate) const MAX_HORIZON_LIMIT: i64 = 10_000;
 /// Largest accepted `orientations`.
 pub(crate) const MAX_ORIENTATIONS: i64 = 3_600;
-/// Largest accepted `cone_sides`.
-pub(crate) const MAX_CONE_SIDES: i64 = 1_000;
+/// Largest accepted `cone_sides`: the cone polytopes are built by intersecting every pair of
+/// sides (cubic in the sides), so 1 000 sides took minutes to validate (256: 88 s, debug
+/// build); 64 approximate the 60° sector far below any robot's size.
+pub(crate) const MAX_CONE_SIDES: i64 = 64;
 
 type Res<T> = Result<T, ScenarioError>;
 
