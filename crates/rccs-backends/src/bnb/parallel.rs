@@ -57,6 +57,10 @@ pub(crate) struct SearchConfig<'a> {
     /// Every point outside the root box costs at least this (a restart's cutoff; `+inf` before
     /// any): bounds are capped by it.
     pub bound_cap: f64,
+    /// The incumbent value a root RINS of this solve already searched around (see
+    /// `super::root::RootMemory`): while the incumbent is still that, the first RINS waits
+    /// [`EvalParams::sub_mip_every`] nodes like every later one.
+    pub rins_done_for: Option<f64>,
     /// Says, for a new incumbent value, whether the solve should restart (see `super::root`);
     /// the search then stops and reports [`SearchResult::restart`].
     pub restart_when: Option<&'a (dyn Fn(f64) -> bool + Sync)>,
@@ -218,14 +222,26 @@ pub(crate) fn search(
                         sub_mip_node,
                         pseudocosts: st.pc.clone(),
                     });
+                    let mut jobs: Vec<Job> = Vec::with_capacity(nodes.len());
                     for node in nodes {
                         in_flight.insert(next_slot, node.bound);
-                        let job = Job {
+                        jobs.push(Job {
                             slot: next_slot,
                             node,
                             snap: Arc::clone(&snap),
-                        };
+                        });
                         next_slot += 1;
+                    }
+                    // The nodes that run a dive or RINS go out first, so that the other workers
+                    // evaluate the rest of the batch meanwhile instead of waiting for them at
+                    // its end. The slots (the merge order) stay the batch order.
+                    let heavy = |j: &Job| {
+                        let every = cfg.params.dive_every;
+                        (every > 0 && j.node.id.is_multiple_of(every))
+                            || j.snap.sub_mip_node == Some(j.node.id)
+                    };
+                    jobs.sort_by_key(|j| !heavy(j));
+                    for job in jobs {
                         if job_tx.send(job).is_err() {
                             stopping = true;
                         }
@@ -298,6 +314,13 @@ fn sub_mip_due(cfg: &SearchConfig<'_>, st: &mut State) -> bool {
     if every == 0 || st.incumbent.is_none() {
         return false;
     }
+    if st.last_sub_mip.is_none()
+        && cfg.rins_done_for.is_some()
+        && st.inc_value() == cfg.rins_done_for
+    {
+        st.last_sub_mip = Some(st.nodes);
+        return false;
+    }
     let due = st.last_sub_mip.is_none_or(|at| st.nodes >= at + every);
     if due {
         st.last_sub_mip = Some(st.nodes);
@@ -320,7 +343,8 @@ fn merge(
     st.nodes += 1;
     for s in r.solutions {
         if st.inc_value().is_none_or(|i| s.0 < i) {
-            recorder.incumbent_solution(p.to_model(s.0), &s.1);
+            let (objective, x) = cfg.ctx.original_solution(&s);
+            recorder.incumbent_solution(objective, &x);
             st.incumbent = Some(s);
             st.queue.prune(cutoff(p, cfg.params.gap, st.inc_value()));
             if let (Some(wants), Some(v)) = (cfg.restart_when, st.inc_value()) {

@@ -41,7 +41,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::{FamilySet, Formulation, FormulationError, FormulationOptions};
+use super::{FamilySet, Formulation, FormulationError, FormulationOptions, InitialState};
 use crate::ir::ModelStatistics;
 use crate::scenario::Scenario;
 
@@ -282,7 +282,11 @@ impl FamilySet {
         for (steps, size) in (1..=n.min(3)).zip(sizes.iter_mut()) {
             let mut small = scenario.clone();
             small.params.max_horizon = steps;
-            *size = ModelSize::of(&self.build(&small, options)?.statistics());
+            *size = ModelSize::of(
+                &self
+                    .build(&small, options, &InitialState::at_rest())?
+                    .statistics(),
+            );
         }
         Ok(match n {
             0 | 1 => sizes[0],
