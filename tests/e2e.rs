@@ -4,7 +4,7 @@
 
 use rccs::backends::{BackendKind, SolveStatus};
 use rccs::formulation::{
-    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
+    ChainMode, DynamicsEncoding, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
 };
 use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
 use rccs::scenario::Scenario;
@@ -158,11 +158,8 @@ fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
 #[test]
 fn formulation_variants_keep_the_optimum() {
     let kind = BackendKind::Highs;
-    let variants = [
-        FormulationOptions {
-            heading: HeadingEncoding::Adjacency,
-            ..FormulationOptions::default()
-        },
+    let mut variants = every_dynamics_and_heading_encoding();
+    variants.extend([
         FormulationOptions {
             no_facing: NoFacingEncoding::Paper,
             ..FormulationOptions::default()
@@ -171,7 +168,7 @@ fn formulation_variants_keep_the_optimum() {
             los: LosEncoding::Faces,
             ..FormulationOptions::default()
         },
-    ];
+    ]);
     for name in [
         "no_relay.toml",
         "one_relay_wall.toml",
@@ -213,6 +210,74 @@ fn formulation_variants_keep_the_optimum() {
                 o >= reference - 1e-6 * reference.abs(),
                 "{name}: fixed chain {o} < free {reference}"
             );
+        }
+    }
+}
+
+/// Every heading encoding (wrap, adjacency, flow) × dynamics encoding (big_m, hull), the other
+/// options at their defaults.
+fn every_dynamics_and_heading_encoding() -> Vec<FormulationOptions> {
+    let mut out = Vec::new();
+    for heading in [
+        HeadingEncoding::Wrap,
+        HeadingEncoding::Adjacency,
+        HeadingEncoding::Flow,
+    ] {
+        for dynamics in DynamicsEncoding::ALL {
+            out.push(FormulationOptions {
+                heading,
+                dynamics,
+                ..FormulationOptions::default()
+            });
+        }
+    }
+    out
+}
+
+/// The optimal plan of every heading × dynamics encoding, decoded and encoded again in every
+/// encoding, is a feasible MIP start of each (the IR checker accepts the vector, the model's
+/// objective is the plan's) and decodes back to the same plan; every encoding's optimum is
+/// expected.toml's.
+#[cfg(feature = "highs")]
+#[test]
+fn every_encoding_encodes_every_encodings_optimal_plan() {
+    use rccs::formulation::formulate;
+    use rccs::ir::check::{check_solution, Tolerances};
+
+    let encodings = every_dynamics_and_heading_encoding();
+    for name in [
+        "no_relay.toml",
+        "one_relay_wall.toml",
+        "open_far_target.toml",
+        "three_relays.toml",
+    ] {
+        let s = scenario(name);
+        let formulations: Vec<_> = encodings
+            .iter()
+            .map(|o| formulate(&s, o).expect("formulate"))
+            .collect();
+        for solved_with in &encodings {
+            let out = solve(&s, BackendKind::Highs, *solved_with, Strategy::Plain);
+            assert_eq!(out.status, SolveStatus::Optimal, "{name} {solved_with:?}");
+            let plan = out.plan.expect("a verified plan");
+            assert_expected_optimum(&format!("{solved_with:?}"), name, plan.objective);
+            for f in &formulations {
+                let who = format!("{name}: the plan of {solved_with:?} in {:?}", f.options);
+                let x = f.encode(&plan).unwrap_or_else(|e| panic!("{who}: {e}"));
+                let tol = Tolerances::default();
+                let check = check_solution(&f.model, &x, &tol);
+                assert!(check.is_feasible(&tol), "{who}: {check}");
+                assert!(
+                    (check.objective - plan.objective).abs() <= 1e-9 * plan.objective,
+                    "{who}: {} vs {}",
+                    check.objective,
+                    plan.objective
+                );
+                let back = f.decode(&s, &x);
+                assert_eq!(back.links, plan.links, "{who}");
+                assert_eq!(back.target_visits, plan.target_visits, "{who}");
+                assert!((back.objective - plan.objective).abs() <= 1e-9, "{who}");
+            }
         }
     }
 }

@@ -2,8 +2,10 @@
 
 use clap::Args;
 use rccs::backends::{BackendKind, Verbosity};
+use rccs::formulation::cone::ConeEncoding;
 use rccs::formulation::{
-    ChainMode, FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
+    ChainMode, DynamicsEncoding, FormulationOptions, HeadingBinaries, HeadingEncoding, LosEncoding,
+    NoFacingEncoding,
 };
 use std::time::Duration;
 
@@ -128,8 +130,9 @@ fn parse_heading(s: &str) -> Result<HeadingEncoding, String> {
     match s.trim().to_ascii_lowercase().as_str() {
         "wrap" => Ok(HeadingEncoding::Wrap),
         "adjacency" => Ok(HeadingEncoding::Adjacency),
+        "flow" => Ok(HeadingEncoding::Flow),
         _ => Err(format!(
-            "unknown heading encoding '{s}' (expected wrap or adjacency)"
+            "unknown heading encoding '{s}' (expected wrap, adjacency or flow)"
         )),
     }
 }
@@ -155,9 +158,19 @@ pub struct FormulationArgs {
     /// Chain: free (any relay order at any step) or fixed (the file order at every step).
     #[arg(long, value_name = "MODE", value_parser = parse_chain, default_value = "free")]
     pub chain: ChainMode,
-    /// Heading increments: wrap (the paper's) or adjacency (tighter, no wrap binaries).
+    /// Heading increments: wrap (the paper's), adjacency (tighter, no wrap binaries) or flow
+    /// (transitions as a network flow: the ideal formulation of the heading sequence).
     #[arg(long, value_name = "ENC", value_parser = parse_heading, default_value = "wrap")]
     pub heading: HeadingEncoding,
+    /// Position update per heading: big_m (indicator rows) or hull (one displacement per heading).
+    #[arg(long, value_name = "ENC", default_value_t = DynamicsEncoding::default())]
+    pub dynamics: DynamicsEncoding,
+    /// Light-cone rows: big_m (indicator rows) or hull (receiver position split per heading).
+    #[arg(long, value_name = "ENC", default_value_t = ConeEncoding::default())]
+    pub cone: ConeEncoding,
+    /// Heading binaries: one_hot (n_ψ per robot and step) or log (⌈log₂ n_ψ⌉, Gray code).
+    #[arg(long, value_name = "ENC", default_value_t = HeadingBinaries::default())]
+    pub heading_binaries: HeadingBinaries,
     /// No-facing rule: compact (default) or paper (one set of binaries per heading).
     #[arg(long = "no-facing", value_name = "ENC", value_parser = parse_no_facing, default_value = "compact")]
     pub no_facing: NoFacingEncoding,
@@ -171,6 +184,9 @@ impl FormulationArgs {
             no_facing: self.no_facing,
             chain: self.chain,
             heading: self.heading,
+            dynamics: self.dynamics,
+            cone: self.cone,
+            heading_binaries: self.heading_binaries,
         }
     }
 }
@@ -189,12 +205,16 @@ pub fn describe_formulation(o: &FormulationOptions) -> String {
     let heading = match o.heading {
         HeadingEncoding::Wrap => "wrap",
         HeadingEncoding::Adjacency => "adjacency",
+        HeadingEncoding::Flow => "flow",
     };
     let facing = match o.no_facing {
         NoFacingEncoding::Compact => "compact",
         NoFacingEncoding::Paper => "paper",
     };
-    format!("los {los}, chain {chain}, heading {heading}, no-facing {facing}")
+    format!(
+        "los {los}, chain {chain}, heading {heading}, dynamics {}, cone {}, no-facing {facing}",
+        o.dynamics, o.cone
+    )
 }
 
 /// A number for people: up to `decimals` decimals, no trailing zeros (`8`, `0.5`, `2.25`).

@@ -24,12 +24,23 @@
 //! - No facing: for random positions and headings of two relays, the `compact` and `paper` encodings
 //!   both admit the link exactly when the transmitter is outside the receiver's unshrunk cone
 //!   polytope, and the verifier's facing check agrees.
+//! - Light cone: for random positions of two relays and random transmitter headings, the `big_m`
+//!   and `hull` light-cone rows (free and fixed chain) both admit the link exactly when the receiver
+//!   lies in the transmitter's shrunk cone polytope, and both admit any positions without the link.
+//! - Dynamics and headings: for random plans that obey the dynamics (random speeds and heading
+//!   sequences of every robot, a rotating base), the rows of the families `dynamics`,
+//!   `heading_increments` and `cost` admit the plan in every heading encoding (`wrap`, `adjacency`,
+//!   `flow`) × dynamics encoding (`big_m`, `hull`), with the plan's objective as the model's
+//!   objective; the `dynamics` rows of every encoding reject the plan with one heading turned or
+//!   reversed under a moving robot, and
+//!   every encoding rejects a turn beyond the increment bounds.
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
+use rccs_model::formulation::cone::ConeEncoding;
 use rccs_model::formulation::{
-    formulate, los::separating_directions, Formulation, FormulationOptions, LosEncoding,
-    NoFacingEncoding,
+    formulate, los::separating_directions, ChainMode, DynamicsEncoding, Formulation,
+    FormulationOptions, HeadingEncoding, LosEncoding, NoFacingEncoding,
 };
 use rccs_model::geometry::{segment_intersects_polygon, ConvexPolygon, Vec2};
 use rccs_model::ir::check::{check_solution, Tolerances};
@@ -54,17 +65,32 @@ struct FamilyRows {
 
 impl FamilyRows {
     fn new(full: &MilpModel, family: &str) -> FamilyRows {
-        let fam = full
-            .families()
+        FamilyRows::of(full, &[family])
+    }
+
+    /// The rows of several families, as one model.
+    fn of(full: &MilpModel, families: &[&str]) -> FamilyRows {
+        FamilyRows::matching(full, families, |_| true)
+    }
+
+    /// The rows of several families whose name satisfies `keep`, as one model.
+    fn matching(full: &MilpModel, families: &[&str], keep: impl Fn(&str) -> bool) -> FamilyRows {
+        let fams: Vec<usize> = families
             .iter()
-            .position(|n| n == family)
-            .unwrap_or_else(|| panic!("no family {family}"));
-        let rows: Vec<usize> = (0..full.num_rows())
-            .filter(|&r| full.rows()[r].family.0 == fam)
+            .map(|family| {
+                full.families()
+                    .iter()
+                    .position(|n| n == family)
+                    .unwrap_or_else(|| panic!("no family {family}"))
+            })
             .collect();
+        let rows: Vec<usize> = (0..full.num_rows())
+            .filter(|&r| fams.contains(&full.rows()[r].family.0) && keep(&full.rows()[r].name))
+            .collect();
+        let family = families.join("+");
         assert!(!rows.is_empty(), "family {family} has no rows");
         let mut b = ModelBuilder::new(format!("{}-{family}", full.name()));
-        let f = b.family(family);
+        let f = b.family(&family);
         let mut map: BTreeMap<usize, VarId> = BTreeMap::new();
         let mut cols = Vec::new();
         for &r in &rows {
@@ -632,4 +658,364 @@ fn no_facing_encodings_agree_with_the_unshrunk_cone() {
         cases >= 300 && admitted >= 50 && facing >= 50,
         "{cases} {admitted} {facing}"
     );
+}
+
+#[test]
+fn light_cone_encodings_agree_with_the_shrunk_cone_polytope() {
+    let s = Scenario::from_toml_str(TWO_RELAYS, "two_relays.toml").expect("valid scenario");
+    let mut probes = Vec::new();
+    for chain in [ChainMode::Free, ChainMode::Fixed] {
+        for cone in ConeEncoding::ALL {
+            let options = FormulationOptions {
+                chain,
+                cone,
+                ..FormulationOptions::default()
+            };
+            let f = formulate(&s, &options).expect("formulate");
+            // The rows of the link 1 → 2 at k = 1: their names carry `_1_2_1` after the prefix.
+            let rows = FamilyRows::matching(&f.model, &["light_cone"], |name| {
+                let numbers: Vec<&str> = name
+                    .split('_')
+                    .skip_while(|t| t.parse::<usize>().is_err())
+                    .take(3)
+                    .collect();
+                numbers == ["1", "2", "1"]
+            });
+            probes.push((options, f, rows));
+        }
+    }
+    let base_plan = idle_plan(&s);
+    let d = s.shrink_distance();
+    let cone = s.light_cone();
+    let counts = RefCell::new((0usize, 0usize, 0usize));
+    // The transmitter (relay 1) at a random place and heading, the receiver (relay 2) at a random
+    // distance and bearing from it; with or without the link 1 → 2 at k = 1 (the fixed chain
+    // always has it).
+    let strategy = (
+        (3.3..4.7f64, 3.3..4.7f64),
+        0..12usize,
+        0.0..3.2f64,
+        prop_oneof![-PI..PI, -0.7..0.7f64],
+        any::<bool>(),
+    );
+    let result = runner(300).run(&strategy, |(tx, g, rho, bearing, linked)| {
+        let ri = Vec2::new(tx.0, tx.1);
+        let psi = s.heading_angle(g);
+        let rj = ri + Vec2::new((psi + bearing).cos(), (psi + bearing).sin()) * rho;
+        let mut plan = base_plan.clone();
+        for (i, p) in [(1, ri), (2, rj)] {
+            plan.agents[i].states[1].position = [p.x, p.y];
+        }
+        let st = &mut plan.agents[1].states[1];
+        st.heading_index = g;
+        st.heading = psi;
+        let sd = cone
+            .shrunk_polytope(psi, d)
+            .expect("shrunk cone")
+            .translate(ri)
+            .signed_distance(rj);
+        if sd.abs() <= BAND {
+            return Ok(());
+        }
+        for (options, f, rows) in &probes {
+            let mut p = plan.clone();
+            let with_link = linked || options.chain == ChainMode::Fixed;
+            p.links[1] = if with_link {
+                vec![Link::new(1, 2)]
+            } else {
+                Vec::new()
+            };
+            let x = f.assign(&p).expect("plan shape");
+            let ok = rows.admits(&x);
+            let inside = sd < 0.0;
+            prop_assert_eq!(
+                ok.is_ok(),
+                inside || !with_link,
+                "{:?}: transmitter at ({:?}, {:?}) heading {}°, receiver at ({:?}, {:?}), link {}, signed distance {}: {:?}",
+                options, ri.x, ri.y, 30 * g, rj.x, rj.y, with_link, sd, ok
+            );
+        }
+        let mut n = counts.borrow_mut();
+        n.0 += 1;
+        n.1 += usize::from(sd < 0.0);
+        n.2 += usize::from(sd > 0.0 && linked);
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    let (cases, inside, rejected) = counts.into_inner();
+    println!(
+        "{cases} configurations: {inside} inside the shrunk cone, {rejected} outside with the link"
+    );
+    assert!(
+        cases >= 250 && inside >= 40 && rejected >= 40,
+        "{cases} {inside} {rejected}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dynamics and heading encodings
+// ---------------------------------------------------------------------------------------------
+
+/// Base, two relays and the leader in a 20 m × 20 m region (no robot can leave it in 4 steps); the
+/// base rotates; no obstacles; the target within reach at k = 4.
+const OPEN_FIELD: &str = r#"
+name = "open-field"
+[region]
+min = [0.0, 0.0]
+max = [20.0, 20.0]
+[params]
+max_horizon = 4
+[base]
+position = [9.4, 10.0]
+heading_deg = 0.0
+rotates = true
+[[relays]]
+position = [10.0, 10.0]
+heading_deg = 0.0
+[[relays]]
+position = [10.6, 10.0]
+heading_deg = 0.0
+[leader]
+position = [11.2, 10.0]
+heading_deg = 0.0
+[[targets]]
+box = [12.0, 9.8, 12.4, 10.2]
+"#;
+
+/// Every heading × dynamics encoding.
+fn every_dynamics_and_heading_encoding() -> Vec<FormulationOptions> {
+    let mut out = Vec::new();
+    for heading in [
+        HeadingEncoding::Wrap,
+        HeadingEncoding::Adjacency,
+        HeadingEncoding::Flow,
+    ] {
+        for dynamics in DynamicsEncoding::ALL {
+            out.push(FormulationOptions {
+                heading,
+                dynamics,
+                ..FormulationOptions::default()
+            });
+        }
+    }
+    for heading in [HeadingEncoding::Wrap, HeadingEncoding::Flow] {
+        out.push(FormulationOptions {
+            heading,
+            heading_binaries: rccs_model::formulation::HeadingBinaries::Log,
+            ..FormulationOptions::default()
+        });
+    }
+    out
+}
+
+/// One encoding's formulation and the rows of its families `dynamics`, `heading_increments` and `cost`.
+struct MotionProbe {
+    options: FormulationOptions,
+    formulation: Formulation,
+    rows: FamilyRows,
+    /// The rows of `dynamics` alone.
+    dynamics: FamilyRows,
+}
+
+impl MotionProbe {
+    fn all(s: &Scenario) -> Vec<MotionProbe> {
+        every_dynamics_and_heading_encoding()
+            .into_iter()
+            .map(|options| {
+                let formulation = formulate(s, &options).expect("formulate");
+                let rows = FamilyRows::of(
+                    &formulation.model,
+                    &["dynamics", "heading_increments", "cost"],
+                );
+                let dynamics = FamilyRows::new(&formulation.model, "dynamics");
+                MotionProbe {
+                    options,
+                    formulation,
+                    rows,
+                    dynamics,
+                }
+            })
+            .collect()
+    }
+
+    /// Whether the rows admit `plan`, and the model's objective at its vector.
+    fn admits(&self, plan: &Plan) -> (Result<(), String>, f64) {
+        let x = self.formulation.assign(plan).expect("plan shape");
+        (
+            self.rows.admits(&x),
+            self.formulation.model.objective_value(&x),
+        )
+    }
+}
+
+/// Random controls: per robot speeds ξ(1..=N̄) in [0, ξ_max] (ξ(0) = 0, some exactly 0) and heading
+/// increments of −2..=2 grid steps (±60° on the 30° grid); the base only turns.
+fn motion_controls(s: &Scenario) -> impl Strategy<Value = Vec<AgentControls>> + use<> {
+    let n = s.params.max_horizon;
+    let t = s.params.sampling_period;
+    let xi_max = s.params.speed_max;
+    let n_psi = s.params.orientations;
+    let starts: Vec<usize> = s.agents.iter().map(|a| a.heading_index).collect();
+    let base = s.base_index();
+    let speed = prop_oneof![Just(0.0), 0.0..=xi_max];
+    proptest::collection::vec(
+        (
+            proptest::collection::vec(speed, n),
+            proptest::collection::vec(-2i64..=2, n),
+        ),
+        s.n_agents(),
+    )
+    .prop_map(move |per_agent| {
+        per_agent
+            .into_iter()
+            .enumerate()
+            .map(|(i, (speeds, turns))| {
+                let mut heading_index = vec![starts[i]];
+                for d in turns {
+                    let g = *heading_index.last().expect("non-empty") as i64 + d;
+                    heading_index.push(g.rem_euclid(n_psi as i64) as usize);
+                }
+                let accel = if i == base {
+                    vec![0.0; n]
+                } else {
+                    let mut prev = 0.0;
+                    speeds
+                        .iter()
+                        .map(|&xi| {
+                            let a = (xi - prev) / t;
+                            prev = xi;
+                            a
+                        })
+                        .collect()
+                };
+                AgentControls {
+                    accel,
+                    heading_index,
+                }
+            })
+            .collect()
+    })
+}
+
+fn chain_plan(s: &Scenario, controls: &[AgentControls]) -> Plan {
+    let n = s.params.max_horizon;
+    let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
+    Plan::from_controls(s, controls, vec![chain; n + 1], vec![n; s.targets.len()]).expect("plan")
+}
+
+#[test]
+fn every_dynamics_and_heading_encoding_admits_exactly_the_dynamic_plans() {
+    let s = Scenario::from_toml_str(OPEN_FIELD, "open_field.toml").expect("valid scenario");
+    let probes = MotionProbe::all(&s);
+    let counts = RefCell::new((0usize, 0usize));
+    let shifts = prop_oneof![Just(1usize), Just(11), Just(6)];
+    let result = runner(60).run(
+        &(
+            motion_controls(&s),
+            any::<proptest::sample::Index>(),
+            shifts,
+        ),
+        |(controls, pick, shift)| {
+            let plan = chain_plan(&s, &controls);
+            for p in &probes {
+                let (ok, objective) = p.admits(&plan);
+                prop_assert!(
+                    ok.is_ok(),
+                    "{:?} rejects a dynamic plan: {:?}",
+                    p.options,
+                    ok
+                );
+                prop_assert!(
+                    (objective - plan.objective).abs() <= 1e-9 * plan.objective.abs().max(1.0),
+                    "{:?}: model objective {} vs the plan's {}",
+                    p.options,
+                    objective,
+                    plan.objective
+                );
+            }
+            // One heading changed by ±30° or reversed under a robot that moves in that step.
+            let moving: Vec<(usize, usize)> = (0..s.n_agents())
+                .filter(|&i| i != s.base_index())
+                .flat_map(|i| (1..s.params.max_horizon).map(move |k| (i, k)))
+                .filter(|&(i, k)| plan.agents[i].states[k].displacement > 0.05)
+                .collect();
+            if moving.is_empty() {
+                return Ok(());
+            }
+            let (i, k) = moving[pick.index(moving.len())];
+            let mut bad = plan.clone();
+            let st = &mut bad.agents[i].states[k];
+            st.heading_index = (st.heading_index + shift) % 12;
+            st.heading = s.heading_angle(st.heading_index);
+            for p in &probes {
+                let x = p.formulation.assign(&bad).expect("plan shape");
+                prop_assert!(
+                    p.dynamics.admits(&x).is_err(),
+                    "{:?}: the dynamics rows admit robot {} moving off its heading at step {}",
+                    p.options,
+                    i,
+                    k
+                );
+            }
+            let mut c = counts.borrow_mut();
+            c.0 += 1;
+            c.1 += moving.len();
+            Ok(())
+        },
+    );
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    let (perturbed, moving) = counts.into_inner();
+    println!("{perturbed} perturbed plans ({moving} moving steps)");
+    assert!(perturbed >= 30, "{perturbed}");
+}
+
+#[test]
+fn every_heading_encoding_rejects_a_turn_beyond_the_bounds_and_prices_an_allowed_one() {
+    let s = Scenario::from_toml_str(OPEN_FIELD, "open_field.toml").expect("valid scenario");
+    let probes = MotionProbe::all(&s);
+    let n = s.params.max_horizon;
+    let idle: Vec<AgentControls> = s
+        .agents
+        .iter()
+        .map(|a| AgentControls::idle(n, a.heading_index))
+        .collect();
+    // The leader turns in place at k = 1 → 2 by 60° (allowed) or 90° (beyond Δψ_max), and the
+    // base by −60° across the wrap (0° → 300°).
+    for (turn, allowed) in [(2usize, true), (3, false)] {
+        let mut controls = idle.clone();
+        let leader = s.leader_index();
+        for k in 2..=n {
+            controls[leader].heading_index[k] = turn;
+            controls[s.base_index()].heading_index[k] = 10;
+        }
+        let plan = chain_plan(&s, &controls);
+        let turning = (turn as f64 * 30f64.to_radians()) + 60f64.to_radians();
+        assert!((plan.objective - (n as f64 + 0.1 * turning)).abs() < 1e-12);
+        for p in &probes {
+            let (ok, objective) = p.admits(&plan);
+            assert_eq!(
+                ok.is_ok(),
+                allowed,
+                "{:?}, {}°: {ok:?}",
+                p.options,
+                30 * turn
+            );
+            if allowed {
+                assert!((objective - plan.objective).abs() < 1e-9, "{:?}", p.options);
+            } else {
+                let message = ok.unwrap_err();
+                assert!(
+                    ["adj_", "flow_", "dpsibar_"]
+                        .iter()
+                        .any(|r| message.contains(r)),
+                    "{:?}: {message}",
+                    p.options
+                );
+            }
+        }
+    }
 }

@@ -14,6 +14,17 @@
 //!
 //! The base is static: its position, speed and acceleration are fixed (no dynamics rows); it may turn
 //! in place when `base.rotates` (its headings stay free), otherwise its heading is fixed too.
+//!
+//! # Two encodings of the position update ([`DynamicsEncoding`])
+//!
+//! - [`DynamicsEncoding::BigM`]: the four indicator rows per heading above, each with its own M.
+//! - [`DynamicsEncoding::Hull`] (the convex hull of the heading disjunction, Marcucci & Tedrake,
+//!   HSCC 2019): one displacement σ_g(k) ≥ 0 per heading g that robot i can have at step k, with
+//!   `σ_min·b_ori(i,k,g) ≤ σ_g ≤ ξ_max·T·b_ori(i,k,g)` (σ_min = ξ_min·T), and
+//!   `σ = Σ_g σ_g`, `dx = Σ_g cos ψ_g σ_g`, `dy = Σ_g sin ψ_g σ_g`. With a one-hot b_ori only the
+//!   active heading's σ_g is nonzero, so both encodings have the same integer solutions and the
+//!   same plans (an exact reformulation: every optimum is unchanged); at a fractional b_ori the hull
+//!   allows only convex combinations of the headings' rays, the big-M rows much more.
 
 use super::bigm::{add_indicator_le, Indicator};
 use super::{
@@ -21,8 +32,107 @@ use super::{
     FormulationError, InitialCheck,
 };
 use crate::geometry::Vec2;
-use crate::ir::VarKind;
+use crate::ir::{ModelBuilder, VarId, VarKind};
 use crate::plan::{wrap_angle, AgentState, AgentTrajectory, Plan};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// How the heading choice b_ori(i,k,·) is made integral: `one_hot` or `log`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum HeadingBinaries {
+    /// n_ψ binaries b_ori per robot and step, one of them 1 (default).
+    #[default]
+    OneHot,
+    /// The b_ori are continuous; ⌈log₂ n_ψ⌉ binaries per robot and step select one of them through
+    /// a Gray code (Vielma & Nemhauser 2011). Fixed headings (k = 0, a base that does not rotate)
+    /// keep fixed binaries.
+    Log,
+}
+
+impl HeadingBinaries {
+    /// The name `FromStr` accepts and `Display` prints (also serde's spelling).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            HeadingBinaries::OneHot => "one_hot",
+            HeadingBinaries::Log => "log",
+        }
+    }
+}
+
+impl fmt::Display for HeadingBinaries {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for HeadingBinaries {
+    type Err = String;
+    /// `one_hot` (also `one-hot`) or `log`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().replace('-', "_").as_str() {
+            "one_hot" => Ok(HeadingBinaries::OneHot),
+            "log" => Ok(HeadingBinaries::Log),
+            _ => Err(format!(
+                "unknown heading binaries '{s}' (expected one_hot or log)"
+            )),
+        }
+    }
+}
+
+/// How the position update per heading is encoded (see the [module docs](self)): `big_m` or `hull`.
+///
+/// ```
+/// use rccs_model::formulation::DynamicsEncoding;
+/// assert_eq!("hull".parse::<DynamicsEncoding>(), Ok(DynamicsEncoding::Hull));
+/// assert_eq!(DynamicsEncoding::BigM.to_string(), "big_m");
+/// assert!("convex".parse::<DynamicsEncoding>().unwrap_err().contains("expected big_m or hull"));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum DynamicsEncoding {
+    /// Indicator rows `dx − cos ψ_g σ = 0` (as two inequalities) when `b_ori(k,g) = 1`, each with its
+    /// smallest M (default).
+    #[default]
+    BigM,
+    /// The convex hull of the heading disjunction: one displacement σ_g per heading bounded by its
+    /// b_ori, `dx = Σ_g cos ψ_g σ_g`, `dy = Σ_g sin ψ_g σ_g`.
+    Hull,
+}
+
+impl DynamicsEncoding {
+    /// Every choice, in the order of the docs.
+    pub const ALL: [DynamicsEncoding; 2] = [DynamicsEncoding::BigM, DynamicsEncoding::Hull];
+
+    /// The name `FromStr` accepts and `Display` prints (also serde's spelling).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DynamicsEncoding::BigM => "big_m",
+            DynamicsEncoding::Hull => "hull",
+        }
+    }
+}
+
+impl fmt::Display for DynamicsEncoding {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for DynamicsEncoding {
+    type Err = String;
+    /// `big_m` (also `big-m`, `bigm`) or `hull`, ignoring case and surrounding blanks.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().replace('-', "_").as_str() {
+            "big_m" | "bigm" => Ok(DynamicsEncoding::BigM),
+            "hull" => Ok(DynamicsEncoding::Hull),
+            _ => Err(format!(
+                "unknown dynamics encoding '{s}' (expected big_m or hull)"
+            )),
+        }
+    }
+}
 
 /// The `dynamics` family.
 #[derive(Debug, Clone, Copy, Default)]
@@ -119,6 +229,12 @@ impl ConstraintFamily for Dynamics {
                 for (g, &h) in v.heading[i][k].iter().enumerate() {
                     out.set(h, if g == s.heading_index { 1.0 } else { 0.0 });
                 }
+                if let Some(bits) = v.heading_code.get(i).and_then(|c| c.get(k)) {
+                    let code = gray(s.heading_index);
+                    for (l, &y) in bits.iter().enumerate() {
+                        out.set(y, ((code >> l) & 1) as f64);
+                    }
+                }
             }
             for k in 0..v.steps {
                 let (s, next) = (&a.states[k], &a.states[k + 1]);
@@ -126,6 +242,16 @@ impl ConstraintFamily for Dynamics {
                 out.set(v.disp[i][k], s.displacement);
                 out.set(v.dx[i][k], next.position[0] - s.position[0]);
                 out.set(v.dy[i][k], next.position[1] - s.position[1]);
+                if let Some(per_heading) = v.disp_heading.get(i).and_then(|d| d.get(k)) {
+                    for &(g, id) in per_heading {
+                        let d = if g == s.heading_index {
+                            s.displacement
+                        } else {
+                            0.0
+                        };
+                        out.set(id, d);
+                    }
+                }
             }
         }
         Ok(())
@@ -168,8 +294,15 @@ impl ConstraintFamily for Dynamics {
                 speed.push(b.add_var(format!("xi_{i}_{k}"), sl, su, VarKind::Continuous, f));
             }
             let mut heading = Vec::new();
+            let mut codes = Vec::new();
+            let log = ctx.options.heading_binaries == HeadingBinaries::Log;
             for k in 0..=n {
                 let fixed = k == 0 || (is_base && !s.base_rotates);
+                let kind = if log && !fixed {
+                    VarKind::Continuous
+                } else {
+                    VarKind::Binary
+                };
                 let mut hk = Vec::new();
                 for g in 0..p.orientations {
                     let (lo, hi) = if fixed {
@@ -178,14 +311,20 @@ impl ConstraintFamily for Dynamics {
                     } else {
                         (0.0, 1.0)
                     };
-                    hk.push(b.add_var(format!("bori_{i}_{k}_{g}"), lo, hi, VarKind::Binary, f));
+                    hk.push(b.add_var(format!("bori_{i}_{k}_{g}"), lo, hi, kind, f));
                 }
                 let ones: Vec<_> = hk.iter().map(|&h| (h, 1.0)).collect();
                 b.add_row(format!("ori_onehot_{i}_{k}"), f, &ones, 1.0, 1.0);
+                codes.push(if log && !fixed {
+                    add_log_code(b, f, (i, k), &hk)
+                } else {
+                    Vec::new()
+                });
                 heading.push(hk);
             }
             let (mut accel, mut disp, mut dx, mut dy) =
                 (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let mut disp_heading = Vec::new();
             for k in 0..n {
                 let (al, au, sl, su, dl) = if is_base {
                     (0.0, 0.0, 0.0, 0.0, 0.0)
@@ -228,25 +367,15 @@ impl ConstraintFamily for Dynamics {
                     0.0,
                 );
                 if !is_base {
-                    for (g, &(c, sn)) in dirs.iter().enumerate() {
-                        let on = [Indicator::on(heading[k][g])];
-                        for (axis, d, coef) in [("x", ddx, c), ("y", ddy, sn)] {
-                            add_indicator_le(
-                                b,
-                                format!("dyn_{axis}_up_{i}_{k}_{g}"),
-                                f,
-                                &[(d, 1.0), (sg, -coef)],
-                                0.0,
-                                &on,
-                            )?;
-                            add_indicator_le(
-                                b,
-                                format!("dyn_{axis}_lo_{i}_{k}_{g}"),
-                                f,
-                                &[(d, -1.0), (sg, coef)],
-                                0.0,
-                                &on,
-                            )?;
+                    match ctx.options.dynamics {
+                        DynamicsEncoding::BigM => {
+                            add_big_m_rows(b, f, (i, k), &heading[k], &dirs, (sg, ddx, ddy))?;
+                        }
+                        DynamicsEncoding::Hull => {
+                            let st = (p.speed_min * t, dmax);
+                            let cols =
+                                add_hull_rows(b, f, (i, k), &heading[k], &dirs, (sg, ddx, ddy), st);
+                            disp_heading.push(cols);
                         }
                     }
                 }
@@ -263,7 +392,142 @@ impl ConstraintFamily for Dynamics {
             v.disp.push(disp);
             v.dx.push(dx);
             v.dy.push(dy);
+            if ctx.options.dynamics == DynamicsEncoding::Hull {
+                v.disp_heading.push(disp_heading);
+            }
+            if log {
+                v.heading_code.push(codes);
+            }
         }
         Ok(())
     }
+}
+
+/// The reflected binary Gray code of `g`: consecutive headings differ in one bit.
+fn gray(g: usize) -> usize {
+    g ^ (g >> 1)
+}
+
+/// The logarithmic encoding of one one-hot heading vector (Vielma & Nemhauser 2011): ⌈log₂ n_ψ⌉
+/// binaries y_l with `Σ_{g: bit l of gray(g) is 1} b_ori(g) = y_l`. With Σ_g b_ori(g) = 1 and b_ori ≥ 0,
+/// integer y leave exactly one b_ori(g) = 1 (the g whose code is y; an unused code is infeasible),
+/// and the relaxation's projection on b_ori is the simplex, as with binary b_ori. Returns the y_l.
+fn add_log_code(
+    b: &mut ModelBuilder,
+    f: crate::ir::FamilyId,
+    (i, k): (usize, usize),
+    heading: &[VarId],
+) -> Vec<VarId> {
+    let n = heading.len();
+    let bits = (usize::BITS - n.saturating_sub(1).leading_zeros()) as usize;
+    (0..bits)
+        .map(|l| {
+            let y = b.add_var(format!("yori_{i}_{k}_{l}"), 0.0, 1.0, VarKind::Binary, f);
+            let mut row: Vec<(VarId, f64)> = heading
+                .iter()
+                .enumerate()
+                .filter(|&(g, _)| (gray(g) >> l) & 1 == 1)
+                .map(|(_, &h)| (h, 1.0))
+                .collect();
+            row.push((y, -1.0));
+            b.add_row(format!("ori_code_{i}_{k}_{l}"), f, &row, 0.0, 0.0);
+            y
+        })
+        .collect()
+}
+
+/// Whether heading binary `h` can be 1 (its upper bound).
+fn live(b: &ModelBuilder, h: VarId) -> bool {
+    b.var(h).is_some_and(|x| x.upper > 0.5)
+}
+
+/// `const:dyn_1a`–`const:dyn_2b` as indicator rows: `±(dx − cos ψ_g σ) ≤ 0` and `±(dy − sin ψ_g σ) ≤ 0`
+/// when `b_ori(i,k,g) = 1`.
+fn add_big_m_rows(
+    b: &mut ModelBuilder,
+    f: crate::ir::FamilyId,
+    (i, k): (usize, usize),
+    heading: &[VarId],
+    dirs: &[(f64, f64)],
+    (sg, ddx, ddy): (VarId, VarId, VarId),
+) -> Result<(), FormulationError> {
+    for (g, &(c, sn)) in dirs.iter().enumerate() {
+        let on = [Indicator::on(heading[g])];
+        for (axis, d, coef) in [("x", ddx, c), ("y", ddy, sn)] {
+            add_indicator_le(
+                b,
+                format!("dyn_{axis}_up_{i}_{k}_{g}"),
+                f,
+                &[(d, 1.0), (sg, -coef)],
+                0.0,
+                &on,
+            )?;
+            add_indicator_le(
+                b,
+                format!("dyn_{axis}_lo_{i}_{k}_{g}"),
+                f,
+                &[(d, -1.0), (sg, coef)],
+                0.0,
+                &on,
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// The convex hull of the heading disjunction: σ_g in `[σ_min·b_g, σ_max·b_g]` for every heading g
+/// the robot can have at step k, `σ = Σ σ_g`, `dx = Σ cos ψ_g σ_g`, `dy = Σ sin ψ_g σ_g`. Returns
+/// the `(g, σ_g)` columns.
+fn add_hull_rows(
+    b: &mut ModelBuilder,
+    f: crate::ir::FamilyId,
+    (i, k): (usize, usize),
+    heading: &[VarId],
+    dirs: &[(f64, f64)],
+    (sg, ddx, ddy): (VarId, VarId, VarId),
+    (smin, smax): (f64, f64),
+) -> Vec<(usize, VarId)> {
+    let mut cols = Vec::new();
+    let (mut sum, mut sx, mut sy) = (vec![(sg, -1.0)], vec![(ddx, -1.0)], vec![(ddy, -1.0)]);
+    for (g, &(c, sn)) in dirs.iter().enumerate() {
+        let h = heading[g];
+        if !live(b, h) {
+            continue;
+        }
+        let sgg = b.add_var(
+            format!("sigma_{i}_{k}_{g}"),
+            0.0,
+            smax,
+            VarKind::Continuous,
+            f,
+        );
+        b.add_row(
+            format!("dyn_hull_up_{i}_{k}_{g}"),
+            f,
+            &[(sgg, 1.0), (h, -smax)],
+            f64::NEG_INFINITY,
+            0.0,
+        );
+        if smin > 0.0 {
+            b.add_row(
+                format!("dyn_hull_lo_{i}_{k}_{g}"),
+                f,
+                &[(sgg, 1.0), (h, -smin)],
+                0.0,
+                f64::INFINITY,
+            );
+        }
+        sum.push((sgg, 1.0));
+        if c != 0.0 {
+            sx.push((sgg, c));
+        }
+        if sn != 0.0 {
+            sy.push((sgg, sn));
+        }
+        cols.push((g, sgg));
+    }
+    b.add_row(format!("dyn_hull_sigma_{i}_{k}"), f, &sum, 0.0, 0.0);
+    b.add_row(format!("dyn_hull_x_{i}_{k}"), f, &sx, 0.0, 0.0);
+    b.add_row(format!("dyn_hull_y_{i}_{k}"), f, &sy, 0.0, 0.0);
+    cols
 }

@@ -14,13 +14,23 @@
 //! exist: a heading g' at k+1 is allowed only if the heading at k is within the increment bounds of it,
 //! `b_ori(k+1,g') ≤ Σ_{g ∈ adj(g')} b_ori(k,g)`, and the cost's |Δψ̄| is
 //! `τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)` for every allowed pair (this family then creates τ).
+//!
+//! With [`HeadingEncoding::Flow`] (the ideal formulation of the heading sequence) no ψ, Δψ̄ or wrap
+//! variables exist either: the headings of robot i over the steps form a network flow of one unit,
+//! with one continuous arc z(k,g,g') ≥ 0 for every transition from a heading g the robot can have at k
+//! to a heading g' it can have at k+1 whose wrapped increment Δψ̄(g,g') lies in [Δψ_min, Δψ_max]:
+//! `Σ_g' z(k,g,g') = b_ori(k,g)` and `Σ_g z(k,g,g') = b_ori(k+1,g')`. With one-hot b_ori exactly the
+//! arc of the plan's transition carries 1. The cost's |Δψ̄| is the equality
+//! `τ = Σ_(g,g') |Δψ̄(g,g')|·z(k,g,g')` (this family creates τ; none where every arc costs 0, as for a
+//! base that does not rotate). Every vertex of the relaxation of these rows has integral b_ori and z
+//! (a flow polytope), so the heading part relaxes to its convex hull.
 
 use super::bigm::{add_indicator_le, Indicator};
 use super::{
     Assignment, ConstraintFamily, EncodeError, FormulationContext, FormulationError,
     HeadingEncoding, Variables,
 };
-use crate::ir::VarKind;
+use crate::ir::{VarId, VarKind};
 use crate::plan::{wrap_angle, AgentState, Plan};
 use std::f64::consts::PI;
 
@@ -37,11 +47,18 @@ impl ConstraintFamily for HeadingIncrements {
         true
     }
 
-    /// ψ, Δψ̄ and the wrap binaries from the plan's heading indices (nothing with
-    /// [`HeadingEncoding::Adjacency`], whose |Δψ̄| the `cost` family writes).
+    /// ψ, Δψ̄ and the wrap binaries from the plan's heading indices, or the transition arcs of
+    /// [`HeadingEncoding::Flow`] (nothing with [`HeadingEncoding::Adjacency`]; the `cost` family
+    /// writes |Δψ̄|).
     fn encode(&self, plan: &Plan, out: &mut Assignment<'_>) -> Result<(), EncodeError> {
         let v = out.vars;
         for (i, a) in plan.agents.iter().enumerate() {
+            for (k, arcs) in v.heading_arcs.get(i).into_iter().flatten().enumerate() {
+                let (from, to) = (a.states[k].heading_index, a.states[k + 1].heading_index);
+                for &(g, g2, z) in arcs {
+                    out.set(z, if (g, g2) == (from, to) { 1.0 } else { 0.0 });
+                }
+            }
             for (k, s) in a.states.iter().enumerate() {
                 if let Some(&id) = v.psi.get(i).and_then(|p| p.get(k)) {
                     let g = v.heading[i][k].len().max(1) as f64;
@@ -63,8 +80,10 @@ impl ConstraintFamily for HeadingIncrements {
     }
 
     fn add_to(&self, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
-        if ctx.options.heading == HeadingEncoding::Adjacency {
-            return add_adjacency(self.name(), ctx);
+        match ctx.options.heading {
+            HeadingEncoding::Adjacency => return add_adjacency(self.name(), ctx),
+            HeadingEncoding::Flow => return add_flow(self.name(), ctx),
+            HeadingEncoding::Wrap => {}
         }
         let s = ctx.scenario;
         let p = &s.params;
@@ -239,6 +258,94 @@ fn add_adjacency(name: &str, ctx: &mut FormulationContext<'_>) -> Result<(), For
             taus.push(Some(tau));
         }
         v.dpsi_abs.push(taus);
+    }
+    Ok(())
+}
+
+/// The wrapped increment from heading `g` to `g2` on the grid of `s`, if the increment bounds allow it.
+fn allowed_step(s: &crate::scenario::Scenario, g: usize, g2: usize) -> Option<f64> {
+    let p = &s.params;
+    let d = wrap_angle(s.heading_angle(g2) - s.heading_angle(g));
+    (d >= p.heading_step_min - 1e-9 && d <= p.heading_step_max + 1e-9).then_some(d)
+}
+
+fn add_flow(name: &str, ctx: &mut FormulationContext<'_>) -> Result<(), FormulationError> {
+    let s = ctx.scenario;
+    let p = &s.params;
+    let f = ctx.builder.family(name);
+    let b = &mut *ctx.builder;
+    let v = &mut *ctx.vars;
+    let n_psi = p.orientations;
+    let hmax = p.heading_step_max.abs().max(p.heading_step_min.abs());
+    let live = |b: &crate::ir::ModelBuilder, id| b.var(id).is_some_and(|x| x.upper > 0.5);
+    for i in 0..v.n_agents {
+        let mut taus = Vec::with_capacity(v.steps);
+        let mut arcs_i = Vec::with_capacity(v.steps);
+        for k in 0..v.steps {
+            let mut arcs = Vec::new();
+            let mut cost = Vec::new();
+            let from_live: Vec<usize> = (0..n_psi)
+                .filter(|&g| live(b, v.heading[i][k][g]))
+                .collect();
+            let to_live: Vec<usize> = (0..n_psi)
+                .filter(|&g| live(b, v.heading[i][k + 1][g]))
+                .collect();
+            for &g in &from_live {
+                for &g2 in &to_live {
+                    let Some(d) = allowed_step(s, g, g2) else {
+                        continue;
+                    };
+                    let z = b.add_var(
+                        format!("zhead_{i}_{k}_{g}_{g2}"),
+                        0.0,
+                        1.0,
+                        VarKind::Continuous,
+                        f,
+                    );
+                    if d.abs() > 1e-12 {
+                        cost.push((z, -d.abs()));
+                    }
+                    arcs.push((g, g2, z));
+                }
+            }
+            // Σ_g' z(k,g,g') = b(k,g) for every heading g possible at k; Σ_g z(k,g,g') = b(k+1,g')
+            // likewise (a heading with no arc is forced to 0 by its row).
+            for &g in &from_live {
+                let mut row: Vec<(VarId, f64)> = arcs
+                    .iter()
+                    .filter(|a| a.0 == g)
+                    .map(|a| (a.2, 1.0))
+                    .collect();
+                row.push((v.heading[i][k][g], -1.0));
+                b.add_row(format!("flow_out_{i}_{k}_{g}"), f, &row, 0.0, 0.0);
+            }
+            for &g2 in &to_live {
+                let mut row: Vec<(VarId, f64)> = arcs
+                    .iter()
+                    .filter(|a| a.1 == g2)
+                    .map(|a| (a.2, 1.0))
+                    .collect();
+                row.push((v.heading[i][k + 1][g2], -1.0));
+                b.add_row(format!("flow_in_{i}_{k}_{g2}"), f, &row, 0.0, 0.0);
+            }
+            if cost.is_empty() {
+                taus.push(None);
+            } else {
+                let tau = b.add_var(
+                    format!("dpsiabs_{i}_{k}"),
+                    0.0,
+                    hmax,
+                    VarKind::Continuous,
+                    f,
+                );
+                cost.push((tau, 1.0));
+                b.add_row(format!("flow_cost_{i}_{k}"), f, &cost, 0.0, 0.0);
+                taus.push(Some(tau));
+            }
+            arcs_i.push(arcs);
+        }
+        v.dpsi_abs.push(taus);
+        v.heading_arcs.push(arcs_i);
     }
     Ok(())
 }

@@ -92,6 +92,7 @@ pub mod los;
 pub mod targets;
 
 pub use decode::EncodeError;
+pub use dynamics::{DynamicsEncoding, HeadingBinaries};
 pub use family::{
     Assignment, ConstraintFamily, DecodeContext, FamilySet, FamilySetError, FormulationContext,
     InitialCheck,
@@ -153,6 +154,10 @@ pub enum HeadingEncoding {
     /// `b_ori(k+1, g') ≤ Σ_{g within the increment bounds of g'} b_ori(k, g)`, and |Δψ̄| from the
     /// active pair (`τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)`); no wrap binaries.
     Adjacency,
+    /// Ideal: the heading sequence as a network flow, one continuous z(k,g,g') ≥ 0 per allowed
+    /// transition with `Σ_g' z(k,g,g') = b_ori(k,g)`, `Σ_g z(k,g,g') = b_ori(k+1,g')`, and
+    /// |Δψ̄| = Σ |Δψ̄(g,g')|·z(k,g,g'); no wrap binaries.
+    Flow,
 }
 
 /// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
@@ -174,6 +179,12 @@ pub struct FormulationOptions {
     pub chain: ChainMode,
     /// Heading-increment encoding.
     pub heading: HeadingEncoding,
+    /// Position-update encoding (see [`dynamics`]).
+    pub dynamics: DynamicsEncoding,
+    /// Light-cone encoding (see [`cone`]).
+    pub cone: cone::ConeEncoding,
+    /// One-hot or logarithmic heading binaries (see [`dynamics`]).
+    pub heading_binaries: HeadingBinaries,
 }
 
 impl FormulationOptions {
@@ -233,18 +244,29 @@ pub struct Variables {
     pub accel: Vec<Vec<VarId>>,
     /// Displacements σ, `[i][k]` (inputs).
     pub disp: Vec<Vec<VarId>>,
+    /// Displacements per heading `(g, σ_g)`, `[i][k]` ([`DynamicsEncoding::Hull`] only: empty with
+    /// big-M dynamics; an empty list for the static base).
+    pub disp_heading: Vec<Vec<Vec<(usize, VarId)>>>,
     /// Position increments x(k+1) − x(k), `[i][k]`.
     pub dx: Vec<Vec<VarId>>,
     /// Position increments y(k+1) − y(k), `[i][k]`.
     pub dy: Vec<Vec<VarId>>,
-    /// Heading one-hot binaries b_ori, `[i][k][g]`.
+    /// Heading one-hot binaries b_ori, `[i][k][g]` (continuous with [`HeadingBinaries::Log`], except
+    /// where the heading is fixed).
     pub heading: Vec<Vec<Vec<VarId>>>,
-    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Gray-code bits of the heading, `[i][k][l]` ([`HeadingBinaries::Log`] only; empty where the
+    /// heading is fixed).
+    pub heading_code: Vec<Vec<Vec<VarId>>>,
+    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub psi: Vec<Vec<VarId>>,
-    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub dpsi: Vec<Vec<VarId>>,
-    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub wrap: Vec<Vec<(VarId, VarId)>>,
+    /// Heading transitions `(g, g', z(k,g,g'))`, `[i][k]` ([`HeadingEncoding::Flow`] only).
+    pub heading_arcs: Vec<Vec<Vec<(usize, usize, VarId)>>>,
+    /// The split receiver positions per link ([`cone::ConeEncoding::Hull`] only), keyed like `link`.
+    pub cone_split: BTreeMap<(usize, usize), Vec<cone::ConeSplit>>,
     /// Link binaries b_con(i→j), per step, keyed by `(transmitter, receiver)`.
     pub link: BTreeMap<(usize, usize), Vec<VarId>>,
     /// Target visit binaries b_tar, `[e][k]` (`None` where a visit is impossible and no column exists).

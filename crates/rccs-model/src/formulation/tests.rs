@@ -277,11 +277,159 @@ fn big_m_valid_and_tight_on_paper_mission() {
     assert!(checked > 5000, "only {checked} indicator checks");
 }
 
+/// Base (fixed heading), leader; four headings with ±90° increments, so the leader can turn.
+const TURNING: &str = r#"
+name = "turning"
+[region]
+min = [0.0, 0.0]
+max = [3.0, 2.0]
+[params]
+max_horizon = 2
+orientations = 4
+heading_step_deg = [-90.0, 90.0]
+[base]
+position = [0.5, 1.0]
+heading_deg = 0.0
+rotates = false
+[leader]
+position = [1.2, 1.0]
+heading_deg = 0.0
+[[targets]]
+box = [1.8, 0.8, 2.2, 1.2]
+"#;
+
+#[test]
+fn hull_dynamics_rows_by_hand() {
+    let o = FormulationOptions {
+        dynamics: DynamicsEncoding::Hull,
+        ..FormulationOptions::default()
+    };
+    let f = formulate(&two_agents(), &o).unwrap();
+    let m = &f.model;
+    // σ_g ≤ ξ_max·T·b_ori(g) = 0.88·b_ori(g); no lower row (ξ_min = 0).
+    let (c, lo, hi) = row(m, "dyn_hull_up_1_1_2");
+    assert!(close(c["sigma_1_1_2"], 1.0) && close(c["bori_1_1_2"], -0.88));
+    assert!(lo == f64::NEG_INFINITY && close(hi, 0.0));
+    assert!(m.rows().iter().all(|r| !r.name.starts_with("dyn_hull_lo_")));
+    let sg = m.var_by_name("sigma_1_1_2").unwrap();
+    assert_eq!((m.vars()[sg.0].lower, m.vars()[sg.0].upper), (0.0, 0.88));
+    // σ = Σ_g σ_g.
+    let (c, lo, hi) = row(m, "dyn_hull_sigma_1_1");
+    assert_eq!(c.len(), 5);
+    assert!(
+        close(c["sigma_1_1"], -1.0) && (0..4).all(|g| close(c[&format!("sigma_1_1_{g}")], 1.0))
+    );
+    assert!(close(lo, 0.0) && close(hi, 0.0));
+    // dx = Σ cos ψ_g σ_g: +1 for 0°, −1 for 180°, nothing for 90° and 270° (cos = 0 exactly).
+    let (c, _, _) = row(m, "dyn_hull_x_1_1");
+    assert_eq!(c.len(), 3);
+    assert!(
+        close(c["dx_1_1"], -1.0) && close(c["sigma_1_1_0"], 1.0) && close(c["sigma_1_1_2"], -1.0)
+    );
+    let (c, _, _) = row(m, "dyn_hull_y_1_1");
+    assert!(
+        close(c["dy_1_1"], -1.0) && close(c["sigma_1_1_1"], 1.0) && close(c["sigma_1_1_3"], -1.0)
+    );
+    // At k = 0 the heading is fixed: only its σ_g exists.
+    assert!(m.var_by_name("sigma_1_0_0").is_some() && m.var_by_name("sigma_1_0_1").is_none());
+    assert_eq!(f.vars.disp_heading[1][0].len(), 1);
+    assert_eq!(f.vars.disp_heading[1][1].len(), 4);
+    // No indicator rows in the family, no rows for the static base, the shared rows unchanged.
+    let st = f.statistics();
+    let dynamics = st
+        .per_family
+        .iter()
+        .find(|s| s.family == "dynamics")
+        .unwrap();
+    assert_eq!(dynamics.big_m_rows, 0);
+    assert!(m
+        .rows()
+        .iter()
+        .all(|r| !r.name.starts_with("dyn_hull_sigma_0_")));
+    assert_eq!(f.vars.disp_heading.len(), 2);
+    assert!(
+        f.vars.disp_heading[0].is_empty(),
+        "the base has no displacement per heading"
+    );
+    let (c, _, _) = row(m, "sigma_def_1_0");
+    assert!(close(c["xi_1_0"], -4.0) && close(c["a_1_0"], -8.0));
+}
+
+#[test]
+fn flow_heading_rows_by_hand() {
+    let s = Scenario::from_toml_str(TURNING, "turning.toml").unwrap();
+    let o = FormulationOptions {
+        heading: HeadingEncoding::Flow,
+        ..FormulationOptions::default()
+    };
+    let f = formulate(&s, &o).unwrap();
+    let m = &f.model;
+    let has = |name: &str| m.var_by_name(name).is_some();
+    // k = 0: from the fixed heading 0° to 0°, 90° and 270° (−90°); 180° is not an allowed increment.
+    assert!(has("zhead_1_0_0_0") && has("zhead_1_0_0_1") && has("zhead_1_0_0_3"));
+    assert!(!has("zhead_1_0_0_2") && !has("zhead_1_0_1_1"));
+    assert_eq!(f.vars.heading_arcs[1][0].len(), 3);
+    assert_eq!(f.vars.heading_arcs[1][1].len(), 12);
+    // Flow conservation: out of heading 1 at k = 1 into 0, 1, 2; into heading 3 at k = 2 from 2, 3, 0.
+    let (c, lo, hi) = row(m, "flow_out_1_1_1");
+    assert_eq!(c.len(), 4);
+    assert!(
+        close(c["bori_1_1_1"], -1.0) && (0..3).all(|g| close(c[&format!("zhead_1_1_1_{g}")], 1.0))
+    );
+    assert!(close(lo, 0.0) && close(hi, 0.0));
+    let (c, _, _) = row(m, "flow_in_1_1_3");
+    assert!(
+        close(c["bori_1_2_3"], -1.0)
+            && ["2", "3", "0"]
+                .iter()
+                .all(|g| close(c[&format!("zhead_1_1_{g}_3")], 1.0))
+    );
+    // |Δψ̄| = Σ |Δψ̄(g,g')|·z: π/2 on every turning arc, nothing on the straight ones.
+    let (c, lo, hi) = row(m, "flow_cost_1_1");
+    assert!(
+        close(c["dpsiabs_1_1"], 1.0)
+            && close(c["zhead_1_1_0_1"], -PI / 2.0)
+            && close(c["zhead_1_1_0_3"], -PI / 2.0)
+    );
+    assert!(!c.contains_key("zhead_1_1_0_0") && close(lo, 0.0) && close(hi, 0.0));
+    assert_eq!(
+        m.objective().coefficients[m.var_by_name("dpsiabs_1_1").unwrap().0],
+        0.1
+    );
+    // No ψ, Δψ̄ or wrap columns; the base does not rotate: one straight arc per step and no |Δψ̄|.
+    assert!(!has("psi_1_1") && !has("dpsibar_1_0") && !has("bdisc1_1_0"));
+    assert_eq!(f.vars.heading_arcs[0][1].len(), 1);
+    assert!(f.vars.dpsi_abs[0].iter().all(Option::is_none));
+    assert!(!has("dpsiabs_0_0"));
+    // A rotating base gets arcs and pays for turning like the robots.
+    let rotating = formulate(&two_agents(), &o).unwrap();
+    assert!(
+        rotating.vars.dpsi_abs[0].iter().all(Option::is_none),
+        "±60° on a 90° grid: no turn"
+    );
+    let mut s2 = s.clone();
+    s2.base_rotates = true;
+    let f2 = formulate(&s2, &o).unwrap();
+    assert_eq!(f2.vars.heading_arcs[0][1].len(), 12);
+    assert!(f2.vars.dpsi_abs[0].iter().all(Option::is_some));
+}
+
 #[test]
 fn options_parse_and_validate() {
     let o: FormulationOptions = toml::from_str("los = \"faces\"\nno_facing = \"paper\"").unwrap();
     assert_eq!(o.los, LosEncoding::Faces);
     assert_eq!(o.no_facing, NoFacingEncoding::Paper);
+    let o: FormulationOptions = toml::from_str("heading = \"flow\"\ndynamics = \"hull\"").unwrap();
+    assert_eq!(o.heading, HeadingEncoding::Flow);
+    assert_eq!(o.dynamics, DynamicsEncoding::Hull);
+    assert!(toml::from_str::<FormulationOptions>("dynamics = \"convex\"").is_err());
+    for d in DynamicsEncoding::ALL {
+        assert_eq!(d.to_string().parse::<DynamicsEncoding>(), Ok(d));
+    }
+    assert_eq!(
+        " Big-M ".parse::<DynamicsEncoding>(),
+        Ok(DynamicsEncoding::BigM)
+    );
     assert!(toml::from_str::<FormulationOptions>("lso = \"faces\"").is_err());
     let bad = FormulationOptions {
         los: LosEncoding::Sampled { points: 0 },
