@@ -2,14 +2,14 @@
 //!
 //! ```text
 //! cargo run --release --example formulation_bounds -- [--mip SECONDS] [--repeat R] [--chain free|fixed|both]
-//!     [--start PLAN.json] [--seeds S]
+//!     [--start PLAN.json] [--seeds S] [--first-seed F] [--reach off|on|both]
 //!     [--variants wrap:big_m,flow:hull,flow:hull:hull:log,...] [SCENARIO.toml ...]
 //! ```
 //!
 //! For every scenario (default: the valid files of `scenarios/`), chain mode and heading × dynamics
 //! encoding (default: wrap, adjacency and flow, each with big_m and hull; a third part of a
 //! `--variants` item picks the light-cone encoding, big_m by default, a fourth the heading binaries,
-//! one_hot by default), it formulates the model,
+//! one_hot by default; `--reach` with or without reach bounds), it formulates the model,
 //! prints its size and solves its LP relaxation (every integer column made continuous) with HiGHS on
 //! one thread: the root LP bound, deterministic. With `--mip S` it also solves the MILP with HiGHS
 //! (one thread, seed 0, relative gap 1e-6, no MIP start, limit S seconds), decodes and verifies the
@@ -17,7 +17,7 @@
 //! solve ended without a plan), nodes, wall and CPU seconds (CPU of this process,
 //! from `/proc/self/stat`, which is less disturbed by other jobs on a shared machine than wall
 //! time). `--start PLAN.json` hands that plan (of the first scenario), encoded in each formulation,
-//! to every MILP solve as its MIP start. `--seeds S` solves each MILP with HiGHS seeds 0..S−1 (the
+//! to every MILP solve as its MIP start. `--seeds S` solves each MILP with HiGHS seeds F..F+S−1 (F = 0 unless given) (the
 //! spread over seeds is HiGHS's performance variability). `--repeat R` runs the MILP solves R times, every variant once per round (so a slow drift
 //! of the machine hits every variant alike). The output is a Markdown table.
 
@@ -75,6 +75,7 @@ struct Variant {
     dynamics: DynamicsEncoding,
     cone: ConeEncoding,
     binaries: HeadingBinaries,
+    reach: bool,
 }
 
 impl Variant {
@@ -85,6 +86,7 @@ impl Variant {
             dynamics: self.dynamics,
             cone: self.cone,
             heading_binaries: self.binaries,
+            reach_bounds: self.reach,
             ..FormulationOptions::default()
         }
     }
@@ -106,7 +108,8 @@ impl Variant {
             HeadingBinaries::OneHot => String::new(),
             other => format!(", {other} binaries"),
         };
-        format!("{c} {h} + {}{cone}{bin}", self.dynamics)
+        let reach = if self.reach { ", reach bounds" } else { "" };
+        format!("{c} {h} + {}{cone}{bin}{reach}", self.dynamics)
     }
 }
 
@@ -185,10 +188,23 @@ fn main() -> Result<(), Box<dyn Error>> {
     let mut files = Vec::new();
     let mut start = None;
     let mut seeds = 1u64;
+    let mut first_seed = 0u64;
+    let mut reaches = vec![false];
     while let Some(a) = args.next() {
         match a.as_str() {
             "--start" => start = Some(Plan::from_file(args.next().ok_or("--start needs a plan")?)?),
             "--mip" => mip = Some(args.next().ok_or("--mip needs seconds")?.parse::<f64>()?),
+            "--reach" => {
+                reaches = match args.next().as_deref() {
+                    Some("off") => vec![false],
+                    Some("on") => vec![true],
+                    Some("both") => vec![false, true],
+                    other => return Err(format!("--reach off|on|both, got {other:?}").into()),
+                }
+            }
+            "--first-seed" => {
+                first_seed = args.next().ok_or("--first-seed needs a seed")?.parse()?
+            }
             "--seeds" => seeds = args.next().ok_or("--seeds needs a count")?.parse()?,
             "--repeat" => repeat = args.next().ok_or("--repeat needs a count")?.parse()?,
             "--chain" => {
@@ -256,15 +272,18 @@ fn main() -> Result<(), Box<dyn Error>> {
         let s = Scenario::from_file(file)?;
         for &chain in &chains {
             for &(heading, dynamics, cone, binaries) in &pairs {
-                let v = Variant {
-                    chain,
-                    heading,
-                    dynamics,
-                    cone,
-                    binaries,
-                };
-                let f = formulate(&s, &v.options())?;
-                cases.push((s.clone(), v, f));
+                for &reach in &reaches {
+                    let v = Variant {
+                        chain,
+                        heading,
+                        dynamics,
+                        cone,
+                        binaries,
+                        reach,
+                    };
+                    let f = formulate(&s, &v.options())?;
+                    cases.push((s.clone(), v, f));
+                }
             }
         }
     }
@@ -293,7 +312,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         println!("| round | seed | scenario | formulation | status | objective | bound | gap | nodes | wall s | CPU s | verified |");
         println!("|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---|");
         for round in 1..=repeat {
-            for seed in 0..seeds {
+            for seed in first_seed..first_seed + seeds {
                 for (s, v, f) in &cases {
                     let plan = start.as_ref().filter(|p| p.scenario == s.name);
                     let row = mip_row(s, f, limit, plan, seed)?;

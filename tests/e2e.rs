@@ -215,7 +215,8 @@ fn formulation_variants_keep_the_optimum() {
 }
 
 /// Every heading encoding (wrap, adjacency, flow) × dynamics encoding (big_m, hull), the other
-/// options at their defaults.
+/// options at their defaults, plus flow + hull with the reach bounds (valid bounds, so the same
+/// optimum and every plan a feasible start).
 fn every_dynamics_and_heading_encoding() -> Vec<FormulationOptions> {
     let mut out = Vec::new();
     for heading in [
@@ -231,6 +232,12 @@ fn every_dynamics_and_heading_encoding() -> Vec<FormulationOptions> {
             });
         }
     }
+    out.push(FormulationOptions {
+        heading: HeadingEncoding::Flow,
+        dynamics: DynamicsEncoding::Hull,
+        reach_bounds: true,
+        ..FormulationOptions::default()
+    });
     out
 }
 

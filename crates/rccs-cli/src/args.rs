@@ -187,6 +187,7 @@ impl FormulationArgs {
             dynamics: self.dynamics,
             cone: self.cone,
             heading_binaries: self.heading_binaries,
+            ..FormulationOptions::default()
         }
     }
 }

@@ -268,6 +268,14 @@ impl ConstraintFamily for Dynamics {
         let dmax = p.speed_max * t;
         let free = s.free_region();
         let dirs = grid_directions(s);
+        // Reach from rest: speed v[k] ≤ min(ξ_max, v[k−1] + a_max·T), distance reach[k] (valid bounds).
+        let reach = super::targets::reach_by_step(s);
+        let mut vmax = vec![0.0f64];
+        for _ in 0..n {
+            let last = *vmax.last().unwrap_or(&0.0);
+            vmax.push((last + p.accel_max.max(0.0) * t).min(p.speed_max));
+        }
+        let tight = ctx.options.reach_bounds;
 
         for (i, agent) in s.agents.iter().enumerate() {
             let is_base = i == s.base_index();
@@ -281,6 +289,15 @@ impl ConstraintFamily for Dynamics {
                         agent.position.y,
                         agent.position.y,
                     )
+                } else if tight {
+                    let r = reach[k];
+                    let c = agent.position;
+                    (
+                        free.min.x.max(c.x - r),
+                        free.max.x.min(c.x + r),
+                        free.min.y.max(c.y - r),
+                        free.max.y.min(c.y + r),
+                    )
                 } else {
                     (free.min.x, free.max.x, free.min.y, free.max.y)
                 };
@@ -288,6 +305,9 @@ impl ConstraintFamily for Dynamics {
                 ry.push(b.add_var(format!("ry_{i}_{k}"), yl, yu, VarKind::Continuous, f));
                 let (sl, su) = if is_base || k == 0 {
                     (0.0, 0.0)
+                } else if tight {
+                    // Never below ξ_min: an infeasible speed window stays the rows' business.
+                    (p.speed_min, vmax[k].max(p.speed_min))
                 } else {
                     (p.speed_min, p.speed_max)
                 };
@@ -326,10 +346,18 @@ impl ConstraintFamily for Dynamics {
                 (Vec::new(), Vec::new(), Vec::new(), Vec::new());
             let mut disp_heading = Vec::new();
             for k in 0..n {
+                // The displacement of step k is T(ξ(k) + ξ(k+1))/2 ≤ T(v[k] + v[k+1])/2.
+                let smax = if tight {
+                    (t * (vmax[k] + vmax[k + 1]) / 2.0)
+                        .min(dmax)
+                        .max(p.speed_min * t)
+                } else {
+                    dmax
+                };
                 let (al, au, sl, su, dl) = if is_base {
                     (0.0, 0.0, 0.0, 0.0, 0.0)
                 } else {
-                    (p.accel_min, p.accel_max, p.speed_min * t, dmax, dmax)
+                    (p.accel_min, p.accel_max, p.speed_min * t, smax, smax)
                 };
                 let a = b.add_var(format!("a_{i}_{k}"), al, au, VarKind::Continuous, f);
                 let sg = b.add_var(format!("sigma_{i}_{k}"), sl, su, VarKind::Continuous, f);
@@ -372,7 +400,7 @@ impl ConstraintFamily for Dynamics {
                             add_big_m_rows(b, f, (i, k), &heading[k], &dirs, (sg, ddx, ddy))?;
                         }
                         DynamicsEncoding::Hull => {
-                            let st = (p.speed_min * t, dmax);
+                            let st = (p.speed_min * t, smax);
                             let cols =
                                 add_hull_rows(b, f, (i, k), &heading[k], &dirs, (sg, ddx, ddy), st);
                             disp_heading.push(cols);

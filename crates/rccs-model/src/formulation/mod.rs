@@ -185,6 +185,9 @@ pub struct FormulationOptions {
     pub cone: cone::ConeEncoding,
     /// One-hot or logarithmic heading binaries (see [`dynamics`]).
     pub heading_binaries: HeadingBinaries,
+    /// Bound positions, speeds and displacements by what a robot starting at rest can reach by
+    /// each step (valid bounds: no plan is cut; they shrink the big-M constants of early steps).
+    pub reach_bounds: bool,
 }
 
 impl FormulationOptions {
