@@ -8,18 +8,23 @@
 //!   (or `--out DIR`). A plan that fails verification is written as `plan.rejected.json`, never
 //!   as `plan.json`.
 //! - `rccs verify SCENARIO PLAN.json`: checks a plan and prints every violation.
+//! - `rccs simulate SCENARIO PLAN.json`: drives the plan with closed-loop unicycles (heading
+//!   P-control, speed feed-forward, optional noise and Monte-Carlo runs) and writes `sim.json`,
+//!   `sim.md`, `tracking.svg`, `chain.svg` (and `error_histogram.svg` for `--runs N > 1`);
+//!   `rccs plan --simulate` does the same for the plan it just made.
 //! - `rccs inspect SCENARIO [--json]`: scenario summary, initial-chain check, model statistics
 //!   per constraint family.
 //! - `rccs export SCENARIO --mps FILE`: the MILP as free MPS.
 //! - `rccs solve-mps FILE [--json]`: solves any free-MPS model with a compiled-in backend.
+//! - `rccs backends [--json]`: every registered backend, whether this build has it, its capabilities.
 //!
 //! # Exit codes
 //!
 //! | code | meaning |
 //! |---|---|
-//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect` and `export` done |
+//! | 0 | success: plan written and verified (`plan`); the plan is valid (`verify`); a finished solve with a solution (`solve-mps`); `inspect`, `export` and `simulate` done (a simulation that shows collisions still succeeds: it reports them) |
 //! | 1 | no plan: infeasible, unbounded, or no solution within the limits (`plan`, `solve-mps`) |
-//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts |
+//! | 2 | bad input: usage errors (clap's too), an unreadable or invalid scenario, plan or MPS file, an output path that cannot be created or written by `export`, formulation options the scenario's initial data contradicts, simulation settings out of range or a plan of another scenario (`simulate`, naming the flag or field) |
 //! | 3 | internal failure: a plan that fails verification (`plan` when no verified plan exists; `verify` when violations are found), a backend error, a figure that cannot be drawn, a bug |
 //! | 141 | stdout closed by its reader (`rccs inspect … \| head`): the command stops at its next print, quietly, as one killed by SIGPIPE would (128 + 13) |
 //!
@@ -77,6 +82,9 @@ enum Command {
     /// Check a plan against its scenario and print every violation.
     #[command(after_help = EXIT_CODES)]
     Verify(commands::verify::VerifyArgs),
+    /// Drive a plan with closed-loop unicycles; write tracking errors, collisions and the chain over time.
+    #[command(after_help = EXIT_CODES)]
+    Simulate(commands::simulate::SimulateArgs),
     /// Summarise a scenario, check its initial chain and show the model statistics per family.
     #[command(after_help = EXIT_CODES)]
     Inspect(commands::inspect::InspectArgs),
@@ -86,6 +94,8 @@ enum Command {
     /// Solve any free-MPS model with a compiled-in backend.
     #[command(name = "solve-mps", after_help = EXIT_CODES)]
     SolveMps(commands::solve_mps::SolveMpsArgs),
+    /// List every registered backend, whether this build has it, and its capabilities.
+    Backends(commands::backends::BackendsArgs),
 }
 
 /// Turns a panic into an `error:` line and exit code 3 (a panic is always a bug of rccs).
@@ -139,9 +149,11 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Plan(a) => commands::plan::run(a),
         Command::Verify(a) => commands::verify::run(a),
+        Command::Simulate(a) => commands::simulate::run(a),
         Command::Inspect(a) => commands::inspect::run(a),
         Command::Export(a) => commands::export::run(a),
         Command::SolveMps(a) => commands::solve_mps::run(a),
+        Command::Backends(a) => commands::backends::run(a),
     };
     match result {
         Ok(exit) => exit.into(),

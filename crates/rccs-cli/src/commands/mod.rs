@@ -1,8 +1,10 @@
 //! The `rccs` commands, one module each, and the helpers they share.
 
+pub mod backends;
 pub mod export;
 pub mod inspect;
 pub mod plan;
+pub mod simulate;
 pub mod solve_mps;
 pub mod verify;
 

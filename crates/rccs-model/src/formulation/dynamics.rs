@@ -15,6 +15,10 @@
 //! The base is static: its position, speed and acceleration are fixed (no dynamics rows); it may turn
 //! in place when `base.rotates` (its headings stay free), otherwise its heading is fixed too.
 //!
+//! When the options need them ([`super::FormulationOptions::needs_leads`]: rows between the samples
+//! or at kT + Δt), the family also adds every step's lead ℓ(k) = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)),
+//! the middle Bézier control point of the step's motion ([`super::segments::add_leads`]).
+//!
 //! # Two encodings of the position update ([`DynamicsEncoding`])
 //!
 //! - [`DynamicsEncoding::BigM`]: the four indicator rows per heading above, each with its own M.
@@ -254,6 +258,7 @@ impl ConstraintFamily for Dynamics {
                 }
             }
         }
+        super::segments::encode_leads(plan, out);
         Ok(())
     }
 
@@ -426,6 +431,9 @@ impl ConstraintFamily for Dynamics {
             if log {
                 v.heading_code.push(codes);
             }
+        }
+        if ctx.options.needs_leads() {
+            super::segments::add_leads(b, f, v, s)?;
         }
         Ok(())
     }

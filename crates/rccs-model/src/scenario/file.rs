@@ -11,8 +11,14 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use super::ScenarioError;
+use crate::formulation::cone::ConeEncoding;
+use crate::formulation::{
+    ChainMode, CollisionEncoding, DynamicsEncoding, HeadingBinaries, HeadingEncoding, LinkWindow,
+    LosEncoding, NoFacingEncoding,
+};
 
-/// A whole scenario file, as written (see the format in `DESIGN.md`, "Scenario file (TOML)").
+/// A whole scenario file, as written (the format: `docs/design.md`, "Scenario file (TOML)";
+/// [`PAPER_4X3_TOML`](super::PAPER_4X3_TOML) shows every table and key).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
@@ -40,6 +46,57 @@ pub struct ScenarioFile {
     /// Convex targets the leader's centre must enter (at least one).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub targets: Vec<Spanned<PolygonFile>>,
+    /// The formulation the scenario is meant to be solved with (optional; `rccs` uses it unless a
+    /// formulation flag overrides an entry).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub formulation: Option<Spanned<FormulationFile>>,
+}
+
+/// `[formulation]`: [`FormulationOptions`](crate::formulation::FormulationOptions) in a scenario
+/// file; every entry optional, a missing one takes the default encoding.
+///
+/// ```toml
+/// [formulation]
+/// los = "faces"             # separating_lines | faces | "sampled:N" | { sampled = { points = N } }
+/// chain = "fixed"           # free | fixed
+/// heading = "adjacency"     # wrap | adjacency
+/// no_facing = "compact"     # compact | paper
+/// collision = "segments"    # segments | segment_lines | samples
+/// links = "rotation"        # rotation | samples
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FormulationFile {
+    /// Line-of-sight encoding (default `separating_lines`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub los: Option<Spanned<LosEncoding>>,
+    /// No-facing encoding (default `compact`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub no_facing: Option<Spanned<NoFacingEncoding>>,
+    /// Free or fixed chain (default `free`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub chain: Option<Spanned<ChainMode>>,
+    /// Heading-increment encoding (default `wrap`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading: Option<Spanned<HeadingEncoding>>,
+    /// Collision rows (default `segments`: safe between the samples).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<Spanned<CollisionEncoding>>,
+    /// When the links must hold (default `rotation`: at kT and at kT + Δt).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub links: Option<Spanned<LinkWindow>>,
+    /// Position-update encoding (default `big_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dynamics: Option<Spanned<DynamicsEncoding>>,
+    /// Light-cone encoding (default `big_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cone: Option<Spanned<ConeEncoding>>,
+    /// Heading binaries (default `one_hot`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_binaries: Option<Spanned<HeadingBinaries>>,
+    /// Reach bounds (default `false`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach_bounds: Option<Spanned<bool>>,
 }
 
 /// `[region]`: an axis-aligned box.

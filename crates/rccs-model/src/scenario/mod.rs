@@ -1,8 +1,8 @@
 //! Scenario files: the TOML format, parsed and validated into a [`Scenario`] whose invariants
 //! later code can trust.
 //!
-//! The format is described in `DESIGN.md` ("Scenario file (TOML)"): metres, seconds and
-//! degrees in the file; inside a [`Scenario`] everything is SI and **radians**. Parsing goes in
+//! The format is described in `docs/design.md` ("Scenario file (TOML)") and shown in full by
+//! [`PAPER_4X3_TOML`] (every table and key, with units): metres, seconds and degrees in the file; inside a [`Scenario`] everything is SI and **radians**. Parsing goes in
 //! two stages:
 //!
 //! 1. [`ScenarioFile`] (module [`mod@file`]): the raw serde types, every table with
@@ -26,6 +26,7 @@
 
 pub mod error;
 pub mod file;
+pub mod links;
 mod validate;
 
 use std::f64::consts::PI;
@@ -34,13 +35,17 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::formulation::FormulationOptions;
 use crate::geometry::{padded_square, serde_vec2, ConvexPolygon, LightCone, Vec2};
 
+pub use crate::toml_error::toml_key_path_at;
 pub use error::ScenarioError;
-pub use file::{AgentFile, BaseFile, ParamsFile, PolygonFile, RegionFile, ScenarioFile};
-pub use validate::toml_key_path_at;
+pub use file::{
+    AgentFile, BaseFile, FormulationFile, ParamsFile, PolygonFile, RegionFile, ScenarioFile,
+};
 
-/// The paper's mission (`scenarios/paper_4x3.toml`), exactly as in `DESIGN.md`'s example block.
+/// The paper's mission (`scenarios/paper_4x3.toml`, kept identical to this text by a test): the
+/// reference example of the format, every table and key with its unit and default.
 pub const PAPER_4X3_TOML: &str = r#"name = "paper-4x3"
 [region]                       # operation area A (axis-aligned box)
 min = [0.0, 0.0]
@@ -136,7 +141,7 @@ impl Region {
 /// Planner and robot parameters, in SI units and **radians**.
 ///
 /// [`Params::default`] gives the paper's Section IV values (the `[params]` block of
-/// `DESIGN.md`). A validated [`Scenario`] guarantees every invariant listed on the fields.
+/// [`PAPER_4X3_TOML`]). A validated [`Scenario`] guarantees every invariant listed on the fields.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Params {
     /// T (s), `> 0`.
@@ -226,6 +231,36 @@ impl Role {
     }
 }
 
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for Role {
+    type Err = crate::formulation::ParseOptionError;
+    /// `base`, `relay` or `leader`, ignoring case and surrounding blanks.
+    ///
+    /// ```
+    /// use rccs_model::scenario::Role;
+    /// assert_eq!("Relay".parse::<Role>(), Ok(Role::Relay));
+    /// assert_eq!(Role::Leader.to_string(), "leader");
+    /// assert!("rover".parse::<Role>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "base" => Ok(Role::Base),
+            "relay" => Ok(Role::Relay),
+            "leader" => Ok(Role::Leader),
+            _ => Err(crate::formulation::ParseOptionError::Unknown {
+                what: "role",
+                given: s.to_string(),
+                expected: "base, relay or leader",
+            }),
+        }
+    }
+}
+
 /// One agent's initial state (at k = 0 every robot is at rest).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Agent {
@@ -259,6 +294,10 @@ pub struct Scenario {
     pub obstacles: Vec<ConvexPolygon>,
     /// Targets as given; the leader's centre must enter each.
     pub targets: Vec<ConvexPolygon>,
+    /// The file's `[formulation]` table, when it has one (validated; missing entries are the
+    /// default encodings). `rccs` formulates with it unless a flag overrides an entry.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub formulation: Option<FormulationOptions>,
 }
 
 impl Scenario {
@@ -411,6 +450,11 @@ impl Scenario {
         let p = &self.params;
         LightCone::new(p.cone_aperture, p.cone_range, p.cone_sides)
             .unwrap_or_else(|e| panic!("scenario not validated: light cone: {e}"))
+    }
+
+    /// The formulation options the file asks for ([`Scenario::formulation`]), else the defaults.
+    pub fn formulation_options(&self) -> FormulationOptions {
+        self.formulation.unwrap_or_default()
     }
 
     /// The largest displacement of one step, ξ_max·T (m).

@@ -1,22 +1,25 @@
 //! Validation of a parsed [`ScenarioFile`] into a [`Scenario`]: every check of the format, in a
 //! fixed order, stopping at the first failure (deterministic), with field paths and lines.
 //!
-//! Order: `name`, `params` (each entry, then the shrunk light cone), `region`, `base`,
+//! Order: `name`, `params` (each entry, then the shrunk light cone), `formulation`, `region`, `base`,
 //! `relays[..]`, `leader`, `obstacles[..]`, `targets[..]` (presence and form), the free region,
 //! robots inside the free region, clear of (grown) obstacles and of each other, targets
 //! reachable in principle, and finally the initial chain base → relays → leader.
 
 use std::ops::Range;
 
-use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
 use super::error::SourceMap;
 use super::file::{
-    unspanned, AgentFile, BaseFile, ParamsFile, PolygonFile, RegionFile, ScenarioFile,
+    unspanned, AgentFile, BaseFile, FormulationFile, ParamsFile, PolygonFile, RegionFile,
+    ScenarioFile,
 };
+use super::links::{link_validity, LinkEnd};
 use super::{Agent, Params, Region, Role, Scenario, ScenarioError};
-use crate::geometry::{padded_square, segment_clip, ConvexPolygon, GeometryError, LightCone, Vec2};
+use crate::formulation::{FormulationOptions, LosEncoding};
+use crate::geometry::{padded_square, ConvexPolygon, GeometryError, LightCone, Vec2};
+use crate::toml_error::locate;
 
 /// Tolerance (in degrees) of the orientation-grid test of `heading_deg`.
 pub(crate) const HEADING_GRID_TOL_DEG: f64 = 1e-9;
@@ -31,22 +34,9 @@ pub(crate) const MAX_CONE_SIDES: i64 = 1_000;
 
 type Res<T> = Result<T, ScenarioError>;
 
-/// A number for messages: at most 6 decimals, trailing zeros removed.
+/// A number for messages: at most 6 decimals, trailing zeros removed ([`crate::fmt::num`]).
 pub(crate) fn num(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let s = format!("{x:.6}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s
-    }
+    crate::fmt::num(x, 6)
 }
 
 fn point(p: Vec2) -> String {
@@ -57,87 +47,16 @@ fn point(p: Vec2) -> String {
 // TOML errors
 // ---------------------------------------------------------------------------------------------
 
-/// Converts a TOML deserialisation error into [`ScenarioError::Parse`] with line, column and,
-/// when the offset falls on a key or value of the document, that key's dotted path.
+/// Converts a TOML deserialisation error into [`ScenarioError::Parse`], located by
+/// [`crate::toml_error::locate`].
 pub(crate) fn parse_error(e: &toml::de::Error, text: &str, origin: &str) -> ScenarioError {
-    let map = SourceMap::new(Some(text));
-    let span = e.span();
-    let (line, column) = match span.as_ref().and_then(|s| map.line_col(s.start)) {
-        Some((l, c)) => (Some(l), Some(c)),
-        None => (None, None),
-    };
-    let mut message = e.message().trim().to_string();
-    if message == "duplicate key" {
-        if let Some(key) = span.as_ref().and_then(|s| map.slice(s)) {
-            let key = key.trim();
-            if !key.is_empty() {
-                message = format!("duplicate key `{key}`");
-            }
-        }
-    }
-    let field = span.and_then(|s| toml_key_path_at(text, s.start));
+    let at = locate(e, text);
     ScenarioError::Parse {
         origin: origin.to_string(),
-        line,
-        column,
-        field,
-        message,
-    }
-}
-
-/// The dotted path (with array indices, e.g. `relays[1].position`) of the innermost key or value
-/// of the TOML document `text` covering byte `offset`; `None` if `text` does not parse or no key
-/// covers it. Used to name the field of a serde error that only carries a span.
-///
-/// ```
-/// use rccs_model::scenario::toml_key_path_at;
-/// let text = "[[relays]]\nposition = [0.9, 2.2]\n";
-/// let at = text.find("0.9").unwrap();
-/// assert_eq!(toml_key_path_at(text, at).as_deref(), Some("relays[0].position[0]"));
-/// ```
-pub fn toml_key_path_at(text: &str, offset: usize) -> Option<String> {
-    let doc = DeTable::parse(text).ok()?;
-    let mut best: Option<(usize, String)> = None;
-    walk_table(doc.get_ref(), "", offset, &mut best);
-    best.map(|(_, p)| p)
-}
-
-fn consider(span: Range<usize>, path: &str, offset: usize, best: &mut Option<(usize, String)>) {
-    if span.start <= offset && offset < span.end.max(span.start + 1) {
-        let len = span.end.saturating_sub(span.start);
-        if best.as_ref().is_none_or(|(l, _)| len <= *l) {
-            *best = Some((len, path.to_string()));
-        }
-    }
-}
-
-fn walk_table(t: &DeTable<'_>, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
-    for (k, v) in t.iter() {
-        let path = if prefix.is_empty() {
-            k.get_ref().to_string()
-        } else {
-            format!("{prefix}.{}", k.get_ref())
-        };
-        consider(k.span(), &path, offset, best);
-        walk_value(v, &path, offset, best);
-    }
-}
-
-fn walk_value(
-    v: &Spanned<DeValue<'_>>,
-    path: &str,
-    offset: usize,
-    best: &mut Option<(usize, String)>,
-) {
-    consider(v.span(), path, offset, best);
-    match v.get_ref() {
-        DeValue::Table(t) => walk_table(t, path, offset, best),
-        DeValue::Array(a) => {
-            for (i, item) in a.iter().enumerate() {
-                walk_value(item, &format!("{path}[{i}]"), offset, best);
-            }
-        }
-        _ => {}
+        line: at.line,
+        column: at.column,
+        field: at.field,
+        message: at.message,
     }
 }
 
@@ -243,7 +162,10 @@ pub(crate) fn validate(file: &ScenarioFile, source: Option<&str>, origin: &str) 
 
     // -- params -------------------------------------------------------------------------------
     let params = validate_params(&cx, file.params.as_ref())?;
-    let cone = validate_cone(&cx, file.params.as_ref(), &params)?;
+    validate_cone(&cx, file.params.as_ref(), &params)?;
+
+    // -- formulation --------------------------------------------------------------------------
+    let formulation = validate_formulation(&cx, file.formulation.as_ref())?;
 
     // -- region -------------------------------------------------------------------------------
     let region = validate_region(&cx, file.region.as_ref())?;
@@ -437,10 +359,7 @@ pub(crate) fn validate(file: &ScenarioFile, source: Option<&str>, origin: &str) 
         }
     }
 
-    // -- initial chain ------------------------------------------------------------------------
-    validate_chain(&cx, &agents, &obstacles, &cone, &params)?;
-
-    Ok(Scenario {
+    let scenario = Scenario {
         name,
         region,
         params,
@@ -455,7 +374,12 @@ pub(crate) fn validate(file: &ScenarioFile, source: Option<&str>, origin: &str) 
         base_rotates,
         obstacles: obstacles.into_iter().map(|o| o.poly).collect(),
         targets: targets.into_iter().map(|t| t.poly).collect(),
-    })
+        formulation,
+    };
+
+    // -- initial chain ------------------------------------------------------------------------
+    validate_chain(&cx, &scenario, &agents)?;
+    Ok(scenario)
 }
 
 fn default_name(origin: &str) -> String {
@@ -471,253 +395,373 @@ fn default_name(origin: &str) -> String {
 // Parameters
 // ---------------------------------------------------------------------------------------------
 
+/// How a number of `[params]` must compare (checked once it is known to be finite).
+#[derive(Debug, Clone, Copy)]
+enum Rule {
+    /// `> 0`.
+    Positive,
+    /// `>= 0`.
+    NonNegative,
+    /// `<= 0`.
+    NonPositive,
+    /// In the open interval `(a, b)`.
+    Open(f64, f64),
+    /// In the closed interval `[a, b]`.
+    Closed(f64, f64),
+}
+
+impl Rule {
+    fn holds(self, x: f64) -> bool {
+        match self {
+            Rule::Positive => x > 0.0,
+            Rule::NonNegative => x >= 0.0,
+            Rule::NonPositive => x <= 0.0,
+            Rule::Open(a, b) => x > a && x < b,
+            Rule::Closed(a, b) => (a..=b).contains(&x),
+        }
+    }
+}
+
+/// One check of a `[params]` number: element `element` of the entry (0 for a scalar) obeys
+/// `rule`, else the error is `"{text}, got {value}"` on the element's field.
+#[derive(Debug, Clone, Copy)]
+struct Check {
+    element: usize,
+    rule: Rule,
+    text: &'static str,
+}
+
+const fn check(element: usize, rule: Rule, text: &'static str) -> Check {
+    Check {
+        element,
+        rule,
+        text,
+    }
+}
+
+/// The shape of a `[params]` entry, how to read it from the file and how to store it.
+enum Shape {
+    /// An integer in `[min, max]` (`why` says why the minimum).
+    Integer {
+        get: fn(&ParamsFile) -> Option<&Spanned<i64>>,
+        default: fn(&Params) -> usize,
+        min: i64,
+        max: i64,
+        why: &'static str,
+        set: fn(&mut Params, usize),
+    },
+    /// A number (in the file's units).
+    Scalar {
+        get: fn(&ParamsFile) -> Option<&Spanned<f64>>,
+        default: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
+    /// A pair `[lo, hi]` (in the file's units); with `ordered`, `lo <= hi` is required too, the
+    /// error naming the two elements.
+    Pair {
+        get: fn(&ParamsFile) -> Option<&Spanned<[f64; 2]>>,
+        default: fn(&Params) -> [f64; 2],
+        ordered: Option<[&'static str; 2]>,
+        set: fn(&mut Params, [f64; 2]),
+    },
+}
+
+/// One `[params]` entry: its key, shape, default and checks, in the order they are checked.
+struct ParamEntry {
+    key: &'static str,
+    shape: Shape,
+    checks: &'static [Check],
+}
+
+/// Every `[params]` entry, in the order validation checks them (the first failure is reported).
+const PARAMS: [ParamEntry; 14] = {
+    use Rule::*;
+    [
+        ParamEntry {
+            key: "sampling_period",
+            shape: Shape::Scalar {
+                get: |f| f.sampling_period.as_ref(),
+                default: |d| d.sampling_period,
+                set: |p, x| p.sampling_period = x,
+            },
+            checks: &[check(0, Positive, "must be > 0 s")],
+        },
+        ParamEntry {
+            key: "max_horizon",
+            shape: Shape::Integer {
+                get: |f| f.max_horizon.as_ref(),
+                default: |d| d.max_horizon,
+                min: 1,
+                max: MAX_HORIZON_LIMIT,
+                why: "a mission needs at least one step",
+                set: |p, n| p.max_horizon = n,
+            },
+            checks: &[],
+        },
+        ParamEntry {
+            key: "orientations",
+            shape: Shape::Integer {
+                get: |f| f.orientations.as_ref(),
+                default: |d| d.orientations,
+                min: 1,
+                max: MAX_ORIENTATIONS,
+                why: "the heading grid needs at least one heading",
+                set: |p, n| p.orientations = n,
+            },
+            checks: &[],
+        },
+        ParamEntry {
+            key: "cone_sides",
+            shape: Shape::Integer {
+                get: |f| f.cone_sides.as_ref(),
+                default: |d| d.cone_sides,
+                min: 3,
+                max: MAX_CONE_SIDES,
+                why: "two radial sides and at least one chord",
+                set: |p, n| p.cone_sides = n,
+            },
+            checks: &[],
+        },
+        ParamEntry {
+            key: "cone_aperture_deg",
+            shape: Shape::Scalar {
+                get: |f| f.cone_aperture_deg.as_ref(),
+                default: |d| d.cone_aperture.to_degrees(),
+                set: |p, x| p.cone_aperture = x.to_radians(),
+            },
+            checks: &[check(0, Open(0.0, 180.0), "must be in (0, 180) degrees")],
+        },
+        ParamEntry {
+            key: "cone_range",
+            shape: Shape::Scalar {
+                get: |f| f.cone_range.as_ref(),
+                default: |d| d.cone_range,
+                set: |p, x| p.cone_range = x,
+            },
+            checks: &[check(0, Positive, "must be > 0 m")],
+        },
+        ParamEntry {
+            key: "speed",
+            shape: Shape::Pair {
+                get: |f| f.speed.as_ref(),
+                default: |d| [d.speed_min, d.speed_max],
+                ordered: Some(["speed_min", "speed_max"]),
+                set: |p, [lo, hi]| (p.speed_min, p.speed_max) = (lo, hi),
+            },
+            checks: &[
+                check(
+                    0,
+                    NonNegative,
+                    "speed_min must be >= 0 m/s (robots do not reverse)",
+                ),
+                check(1, Positive, "speed_max must be > 0 m/s"),
+            ],
+        },
+        ParamEntry {
+            key: "accel",
+            shape: Shape::Pair {
+                get: |f| f.accel.as_ref(),
+                default: |d| [d.accel_min, d.accel_max],
+                ordered: None,
+                set: |p, [lo, hi]| (p.accel_min, p.accel_max) = (lo, hi),
+            },
+            checks: &[
+                check(
+                    0,
+                    NonPositive,
+                    "accel_min must be <= 0 m/s² (robots start at rest and must be able to hold speed)",
+                ),
+                check(1, NonNegative, "accel_max must be >= 0 m/s²"),
+            ],
+        },
+        ParamEntry {
+            key: "heading_step_deg",
+            shape: Shape::Pair {
+                get: |f| f.heading_step_deg.as_ref(),
+                default: |d| {
+                    [
+                        d.heading_step_min.to_degrees(),
+                        d.heading_step_max.to_degrees(),
+                    ]
+                },
+                ordered: None,
+                set: |p, [lo, hi]| {
+                    (p.heading_step_min, p.heading_step_max) = (lo.to_radians(), hi.to_radians())
+                },
+            },
+            checks: &[
+                check(
+                    0,
+                    Closed(-180.0, 180.0),
+                    "heading_step_min must lie in [-180, 180] degrees",
+                ),
+                check(
+                    1,
+                    Closed(-180.0, 180.0),
+                    "heading_step_max must lie in [-180, 180] degrees",
+                ),
+                check(
+                    0,
+                    NonPositive,
+                    "heading_step_min must be <= 0 degrees (keeping the heading must be allowed)",
+                ),
+                check(
+                    1,
+                    NonNegative,
+                    "heading_step_max must be >= 0 degrees (keeping the heading must be allowed)",
+                ),
+            ],
+        },
+        ParamEntry {
+            key: "rotation_delay",
+            shape: Shape::Scalar {
+                get: |f| f.rotation_delay.as_ref(),
+                default: |d| d.rotation_delay,
+                set: |p, x| p.rotation_delay = x,
+            },
+            checks: &[check(0, NonNegative, "must be >= 0 s")],
+        },
+        ParamEntry {
+            key: "safety_margin",
+            shape: Shape::Scalar {
+                get: |f| f.safety_margin.as_ref(),
+                default: |d| d.safety_margin,
+                set: |p, x| p.safety_margin = x,
+            },
+            checks: &[check(0, NonNegative, "must be >= 0 m")],
+        },
+        ParamEntry {
+            key: "robot_size",
+            shape: Shape::Scalar {
+                get: |f| f.robot_size.as_ref(),
+                default: |d| d.robot_size,
+                set: |p, x| p.robot_size = x,
+            },
+            checks: &[check(0, Positive, "must be > 0 m")],
+        },
+        ParamEntry {
+            key: "gamma_accel",
+            shape: Shape::Scalar {
+                get: |f| f.gamma_accel.as_ref(),
+                default: |d| d.gamma_accel,
+                set: |p, x| p.gamma_accel = x,
+            },
+            checks: &[check(0, NonNegative, "must be >= 0")],
+        },
+        ParamEntry {
+            key: "gamma_heading",
+            shape: Shape::Scalar {
+                get: |f| f.gamma_heading.as_ref(),
+                default: |d| d.gamma_heading,
+                set: |p, x| p.gamma_heading = x,
+            },
+            checks: &[check(0, NonNegative, "must be >= 0")],
+        },
+    ]
+};
+
+/// Validates `[params]` entry by entry with [`PARAMS`]; missing entries take the paper's values.
 fn validate_params(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>) -> Res<Params> {
     let d = Params::default();
     let empty = ParamsFile::default();
     let f = file.map_or(&empty, |p| p.get_ref());
-
-    let scalar =
-        |name: &str, v: &Option<Spanned<f64>>, default: f64| -> Res<(f64, Option<Range<usize>>)> {
-            match v {
-                Some(v) => Ok((cx.scalar(&format!("params.{name}"), v)?, Some(v.span()))),
-                None => Ok((default, None)),
+    let mut params = d;
+    for entry in &PARAMS {
+        let field = format!("params.{}", entry.key);
+        match entry.shape {
+            Shape::Integer {
+                get,
+                default,
+                min,
+                max,
+                why,
+                set,
+            } => {
+                let n = match get(f) {
+                    None => default(&d),
+                    Some(v) => {
+                        let (x, span) = (*v.get_ref(), v.span());
+                        if x < min {
+                            return cx.fail(
+                                &field,
+                                Some(&span),
+                                format!("must be >= {min} ({why}), got {x}"),
+                            );
+                        }
+                        if x > max {
+                            return cx.fail(
+                                &field,
+                                Some(&span),
+                                format!("must be <= {max}, got {x}"),
+                            );
+                        }
+                        usize::try_from(x).map_err(|_| {
+                            cx.err(&field, Some(&span), format!("out of range: {x}"))
+                        })?
+                    }
+                };
+                set(&mut params, n);
             }
-        };
-    let pair = |name: &str,
-                v: &Option<Spanned<[f64; 2]>>,
-                default: [f64; 2]|
-     -> Res<([f64; 2], Option<Range<usize>>)> {
-        match v {
-            Some(v) => Ok((cx.array(&format!("params.{name}"), v)?, Some(v.span()))),
-            None => Ok((default, None)),
-        }
-    };
-    let integer = |name: &str,
-                   v: &Option<Spanned<i64>>,
-                   default: usize,
-                   min: i64,
-                   max: i64,
-                   why: &str|
-     -> Res<usize> {
-        match v {
-            Some(v) => {
-                let x = *v.get_ref();
-                if x < min {
-                    cx.fail(
-                        &format!("params.{name}"),
-                        Some(&v.span()),
-                        format!("must be >= {min} ({why}), got {x}"),
-                    )
-                } else if x > max {
-                    cx.fail(
-                        &format!("params.{name}"),
-                        Some(&v.span()),
-                        format!("must be <= {max}, got {x}"),
-                    )
-                } else {
-                    usize::try_from(x).map_err(|_| {
-                        cx.err(
-                            &format!("params.{name}"),
-                            Some(&v.span()),
-                            format!("out of range: {x}"),
-                        )
-                    })
+            Shape::Scalar { get, default, set } => {
+                let (x, span) = match get(f) {
+                    Some(v) => (cx.scalar(&field, v)?, Some(v.span())),
+                    None => (default(&d), None),
+                };
+                run_checks(cx, span.as_ref(), entry.checks, &[x], |_| field.clone())?;
+                set(&mut params, x);
+            }
+            Shape::Pair {
+                get,
+                default,
+                ordered,
+                set,
+            } => {
+                let (v, span) = match get(f) {
+                    Some(v) => (cx.array(&field, v)?, Some(v.span())),
+                    None => (default(&d), None),
+                };
+                run_checks(cx, span.as_ref(), entry.checks, &v, |i| {
+                    format!("{field}[{i}]")
+                })?;
+                if let Some([lo, hi]) = ordered {
+                    if v[0] > v[1] {
+                        return cx.fail(
+                            &field,
+                            span.as_ref(),
+                            format!("{lo} {} must be <= {hi} {}", num(v[0]), num(v[1])),
+                        );
+                    }
                 }
+                set(&mut params, v);
             }
-            None => Ok(default),
         }
-    };
+    }
+    Ok(params)
+}
 
-    let (sampling_period, sp) = scalar("sampling_period", &f.sampling_period, d.sampling_period)?;
-    if sampling_period <= 0.0 {
-        return cx.fail(
-            "params.sampling_period",
-            sp.as_ref(),
-            format!("must be > 0 s, got {}", num(sampling_period)),
-        );
-    }
-    let max_horizon = integer(
-        "max_horizon",
-        &f.max_horizon,
-        d.max_horizon,
-        1,
-        MAX_HORIZON_LIMIT,
-        "a mission needs at least one step",
-    )?;
-    let orientations = integer(
-        "orientations",
-        &f.orientations,
-        d.orientations,
-        1,
-        MAX_ORIENTATIONS,
-        "the heading grid needs at least one heading",
-    )?;
-    let cone_sides = integer(
-        "cone_sides",
-        &f.cone_sides,
-        d.cone_sides,
-        3,
-        MAX_CONE_SIDES,
-        "two radial sides and at least one chord",
-    )?;
-
-    let (aperture_deg, ap) = scalar(
-        "cone_aperture_deg",
-        &f.cone_aperture_deg,
-        d.cone_aperture.to_degrees(),
-    )?;
-    if !(aperture_deg > 0.0 && aperture_deg < 180.0) {
-        return cx.fail(
-            "params.cone_aperture_deg",
-            ap.as_ref(),
-            format!("must be in (0, 180) degrees, got {}", num(aperture_deg)),
-        );
-    }
-    let (cone_range, rg) = scalar("cone_range", &f.cone_range, d.cone_range)?;
-    if cone_range <= 0.0 {
-        return cx.fail(
-            "params.cone_range",
-            rg.as_ref(),
-            format!("must be > 0 m, got {}", num(cone_range)),
-        );
-    }
-
-    let ([speed_min, speed_max], sv) = pair("speed", &f.speed, [d.speed_min, d.speed_max])?;
-    if speed_min < 0.0 {
-        return cx.fail(
-            "params.speed[0]",
-            sv.as_ref(),
-            format!(
-                "speed_min must be >= 0 m/s (robots do not reverse), got {}",
-                num(speed_min)
-            ),
-        );
-    }
-    if speed_max <= 0.0 {
-        return cx.fail(
-            "params.speed[1]",
-            sv.as_ref(),
-            format!("speed_max must be > 0 m/s, got {}", num(speed_max)),
-        );
-    }
-    if speed_min > speed_max {
-        return cx.fail(
-            "params.speed",
-            sv.as_ref(),
-            format!(
-                "speed_min {} must be <= speed_max {}",
-                num(speed_min),
-                num(speed_max)
-            ),
-        );
-    }
-
-    let ([accel_min, accel_max], av) = pair("accel", &f.accel, [d.accel_min, d.accel_max])?;
-    if accel_min > 0.0 {
-        return cx.fail("params.accel[0]", av.as_ref(), format!("accel_min must be <= 0 m/s² (robots start at rest and must be able to hold speed), got {}", num(accel_min)));
-    }
-    if accel_max < 0.0 {
-        return cx.fail(
-            "params.accel[1]",
-            av.as_ref(),
-            format!("accel_max must be >= 0 m/s², got {}", num(accel_max)),
-        );
-    }
-
-    let ([step_min_deg, step_max_deg], hv) = pair(
-        "heading_step_deg",
-        &f.heading_step_deg,
-        [
-            d.heading_step_min.to_degrees(),
-            d.heading_step_max.to_degrees(),
-        ],
-    )?;
-    for (i, (x, what)) in [
-        (step_min_deg, "heading_step_min"),
-        (step_max_deg, "heading_step_max"),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        if !(-180.0..=180.0).contains(&x) {
+/// Runs `checks` on `values`; the first failure is an error on `field_of(element)`.
+fn run_checks(
+    cx: &Ctx<'_>,
+    span: Option<&Range<usize>>,
+    checks: &[Check],
+    values: &[f64],
+    field_of: impl Fn(usize) -> String,
+) -> Res<()> {
+    for c in checks {
+        let x = values[c.element];
+        if !c.rule.holds(x) {
             return cx.fail(
-                &format!("params.heading_step_deg[{i}]"),
-                hv.as_ref(),
-                format!("{what} must lie in [-180, 180] degrees, got {}", num(x)),
+                &field_of(c.element),
+                span,
+                format!("{}, got {}", c.text, num(x)),
             );
         }
     }
-    if step_min_deg > 0.0 {
-        return cx.fail("params.heading_step_deg[0]", hv.as_ref(), format!("heading_step_min must be <= 0 degrees (keeping the heading must be allowed), got {}", num(step_min_deg)));
-    }
-    if step_max_deg < 0.0 {
-        return cx.fail("params.heading_step_deg[1]", hv.as_ref(), format!("heading_step_max must be >= 0 degrees (keeping the heading must be allowed), got {}", num(step_max_deg)));
-    }
-
-    let (rotation_delay, rd) = scalar("rotation_delay", &f.rotation_delay, d.rotation_delay)?;
-    if rotation_delay < 0.0 {
-        return cx.fail(
-            "params.rotation_delay",
-            rd.as_ref(),
-            format!("must be >= 0 s, got {}", num(rotation_delay)),
-        );
-    }
-    let (safety_margin, sm) = scalar("safety_margin", &f.safety_margin, d.safety_margin)?;
-    if safety_margin < 0.0 {
-        return cx.fail(
-            "params.safety_margin",
-            sm.as_ref(),
-            format!("must be >= 0 m, got {}", num(safety_margin)),
-        );
-    }
-    let (robot_size, rs) = scalar("robot_size", &f.robot_size, d.robot_size)?;
-    if robot_size <= 0.0 {
-        return cx.fail(
-            "params.robot_size",
-            rs.as_ref(),
-            format!("must be > 0 m, got {}", num(robot_size)),
-        );
-    }
-    let (gamma_accel, ga) = scalar("gamma_accel", &f.gamma_accel, d.gamma_accel)?;
-    if gamma_accel < 0.0 {
-        return cx.fail(
-            "params.gamma_accel",
-            ga.as_ref(),
-            format!("must be >= 0, got {}", num(gamma_accel)),
-        );
-    }
-    let (gamma_heading, gh) = scalar("gamma_heading", &f.gamma_heading, d.gamma_heading)?;
-    if gamma_heading < 0.0 {
-        return cx.fail(
-            "params.gamma_heading",
-            gh.as_ref(),
-            format!("must be >= 0, got {}", num(gamma_heading)),
-        );
-    }
-
-    Ok(Params {
-        sampling_period,
-        max_horizon,
-        orientations,
-        cone_sides,
-        cone_aperture: aperture_deg.to_radians(),
-        cone_range,
-        speed_min,
-        speed_max,
-        accel_min,
-        accel_max,
-        heading_step_min: step_min_deg.to_radians(),
-        heading_step_max: step_max_deg.to_radians(),
-        rotation_delay,
-        safety_margin,
-        robot_size,
-        gamma_accel,
-        gamma_heading,
-    })
+    Ok(())
 }
 
-/// The light cone, and the check that it is still non-empty once shrunk by d.
-fn validate_cone(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>, p: &Params) -> Res<LightCone> {
+/// The light cone is valid and still non-empty once shrunk by d.
+fn validate_cone(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>, p: &Params) -> Res<()> {
     let f = file.map(|f| f.get_ref());
     let span_of = |pick: fn(&ParamsFile) -> Option<Range<usize>>| f.and_then(pick);
     let cone = LightCone::new(p.cone_aperture, p.cone_range, p.cone_sides).map_err(|e| {
@@ -759,7 +803,56 @@ fn validate_cone(cx: &Ctx<'_>, file: Option<&Spanned<ParamsFile>>, p: &Params) -
             );
         }
     }
-    Ok(cone)
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Formulation
+// ---------------------------------------------------------------------------------------------
+
+/// The `[formulation]` table (names were checked while parsing; here the numbers).
+fn validate_formulation(
+    cx: &Ctx<'_>,
+    file: Option<&Spanned<FormulationFile>>,
+) -> Res<Option<FormulationOptions>> {
+    let Some(f) = file else { return Ok(None) };
+    let FormulationFile {
+        los,
+        no_facing,
+        chain,
+        heading,
+        collision,
+        links,
+        dynamics,
+        cone,
+        heading_binaries,
+        reach_bounds,
+    } = f.get_ref();
+    let d = FormulationOptions::default();
+    let o = FormulationOptions {
+        los: los.as_ref().map_or(d.los, |v| *v.get_ref()),
+        no_facing: no_facing.as_ref().map_or(d.no_facing, |v| *v.get_ref()),
+        chain: chain.as_ref().map_or(d.chain, |v| *v.get_ref()),
+        heading: heading.as_ref().map_or(d.heading, |v| *v.get_ref()),
+        collision: collision.as_ref().map_or(d.collision, |v| *v.get_ref()),
+        links: links.as_ref().map_or(d.links, |v| *v.get_ref()),
+        dynamics: dynamics.as_ref().map_or(d.dynamics, |v| *v.get_ref()),
+        cone: cone.as_ref().map_or(d.cone, |v| *v.get_ref()),
+        heading_binaries: heading_binaries
+            .as_ref()
+            .map_or(d.heading_binaries, |v| *v.get_ref()),
+        reach_bounds: reach_bounds
+            .as_ref()
+            .map_or(d.reach_bounds, |v| *v.get_ref()),
+    };
+    if let (LosEncoding::Sampled { points: 0 }, Some(v)) = (o.los, los) {
+        return cx.fail(
+            "formulation.los.sampled.points",
+            Some(&v.span()),
+            "must be at least 1 (the points sampled along each link), got 0".into(),
+        );
+    }
+    Ok(Some(o))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -951,86 +1044,21 @@ fn validate_polygon(cx: &Ctx<'_>, field: &str, p: &Spanned<PolygonFile>) -> Res<
 // Initial chain
 // ---------------------------------------------------------------------------------------------
 
-fn validate_chain(
-    cx: &Ctx<'_>,
-    agents: &[AgentSrc],
-    obstacles: &[PolySrc],
-    cone: &LightCone,
-    p: &Params,
-) -> Res<()> {
-    let d = p.speed_max * p.rotation_delay;
-    let heading = |g: usize| 2.0 * std::f64::consts::PI * g as f64 / p.orientations as f64;
-    for pair in agents.windows(2) {
+/// The file-order chain base → relays → leader at k = 0, link by link ([`link_validity`]).
+fn validate_chain(cx: &Ctx<'_>, scenario: &Scenario, agents: &[AgentSrc]) -> Res<()> {
+    for (i, pair) in agents.windows(2).enumerate() {
         let (tx, rx) = (&pair[0], &pair[1]);
-        let link = format!("{} -> {}", tx.label, rx.label);
-        let fail = |reason: String| -> Res<()> {
-            Err(ScenarioError::InitialChain {
+        let ends = (
+            LinkEnd::initial(scenario, i),
+            LinkEnd::initial(scenario, i + 1),
+        );
+        if let Err(failure) = link_validity(scenario, ends.0, ends.1) {
+            return Err(ScenarioError::InitialChain {
                 origin: cx.origin.to_string(),
-                link: link.clone(),
+                link: format!("{} -> {}", tx.label, rx.label),
                 line: cx.line(Some(&rx.position_span)),
-                reason,
-            })
-        };
-        let psi_tx = heading(tx.heading_index);
-        let rel = rx.position - tx.position;
-
-        // 1. The receiver in the transmitter's true sector shrunk by d.
-        let margin = cone.sector_margin(psi_tx, rel, d);
-        if margin < 0.0 {
-            let bearing = (rel.y.atan2(rel.x) - psi_tx).to_degrees();
-            let bearing = (bearing + 180.0).rem_euclid(360.0) - 180.0;
-            fail(format!(
-                "the receiver is not inside the transmitter's light cone shrunk by d = {} m (margin {} m): it is {} m away at {}° from the transmitter's heading {}°, the cone has range {} m and aperture {}°",
-                num(d),
-                num(margin),
-                num(rel.norm()),
-                num(bearing),
-                num(psi_tx.to_degrees()),
-                num(p.cone_range),
-                num(p.cone_aperture.to_degrees())
-            ))?;
-        }
-        // 1b. ... and in the polytope the MILP uses (inscribed, shrunk by d).
-        match cone.shrunk_polytope(psi_tx, d) {
-            Ok(shrunk) => {
-                let sd = shrunk.signed_distance(rel);
-                if sd > GEOM_TOL {
-                    fail(format!(
-                        "the receiver is inside the true sector shrunk by d = {} m but outside the {}-sided cone polytope shrunk by d that the MILP uses (margin {} m)",
-                        num(d),
-                        p.cone_sides,
-                        num(-sd)
-                    ))?;
-                }
-            }
-            Err(e) => fail(format!(
-                "the transmitter's shrunk cone polytope is empty: {e}"
-            ))?,
-        }
-        // 2. Line of sight against every original obstacle.
-        for (c, o) in obstacles.iter().enumerate() {
-            if let Some((t0, t1)) = segment_clip(tx.position, rx.position, &o.poly) {
-                fail(format!(
-                    "the line of sight from {} to {} is blocked by obstacles[{c}] (between {}% and {}% of the segment)",
-                    point(tx.position),
-                    point(rx.position),
-                    num((100.0 * t0).round()),
-                    num((100.0 * t1).round())
-                ))?;
-            }
-        }
-        // 3. No facing: a relay receiver must not have the transmitter inside its own cone.
-        if rx.role == Role::Relay {
-            let psi_rx = heading(rx.heading_index);
-            let own = cone.polytope(psi_rx).translate(rx.position);
-            if own.contains(tx.position, 0.0) {
-                fail(format!(
-                    "relays cannot receive from the front: the transmitter at {} is inside the receiver's own light-cone polytope (receiver heading {}°, {} m inside)",
-                    point(tx.position),
-                    num(psi_rx.to_degrees()),
-                    num(-own.signed_distance(tx.position))
-                ))?;
-            }
+                reason: failure.to_string(),
+            });
         }
     }
     Ok(())
@@ -1101,6 +1129,20 @@ pub(crate) fn to_file(s: &Scenario) -> ScenarioFile {
         leader: s.agents.iter().rfind(|a| a.role == Role::Leader).map(agent),
         obstacles: s.obstacles.iter().map(poly).collect(),
         targets: s.targets.iter().map(poly).collect(),
+        formulation: s.formulation.map(|o| {
+            unspanned(FormulationFile {
+                los: Some(unspanned(o.los)),
+                no_facing: Some(unspanned(o.no_facing)),
+                chain: Some(unspanned(o.chain)),
+                heading: Some(unspanned(o.heading)),
+                collision: Some(unspanned(o.collision)),
+                links: Some(unspanned(o.links)),
+                dynamics: Some(unspanned(o.dynamics)),
+                cone: Some(unspanned(o.cone)),
+                heading_binaries: Some(unspanned(o.heading_binaries)),
+                reach_bounds: Some(unspanned(o.reach_bounds)),
+            })
+        }),
     }
 }
 
@@ -1125,6 +1167,51 @@ mod tests {
         assert_eq!(heading_index(720.0, 1), Some(0));
     }
 
+    /// Every check of the table fires on a value that breaks it, naming its field and saying its
+    /// text (the table's keys, getters and field names are wired to the file).
+    #[test]
+    fn every_params_check_names_its_field() {
+        let tail = "[region]\nmin = [0.0, 0.0]\nmax = [3.0, 2.0]\n[base]\nposition = [0.3, 1.0]\n\
+                    [leader]\nposition = [0.9, 1.0]\n[[targets]]\nbox = [1.6, 0.8, 2.0, 1.2]\n";
+        let breaking = |rule: Rule| match rule {
+            Rule::Positive => 0.0,
+            Rule::NonNegative => -1.0,
+            Rule::NonPositive => 1.0,
+            Rule::Open(_, b) => b,
+            Rule::Closed(_, b) => b + 1.0,
+        };
+        let mut checked = 0;
+        for entry in &PARAMS {
+            for c in entry.checks {
+                let x = breaking(c.rule);
+                let (value, field) = match entry.shape {
+                    Shape::Scalar { .. } => (format!("{x:?}"), format!("params.{}", entry.key)),
+                    Shape::Pair { default, .. } => {
+                        let mut v = default(&Params::default());
+                        v[c.element] = x;
+                        (
+                            format!("[{:?}, {:?}]", v[0], v[1]),
+                            format!("params.{}[{}]", entry.key, c.element),
+                        )
+                    }
+                    Shape::Integer { .. } => unreachable!("integers have no checks"),
+                };
+                let text = format!("[params]\n{} = {value}\n{tail}", entry.key);
+                let err = validate(
+                    &ScenarioFile::from_toml_str(&text, "t.toml").unwrap(),
+                    Some(&text),
+                    "t.toml",
+                )
+                .unwrap_err();
+                assert_eq!(err.field(), Some(field.as_str()), "{text}: {err}");
+                assert_eq!(err.line(), Some(2), "{err}");
+                assert!(err.to_string().contains(c.text), "{err}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 16);
+    }
+
     #[test]
     fn numbers_in_messages() {
         assert_eq!(num(0.22000000000000003), "0.22");
@@ -1132,14 +1219,5 @@ mod tests {
         assert_eq!(num(-0.0000001), "0");
         assert_eq!(num(f64::NAN), "NaN");
         assert_eq!(num(-1.5), "-1.5");
-    }
-
-    #[test]
-    fn key_paths() {
-        let text = "[params]\nspeed = [0.0, \"x\"]\n[[relays]]\nposition = [1, 2]\n[[relays]]\nheadng = 3\n";
-        let at = |needle: &str| toml_key_path_at(text, text.find(needle).unwrap());
-        assert_eq!(at("\"x\"").as_deref(), Some("params.speed[1]"));
-        assert_eq!(at("headng").as_deref(), Some("relays[1].headng"));
-        assert_eq!(at("position").as_deref(), Some("relays[0].position"));
     }
 }
