@@ -59,7 +59,8 @@
 //!   full model, the incumbents and the trace;
 //! - [`outcome`]: the serialisable [`PlanOutcome`] and [`PlanSettings`] that `rccs plan` and
 //!   `rccs-bench` embed;
-//! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it.
+//! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it;
+//! - [`horizon`]: strategy `horizon`, the decomposition by the mission horizon N and its proof.
 //!
 //! A new strategy that is a sequence of phases over the scenario is a [`Strategy`] variant and a
 //! branch of [`planner::PhasePlan::new`]. One that changes the problem it solves (a receding
@@ -77,6 +78,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod horizon;
 pub mod observer;
 pub mod options;
 pub mod outcome;
@@ -106,6 +108,9 @@ pub fn run_pipeline(
     options.validate()?;
     let start = Instant::now();
     let backend = options.backend.backend();
+    if options.strategy == Strategy::Horizon {
+        return horizon::run_horizon(scenario, options, backend.as_ref(), observer, start);
+    }
     let plan = PhasePlan::new(options, BackendTraits::of(backend.as_ref()));
     runner::run_plan(scenario, options, &plan, backend.as_ref(), observer, start)
 }

@@ -26,31 +26,37 @@ pub enum Strategy {
     /// ([`rccs_backends::Backend::honours_stop_requests`]) it is `feasibility_first`.
     #[default]
     ProbeFirst,
+    /// Decomposition by the mission horizon N ([`super::horizon`]): feasibility at fixed horizons
+    /// from the earliest up, the effort at the least feasible one, longer horizons only while
+    /// they could hold a better plan; the bound is the minimum over the groups of horizons.
+    Horizon,
 }
 
 impl Strategy {
     /// Every strategy, in the order of [`Strategy::as_str`]'s list.
-    pub const ALL: [Strategy; 4] = [
+    pub const ALL: [Strategy; 5] = [
         Strategy::Plain,
         Strategy::Staged,
         Strategy::FeasibilityFirst,
         Strategy::ProbeFirst,
+        Strategy::Horizon,
     ];
 
     /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`,
-    /// `probe_first`).
+    /// `probe_first`, `horizon`).
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Plain => "plain",
             Strategy::Staged => "staged",
             Strategy::FeasibilityFirst => "feasibility_first",
             Strategy::ProbeFirst => "probe_first",
+            Strategy::Horizon => "horizon",
         }
     }
 
     /// Whether the strategy runs restricted (fixed-chain) phases before the full model.
     pub fn is_staged(self) -> bool {
-        self != Strategy::Plain
+        !matches!(self, Strategy::Plain | Strategy::Horizon)
     }
 }
 
@@ -69,7 +75,7 @@ impl std::str::FromStr for Strategy {
     /// assert_eq!("feasibility-first".parse::<Strategy>(), Ok(Strategy::FeasibilityFirst));
     /// assert_eq!("probe_first".parse::<Strategy>(), Ok(Strategy::ProbeFirst));
     /// let err = "fast".parse::<Strategy>().unwrap_err();
-    /// assert!(err.contains("plain, staged, feasibility_first or probe_first"));
+    /// assert!(err.contains("plain, staged, feasibility_first, probe_first or horizon"));
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
@@ -77,8 +83,9 @@ impl std::str::FromStr for Strategy {
             "staged" => Ok(Strategy::Staged),
             "feasibility_first" | "feasibility-first" => Ok(Strategy::FeasibilityFirst),
             "probe_first" | "probe-first" => Ok(Strategy::ProbeFirst),
+            "horizon" => Ok(Strategy::Horizon),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain, staged, feasibility_first or probe_first)"
+                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first or horizon)"
             )),
         }
     }

@@ -242,6 +242,9 @@ pub struct PlanOutcome {
     pub trace: Vec<PipelineTracePoint>,
     /// Violations of the plan a backend returned that failed verification; empty if none did.
     pub violations: Vec<ViolationRecord>,
+    /// How strategy `horizon` proved its bound (`None` for the other strategies).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub horizon_proof: Option<super::horizon::HorizonProof>,
     /// The best verified plan (not serialised).
     #[serde(skip)]
     pub plan: Option<Plan>,
@@ -352,6 +355,7 @@ mod tests {
             plan: None,
             verification: None,
             rejected: None,
+            horizon_proof: None,
         }
     }
 

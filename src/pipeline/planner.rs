@@ -53,15 +53,25 @@ pub enum PhaseKind {
     Restricted,
     /// The requested formulation.
     Full,
+    /// Strategy `horizon`: the model of one fixed horizon with a zero objective
+    /// ([`super::horizon`]).
+    HorizonFeasibility,
+    /// Strategy `horizon`: the model of the least feasible horizon, with its objective.
+    HorizonEffort,
+    /// Strategy `horizon`: the model of the longer horizons, with its objective.
+    HorizonRest,
 }
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 4] = [
+    pub const ALL: [PhaseKind; 7] = [
         PhaseKind::Probe,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
         PhaseKind::Full,
+        PhaseKind::HorizonFeasibility,
+        PhaseKind::HorizonEffort,
+        PhaseKind::HorizonRest,
     ];
 
     /// The phase's name in outcomes, reports and observer calls.
@@ -71,6 +81,9 @@ impl PhaseKind {
             PhaseKind::Feasibility => "feasibility",
             PhaseKind::Restricted => "fixed-chain",
             PhaseKind::Full => "full",
+            PhaseKind::HorizonFeasibility => "horizon-feasibility",
+            PhaseKind::HorizonEffort => "horizon-effort",
+            PhaseKind::HorizonRest => "horizon-rest",
         }
     }
 
@@ -83,14 +96,19 @@ impl PhaseKind {
     /// Whether the phase solves its model with a zero objective: every feasible point is then
     /// optimal, so the solver stops at its first plan.
     pub fn zero_objective(self) -> bool {
-        self == PhaseKind::Feasibility
+        matches!(self, PhaseKind::Feasibility | PhaseKind::HorizonFeasibility)
     }
 
     /// What the phase is warm-started with.
     pub fn mip_start(self) -> MipStartRule {
         match self {
-            PhaseKind::Restricted | PhaseKind::Full => MipStartRule::BestPlan,
-            PhaseKind::Probe | PhaseKind::Feasibility => MipStartRule::None,
+            PhaseKind::Restricted | PhaseKind::Full | PhaseKind::HorizonEffort => {
+                MipStartRule::BestPlan
+            }
+            PhaseKind::Probe
+            | PhaseKind::Feasibility
+            | PhaseKind::HorizonFeasibility
+            | PhaseKind::HorizonRest => MipStartRule::None,
         }
     }
 }
@@ -257,7 +275,9 @@ impl PhasePlan {
     /// - `feasibility_first`: `feasibility`, `fixed-chain`, `full` where a zero objective helps
     ///   the backend, `staged` elsewhere;
     /// - `probe_first`: `probe`, then `feasibility_first`'s phases, where the backend can be
-    ///   stopped while it solves; `feasibility_first` elsewhere.
+    ///   stopped while it solves; `feasibility_first` elsewhere;
+    /// - `horizon`: not a sequence of phases over one model ([`run_pipeline`](super::run_pipeline)
+    ///   runs [`super::horizon`]); as a phase plan it is `plain`.
     ///
     /// A requested fixed chain is its own restriction: there is no `fixed-chain` phase, and the
     /// feasibility phase (where it runs) solves the requested model with a zero objective.
@@ -365,7 +385,12 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
             }
         }
         PhaseKind::Feasibility if status == SolveStatus::Infeasible => Next::SkipRestricted,
-        PhaseKind::Feasibility | PhaseKind::Restricted | PhaseKind::Full => Next::Continue,
+        PhaseKind::Feasibility
+        | PhaseKind::Restricted
+        | PhaseKind::Full
+        | PhaseKind::HorizonFeasibility
+        | PhaseKind::HorizonEffort
+        | PhaseKind::HorizonRest => Next::Continue,
     }
 }
 

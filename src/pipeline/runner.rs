@@ -13,9 +13,7 @@ use super::outcome::{
     final_status, improves, IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint,
     PlanOutcome, ViolationRecord,
 };
-use super::planner::{
-    next_after, MipStartRule, Next, PhaseKind, PhasePlan, PhaseSolver, PhaseSpec,
-};
+use super::planner::{next_after, MipStartRule, Next, PhasePlan, PhaseSolver, PhaseSpec};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::portfolio::solve_portfolio;
 use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport};
@@ -181,7 +179,7 @@ pub(super) fn run_phase(
             formulation,
             verify: &options.verify,
             prior_best: tracker.best_objective(),
-            feasibility: spec.kind == PhaseKind::Feasibility,
+            feasibility: spec.kind.zero_objective(),
             limits,
         },
     );
@@ -260,6 +258,18 @@ impl Tracker {
         self.best_plan().map(|p| p.objective)
     }
 
+    /// Adds a trace point with a bound that a strategy of its own proved (`+∞` is left out).
+    pub(super) fn push_bound(&mut self, time_s: f64, bound: f64, phase: &str) {
+        if bound.is_finite() {
+            self.trace.push(PipelineTracePoint {
+                time_s,
+                incumbent: self.best_objective(),
+                bound: Some(bound),
+                phase: phase.to_string(),
+            });
+        }
+    }
+
     /// Keeps `plan` if it improves on the best verified plan.
     fn offer(&mut self, plan: Plan, check: VerifyReport) -> bool {
         let better = improves(plan.objective, self.best_objective());
@@ -280,7 +290,7 @@ impl Tracker {
         run: PhaseRun,
     ) {
         let name = spec.name();
-        let feasibility = spec.kind == PhaseKind::Feasibility;
+        let feasibility = spec.kind.zero_objective();
         let offset_s = run.offset_s;
         let report = run.report;
         let mut incumbents = run.incumbents;
@@ -417,6 +427,7 @@ impl Tracker {
             plan,
             verification: self.best.map(|(_, v)| v),
             rejected: self.rejected,
+            horizon_proof: None,
         }
     }
 }

@@ -8,6 +8,7 @@ use crate::args::describe_formulation;
 use rccs::backends::{SolveReport, SolveStatus};
 use rccs::ir::ModelStatistics;
 use rccs::model::fmt::{num, opt_num, opt_pct};
+use rccs::pipeline::horizon::{GroupBound, HorizonProof};
 use rccs::pipeline::{IncumbentRecord, PlanOutcome, PlanSettings, Strategy};
 use rccs::plan::Plan;
 use rccs::scenario::Scenario;
@@ -95,6 +96,57 @@ fn agent_label(scenario: &Scenario, i: usize) -> String {
     } else {
         format!("agent {i}")
     }
+}
+
+/// The `### Horizon proof` section of strategy `horizon`: every group of horizons, how it was
+/// settled, and the combined bound.
+fn horizon_proof_markdown(proof: &HorizonProof) -> String {
+    let mut s = String::new();
+    let infeasible = proof.infeasible_horizons();
+    let _ =
+        writeln!(
+        s,
+        "\n### Horizon proof\n\nHorizons N in [{}, {}] (the earliest from the targets' reach); \
+         least effort over the column bounds {}. Proven infeasible: {}. The bound is the least \
+         of the groups' bounds (+∞ for an infeasible group, at least N_from + least effort for \
+         the others): **{}**.\n",
+        proof.earliest,
+        proof.max_horizon,
+        num(proof.effort_lower_bound, 6),
+        if infeasible.is_empty() {
+            "none".to_string()
+        } else {
+            infeasible
+                .iter()
+                .map(|n| format!("N = {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        },
+        proof.bound.map_or("+∞ (no plan exists)".to_string(), |b| num(b, 6)),
+    );
+    s.push_str("| horizons | settled by | status | bound | nodes | at [s] |\n|---|---|---|---:|---:|---:|\n");
+    for g in &proof.groups {
+        let range = if g.from == g.to {
+            format!("N = {}", g.from)
+        } else {
+            format!("N = {}..{}", g.from, g.to)
+        };
+        let bound = match g.bound {
+            GroupBound::Infeasible => "+∞ (infeasible)".to_string(),
+            GroupBound::Solved(_) | GroupBound::Unsolved => {
+                num(g.lower_bound(proof.effort_lower_bound), 6)
+            }
+        };
+        let _ = writeln!(
+            s,
+            "| {range} | {} | {} | {bound} | {} | {} |",
+            g.phase,
+            g.status.map_or("–".to_string(), |st| st.to_string()),
+            g.nodes.map_or("–".into(), |n| n.to_string()),
+            num(g.time_s, 2),
+        );
+    }
+    s
 }
 
 /// `report.md` of `rccs plan`: the same facts as `report.json`, for people.
@@ -221,6 +273,10 @@ pub fn plan_markdown(
             num(r.time_s, 2),
             p.verified.map_or("–".into(), |v| v.to_string()),
         );
+    }
+
+    if let Some(proof) = &outcome.horizon_proof {
+        s.push_str(&horizon_proof_markdown(proof));
     }
 
     s.push_str("\n### Incumbents\n\n");

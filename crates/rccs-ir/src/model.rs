@@ -1,5 +1,6 @@
 //! The validated MILP: variables, rows, objective, family tags, the matrix in CSR and CSC form, statistics.
 
+use crate::error::IrError;
 use crate::matrix::CompressedMatrix;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -166,6 +167,55 @@ impl MilpModel {
         m.objective.coefficients.iter_mut().for_each(|c| *c = 0.0);
         m.objective.constant = 0.0;
         m
+    }
+    /// A copy with the bounds of some variables tightened to `[lower, upper]` (each intersected
+    /// with the variable's own bounds, so the result is a restriction of the model). An empty
+    /// intersection is an error naming the variable: the restriction is empty, no solve needed.
+    ///
+    /// ```
+    /// use rccs_ir::{ModelBuilder, Sense, VarKind};
+    /// let mut b = ModelBuilder::new("m");
+    /// let f = b.family("f");
+    /// let x = b.add_var("x", 0.0, 5.0, VarKind::Integer, f);
+    /// b.set_objective(Sense::Minimize, &[(x, 1.0)], 0.0);
+    /// let m = b.build().unwrap();
+    /// let r = m.with_tightened_bounds(&[(x, 2.0, 9.0)]).unwrap();
+    /// assert_eq!((r.vars()[0].lower, r.vars()[0].upper), (2.0, 5.0));
+    /// assert!(m.with_tightened_bounds(&[(x, 6.0, 7.0)]).is_err());
+    /// ```
+    pub fn with_tightened_bounds(
+        &self,
+        changes: &[(VarId, f64, f64)],
+    ) -> Result<MilpModel, IrError> {
+        let mut m = self.clone();
+        let count = m.vars.len();
+        for &(id, lower, upper) in changes {
+            let v = m.vars.get_mut(id.0).ok_or(IrError::IndexOutOfRange {
+                place: "a bound change".to_string(),
+                index: id.0,
+                count,
+            })?;
+            if lower.is_nan() || upper.is_nan() {
+                return Err(IrError::InvalidBound {
+                    what: "variable",
+                    name: v.name.clone(),
+                    lower,
+                    upper,
+                });
+            }
+            let (lo, up) = (v.lower.max(lower), v.upper.min(upper));
+            if lo > up {
+                return Err(IrError::InvertedBounds {
+                    what: "variable",
+                    name: v.name.clone(),
+                    lower: lo,
+                    upper: up,
+                });
+            }
+            v.lower = lo;
+            v.upper = up;
+        }
+        Ok(m)
     }
     /// The matrix, row-major.
     pub fn csr(&self) -> &CompressedMatrix {

@@ -33,7 +33,9 @@ pub struct PlanArgs {
     /// warm-starts the full model; feasibility_first: staged, preceded by the fixed-chain model
     /// with a zero objective (ends at its first plan, found much sooner), whose plan warm-starts
     /// the fixed-chain phase; probe_first: the full model first, and feasibility_first's phases
-    /// only if it has no plan after the probe share of the limit.
+    /// only if it has no plan after the probe share of the limit; horizon: feasibility at fixed
+    /// horizons N from the earliest up, then the effort at the least feasible N, with the proof
+    /// (which horizons are infeasible) in the report.
     #[arg(long, value_name = "S", default_value = "probe_first")]
     pub strategy: Strategy,
     /// probe_first: the share of the time limit (at least 1 s) the full model may run without a

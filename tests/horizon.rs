@@ -1,0 +1,100 @@
+//! End-to-end tests of strategy `horizon` (decomposition by the mission horizon): the same optimum
+//! as a plain solve on every small scenario, a verified plan, a bound never above it, and a proof
+//! whose groups cover every horizon.
+#![cfg(feature = "highs")]
+
+use rccs::backends::{BackendKind, SolveStatus};
+use rccs::formulation::FormulationOptions;
+use rccs::pipeline::horizon::{combined_bound, covers, GroupBound};
+use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
+use rccs::scenario::Scenario;
+use rccs::verify::{verify_plan, VerifyOptions};
+use std::time::Duration;
+
+fn scenario(name: &str) -> Scenario {
+    let path = format!("{}/scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
+    Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+fn solve(s: &Scenario, strategy: Strategy) -> rccs::pipeline::PlanOutcome {
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(120),
+        formulation: FormulationOptions::default(),
+        strategy,
+        ..PipelineOptions::default()
+    };
+    run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+#[test]
+fn horizon_decomposition_matches_the_plain_optimum_and_proves_it() {
+    for name in [
+        "no_relay.toml",
+        "one_relay_wall.toml",
+        "open_far_target.toml",
+        "three_relays.toml",
+        "thin_wall.toml",
+        "triangle.toml",
+        "corner.toml",
+    ] {
+        let s = scenario(name);
+        let plain = solve(&s, Strategy::Plain);
+        assert_eq!(plain.status, SolveStatus::Optimal, "{name}: plain");
+        let reference = plain.objective.expect("plain optimum");
+        let out = solve(&s, Strategy::Horizon);
+        assert_eq!(out.status, SolveStatus::Optimal, "{name}: horizon");
+        let obj = out.objective.expect("a verified plan");
+        assert!(
+            (obj - reference).abs() <= 1e-6 * reference.abs(),
+            "{name}: horizon {obj} vs plain {reference}"
+        );
+        // The plan is verified here again, and the bound is never above its objective.
+        let plan = out.plan.as_ref().expect("plan");
+        assert!(verify_plan(&s, plan, &VerifyOptions::default()).is_valid());
+        let bound = out.bound.expect("a finite bound");
+        assert!(bound <= obj + 1e-9, "{name}: bound {bound} above {obj}");
+        // The proof: groups covering [earliest, N̄], every horizon below the plan's proven
+        // infeasible, the plan's horizon in a solved group, the bound their combination.
+        let proof = out.horizon_proof.as_ref().expect("a horizon proof");
+        assert!(
+            covers(&proof.groups, proof.earliest, proof.max_horizon),
+            "{name}"
+        );
+        let n = plan.horizon;
+        assert_eq!(
+            proof.infeasible_horizons(),
+            (proof.earliest..n).collect::<Vec<_>>(),
+            "{name}: horizons below N = {n}"
+        );
+        assert!(
+            proof
+                .groups
+                .iter()
+                .any(|g| g.from == n && g.to == n && matches!(g.bound, GroupBound::Solved(_))),
+            "{name}: N = {n} solved"
+        );
+        assert_eq!(
+            Some(combined_bound(&proof.groups, proof.effort_lower_bound)),
+            out.bound,
+            "{name}"
+        );
+        // It serialises and reads back (report.json).
+        let json = serde_json::to_string(&out).expect("json");
+        let back: rccs::pipeline::PlanOutcome = serde_json::from_str(&json).expect("read back");
+        assert_eq!(back.horizon_proof, out.horizon_proof);
+    }
+}
+
+#[test]
+fn every_horizon_of_an_unreachable_target_is_proven_infeasible() {
+    let s = scenario("unreachable_target.toml");
+    let out = solve(&s, Strategy::Horizon);
+    assert_eq!(out.status, SolveStatus::Infeasible);
+    assert!(out.objective.is_none() && out.bound.is_none());
+    let proof = out.horizon_proof.expect("proof");
+    assert_eq!(
+        proof.infeasible_horizons(),
+        (proof.earliest..=proof.max_horizon).collect::<Vec<_>>()
+    );
+}
