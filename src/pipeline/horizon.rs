@@ -447,8 +447,10 @@ mod tests {
     /// A random mission: per horizon n in [lo, hi] either no plan or a set of plan objectives
     /// n + effort (effort ≥ e_lo). The groups partition [lo, hi]; each group is proven infeasible
     /// only if it has no plan, and a solved group's bound is at most its best plan's objective.
-    fn mission() -> impl Strategy<Value = (usize, usize, Vec<Vec<f64>>, Vec<usize>, Vec<(u8, f64)>)>
-    {
+    /// (lo, hi, efforts per horizon, group lengths, (kind, fraction) per group).
+    type Mission = (usize, usize, Vec<Vec<f64>>, Vec<usize>, Vec<(u8, f64)>);
+
+    fn mission() -> impl Strategy<Value = Mission> {
         (0usize..4, 1usize..6).prop_flat_map(|(lo, len)| {
             let hi = lo + len - 1;
             (
