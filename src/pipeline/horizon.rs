@@ -33,11 +33,11 @@
 
 use super::observer::PipelineObserver;
 use super::outcome::PlanOutcome;
-use super::planner::{Budget, MipStartRule, PhaseKind, PhaseSolver, PhaseSpec};
+use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
 use super::runner::{run_phase, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
-use rccs_model::formulation::{formulate, Formulation, FormulationError};
+use rccs_model::formulation::{formulate, ChainMode, Formulation, FormulationError};
 use rccs_model::ir::{MilpModel, Sense, VarId};
 use rccs_model::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -46,6 +46,11 @@ use std::time::Instant;
 /// Share of the time limit after which the feasibility solves of step 1 stop (the horizon then
 /// open and all above it are solved together with the objective).
 pub const FEASIBILITY_SHARE: f64 = 0.6;
+
+/// Share of the time limit the first, quick feasibility solve of each horizon gets (presolve and
+/// the root often prove a short horizon infeasible within it) before the restriction looks for a
+/// plan at that horizon.
+pub const QUICK_SHARE: f64 = 0.05;
 
 /// What is known of the plans of one group of horizons.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -185,6 +190,124 @@ fn effort_lower_bound(model: &MilpModel, n: VarId) -> (f64, f64) {
     (if lo.is_nan() { f64::NEG_INFINITY } else { lo }, n_coef)
 }
 
+/// One solve of a slab: the solver report, whether a verified plan exists now, whether the
+/// user stopped the run.
+struct SlabRun {
+    status: SolveStatus,
+    bound: Option<f64>,
+    objective: Option<f64>,
+    nodes: Option<u64>,
+    stopped: bool,
+}
+
+/// What the run needs to solve slabs: the scenario, options, backend and clock.
+struct Slabs<'a> {
+    scenario: &'a Scenario,
+    options: &'a PipelineOptions,
+    backend: &'a dyn Backend,
+    start: Instant,
+}
+
+impl Slabs<'_> {
+    fn spec(&self, kind: PhaseKind, f: &Formulation, budget: Budget) -> PhaseSpec {
+        PhaseSpec {
+            kind,
+            formulation: f.options,
+            budget,
+            solver: PhaseSolver::Single,
+            seed: self.options.seed,
+            mip_start: kind.mip_start(),
+        }
+    }
+
+    /// Solves the slab [from, to] of `f` as `kind` says with `budget`; `None` when the slab is
+    /// empty by its column bounds.
+    fn solve(
+        &self,
+        tracker: &mut Tracker,
+        observer: &mut dyn PipelineObserver,
+        f: &Formulation,
+        (from, to): (usize, usize),
+        kind: PhaseKind,
+        budget: Budget,
+    ) -> Result<Option<SlabRun>, PipelineError> {
+        let Some(model) = horizon_slab(f, from, to) else {
+            return Ok(None);
+        };
+        let slab = Formulation {
+            model,
+            vars: f.vars.clone(),
+            options: f.options,
+            families: f.families.clone(),
+        };
+        let spec = self.spec(kind, f, budget);
+        let run = run_phase(
+            self.scenario,
+            self.options,
+            &spec,
+            &slab,
+            self.backend,
+            observer,
+            tracker,
+            self.start,
+        )?;
+        let r = SlabRun {
+            status: run.report.status,
+            bound: run.report.bound,
+            objective: run.report.objective,
+            nodes: run.report.nodes,
+            stopped: run.stopped,
+        };
+        tracker.record(self.scenario, self.options, &spec, &slab, run);
+        Ok(Some(r))
+    }
+
+    /// The group [from, to] of the full model after `run` (`None`: empty by its column bounds).
+    fn group(
+        &self,
+        (from, to): (usize, usize),
+        kind: PhaseKind,
+        run: Option<&SlabRun>,
+    ) -> HorizonGroup {
+        let time_s = self.start.elapsed().as_secs_f64();
+        let Some(r) = run else {
+            return HorizonGroup {
+                from,
+                to,
+                bound: GroupBound::Infeasible,
+                phase: "bounds".to_string(),
+                status: Some(SolveStatus::Infeasible),
+                time_s,
+                nodes: Some(0),
+            };
+        };
+        let bound = match r.status {
+            SolveStatus::Infeasible => GroupBound::Infeasible,
+            // A zero-objective solve proves nothing about the effort.
+            _ if kind.zero_objective() => GroupBound::Unsolved,
+            SolveStatus::Optimal => {
+                GroupBound::Solved(r.bound.or(r.objective).unwrap_or(f64::NEG_INFINITY))
+            }
+            _ => r.bound.map_or(GroupBound::Unsolved, GroupBound::Solved),
+        };
+        HorizonGroup {
+            from,
+            to,
+            bound,
+            phase: kind.name().to_string(),
+            status: Some(r.status),
+            time_s,
+            nodes: r.nodes,
+        }
+    }
+
+    /// The end of a phase that may run `share` of the limit from now, capped at `cap`.
+    fn share_from_now(&self, share: f64, cap: f64) -> f64 {
+        let now = self.start.elapsed().as_secs_f64() / self.options.time_limit.as_secs_f64();
+        (now + share).min(cap)
+    }
+}
+
 /// Runs strategy `horizon` (see the module docs).
 pub(super) fn run_horizon(
     scenario: &Scenario,
@@ -208,102 +331,76 @@ pub(super) fn run_horizon(
                 .to_string(),
         ));
     }
+    // The restriction of the staged strategies finds plans much sooner (its plans are plans of
+    // the mission; its bounds and infeasibility prove nothing about the mission).
+    let restricted = if options.formulation.chain == ChainMode::Free {
+        match formulate(scenario, &restricted_formulation(&options.formulation)) {
+            Ok(f) => Some(f),
+            Err(FormulationError::InitialDataRejected(_)) => None,
+            Err(e) => return Err(e.into()),
+        }
+    } else {
+        None
+    };
     let var = &full.model.vars()[n_var.0];
     let (earliest, max_horizon) = (var.lower.round() as usize, var.upper.round() as usize);
+    let slabs = Slabs {
+        scenario,
+        options,
+        backend,
+        start,
+    };
     let mut groups: Vec<HorizonGroup> = Vec::new();
-    let spec = |kind: PhaseKind, budget: Budget, mip_start: MipStartRule| PhaseSpec {
-        kind,
-        formulation: options.formulation,
-        budget,
-        solver: PhaseSolver::Single,
-        seed: options.seed,
-        mip_start,
-    };
     let mut stopped = false;
-    // Solves the group [from, to] as `spec` says and records it.
-    let solve_group = |tracker: &mut Tracker,
-                       observer: &mut dyn PipelineObserver,
-                       from: usize,
-                       to: usize,
-                       spec: &PhaseSpec|
-     -> Result<(HorizonGroup, bool, bool), PipelineError> {
-        let Some(model) = horizon_slab(&full, from, to) else {
-            let g = HorizonGroup {
-                from,
-                to,
-                bound: GroupBound::Infeasible,
-                phase: "bounds".to_string(),
-                status: Some(SolveStatus::Infeasible),
-                time_s: start.elapsed().as_secs_f64(),
-                nodes: Some(0),
-            };
-            return Ok((g, false, false));
-        };
-        let slab = Formulation {
-            model,
-            vars: full.vars.clone(),
-            options: full.options,
-            families: full.families.clone(),
-        };
-        let run = run_phase(
-            scenario, options, spec, &slab, backend, observer, tracker, start,
-        )?;
-        let report = run.report.clone();
-        let was_stopped = run.stopped;
-        tracker.record(scenario, options, spec, &slab, run);
-        let has_plan = tracker.best_plan().is_some();
-        let bound = match report.status {
-            SolveStatus::Infeasible => GroupBound::Infeasible,
-            // A zero-objective solve proves nothing about the effort.
-            _ if spec.kind.zero_objective() => GroupBound::Unsolved,
-            SolveStatus::Optimal => GroupBound::Solved(
-                report
-                    .bound
-                    .or(report.objective)
-                    .unwrap_or(f64::NEG_INFINITY),
-            ),
-            _ => report
-                .bound
-                .map_or(GroupBound::Unsolved, GroupBound::Solved),
-        };
-        let g = HorizonGroup {
-            from,
-            to,
-            bound,
-            phase: spec.name().to_string(),
-            status: Some(report.status),
-            time_s: start.elapsed().as_secs_f64(),
-            nodes: report.nodes,
-        };
-        Ok((g, has_plan, was_stopped))
-    };
+    let feasibility_end = options.time_limit.mul_f64(FEASIBILITY_SHARE);
 
     // 1. Feasibility at fixed horizons.
-    let feasibility_end = options.time_limit.mul_f64(FEASIBILITY_SHARE);
     let mut h = earliest;
     let mut n_star = None;
-    while h <= max_horizon && start.elapsed() < feasibility_end {
-        let s = spec(
-            PhaseKind::HorizonFeasibility,
-            Budget::Shares {
-                end_share: FEASIBILITY_SHARE,
-                soft_share: 0.0,
-            },
-            MipStartRule::None,
-        );
-        let (g, has_plan, was_stopped) = solve_group(&mut tracker, observer, h, h, &s)?;
-        let infeasible = g.bound == GroupBound::Infeasible;
-        if infeasible {
-            groups.push(g);
-            h += 1;
-        } else if has_plan {
-            n_star = Some(h);
-            break;
-        } else {
-            break;
+    while h <= max_horizon && start.elapsed() < feasibility_end && !stopped {
+        let kind = PhaseKind::HorizonFeasibility;
+        // A quick try of the mission's slab: presolve often proves a short horizon infeasible.
+        let quick = Budget::Shares {
+            end_share: slabs.share_from_now(QUICK_SHARE, FEASIBILITY_SHARE),
+            soft_share: 0.0,
+        };
+        let run = slabs.solve(&mut tracker, observer, &full, (h, h), kind, quick)?;
+        stopped = run.as_ref().is_some_and(|r| r.stopped);
+        let mut settled = run
+            .as_ref()
+            .is_none_or(|r| r.status == SolveStatus::Infeasible);
+        let mut last = run;
+        if !settled && tracker.best_plan().is_none() && !stopped {
+            // The restriction's slab with a zero objective for a plan at this horizon.
+            if let Some(r) = &restricted {
+                let budget = Budget::Shares {
+                    end_share: FEASIBILITY_SHARE,
+                    soft_share: 0.0,
+                };
+                let kind = PhaseKind::HorizonRestrictedFeasibility;
+                let run = slabs.solve(&mut tracker, observer, r, (h, h), kind, budget)?;
+                stopped = run.as_ref().is_some_and(|r| r.stopped);
+            }
+            if tracker.best_plan().is_none() && !stopped && start.elapsed() < feasibility_end {
+                // No plan from the restriction: the mission's slab for the rest of the share.
+                let budget = Budget::Shares {
+                    end_share: FEASIBILITY_SHARE,
+                    soft_share: 0.0,
+                };
+                last = slabs.solve(&mut tracker, observer, &full, (h, h), kind, budget)?;
+                stopped = last.as_ref().is_some_and(|r| r.stopped);
+                settled = last
+                    .as_ref()
+                    .is_none_or(|r| r.status == SolveStatus::Infeasible);
+            }
         }
-        if was_stopped {
-            stopped = true;
+        if settled {
+            groups.push(slabs.group((h, h), kind, last.as_ref()));
+            h += 1;
+        } else {
+            if tracker.best_plan().is_some() {
+                n_star = Some(h);
+            }
             break;
         }
     }
@@ -314,15 +411,42 @@ pub(super) fn run_horizon(
     if !stopped && h <= max_horizon {
         match n_star {
             Some(n) => {
-                // 2. The effort at N*.
-                let s = spec(
-                    PhaseKind::HorizonEffort,
-                    Budget::Remaining,
-                    MipStartRule::BestPlan,
+                push_trace(
+                    &mut tracker,
+                    &[groups.as_slice(), &[trivial_group(n, max_horizon, start)]].concat(),
+                    "horizon-feasibility",
                 );
-                let (g, _, was_stopped) = solve_group(&mut tracker, observer, n, n, &s)?;
-                groups.push(g);
-                stopped = was_stopped;
+                // 2. The effort at N*: the restriction's slab first (as in `staged`), then the
+                //    mission's, each warm-started with the best plan.
+                if let Some(r) = &restricted {
+                    let budget = Budget::Shares {
+                        end_share: 1.0 - options.full_reserve,
+                        soft_share: slabs.share_from_now(options.restricted_share, 1.0),
+                    };
+                    let kind = PhaseKind::HorizonRestricted;
+                    let run = slabs.solve(&mut tracker, observer, r, (n, n), kind, budget)?;
+                    stopped = run.as_ref().is_some_and(|r| r.stopped);
+                }
+                let kind = PhaseKind::HorizonEffort;
+                let run = if stopped {
+                    None
+                } else {
+                    slabs.solve(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        (n, n),
+                        kind,
+                        Budget::Remaining,
+                    )?
+                };
+                match &run {
+                    Some(r) => {
+                        stopped = r.stopped;
+                        groups.push(slabs.group((n, n), kind, Some(r)));
+                    }
+                    None => groups.push(trivial_group(n, n, start)),
+                }
                 // 3. Longer horizons, only while they could hold a better plan.
                 if n < max_horizon {
                     let trivial = (n + 1) as f64 + effort_lower;
@@ -339,14 +463,17 @@ pub(super) fn run_horizon(
                             .concat(),
                             "horizon-effort",
                         );
-                        let s = spec(
-                            PhaseKind::HorizonRest,
+                        let kind = PhaseKind::HorizonRest;
+                        let range = (n + 1, max_horizon);
+                        let run = slabs.solve(
+                            &mut tracker,
+                            observer,
+                            &full,
+                            range,
+                            kind,
                             Budget::Remaining,
-                            MipStartRule::None,
-                        );
-                        let (g, _, _) =
-                            solve_group(&mut tracker, observer, n + 1, max_horizon, &s)?;
-                        groups.push(g);
+                        )?;
+                        groups.push(slabs.group(range, kind, run.as_ref()));
                     } else {
                         groups.push(trivial_group(n + 1, max_horizon, start));
                     }
@@ -354,17 +481,21 @@ pub(super) fn run_horizon(
             }
             None => {
                 // Step 1 ran out of time at h: the open horizons together, with the objective.
-                let s = spec(
-                    PhaseKind::HorizonRest,
-                    Budget::Remaining,
-                    MipStartRule::None,
-                );
                 let left = options.time_limit.saturating_sub(start.elapsed());
                 if left.is_zero() {
                     groups.push(trivial_group(h, max_horizon, start));
                 } else {
-                    let (g, _, _) = solve_group(&mut tracker, observer, h, max_horizon, &s)?;
-                    groups.push(g);
+                    let kind = PhaseKind::HorizonRest;
+                    let range = (h, max_horizon);
+                    let run = slabs.solve(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        range,
+                        kind,
+                        Budget::Remaining,
+                    )?;
+                    groups.push(slabs.group(range, kind, run.as_ref()));
                 }
             }
         }

@@ -106,7 +106,7 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain, staged, feasibility_first or probe_first (default).
+    /// Plain, staged, feasibility_first, probe_first (default) or horizon.
     pub strategy: Strategy,
     /// Share of the budget the `probe` phase (the full model, `probe_first` only) may run without
     /// a plan before it gives way to the restricted phases, in (0, 1); the probe gets at least

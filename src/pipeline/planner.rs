@@ -60,11 +60,16 @@ pub enum PhaseKind {
     HorizonEffort,
     /// Strategy `horizon`: the model of the longer horizons, with its objective.
     HorizonRest,
+    /// Strategy `horizon`: the restriction's model of one fixed horizon, zero objective.
+    HorizonRestrictedFeasibility,
+    /// Strategy `horizon`: the restriction's model of the least feasible horizon, with its
+    /// objective.
+    HorizonRestricted,
 }
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 7] = [
+    pub const ALL: [PhaseKind; 9] = [
         PhaseKind::Probe,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
@@ -72,6 +77,8 @@ impl PhaseKind {
         PhaseKind::HorizonFeasibility,
         PhaseKind::HorizonEffort,
         PhaseKind::HorizonRest,
+        PhaseKind::HorizonRestrictedFeasibility,
+        PhaseKind::HorizonRestricted,
     ];
 
     /// The phase's name in outcomes, reports and observer calls.
@@ -84,6 +91,8 @@ impl PhaseKind {
             PhaseKind::HorizonFeasibility => "horizon-feasibility",
             PhaseKind::HorizonEffort => "horizon-effort",
             PhaseKind::HorizonRest => "horizon-rest",
+            PhaseKind::HorizonRestrictedFeasibility => "horizon-fixed-chain-feasibility",
+            PhaseKind::HorizonRestricted => "horizon-fixed-chain",
         }
     }
 
@@ -96,19 +105,26 @@ impl PhaseKind {
     /// Whether the phase solves its model with a zero objective: every feasible point is then
     /// optimal, so the solver stops at its first plan.
     pub fn zero_objective(self) -> bool {
-        matches!(self, PhaseKind::Feasibility | PhaseKind::HorizonFeasibility)
+        matches!(
+            self,
+            PhaseKind::Feasibility
+                | PhaseKind::HorizonFeasibility
+                | PhaseKind::HorizonRestrictedFeasibility
+        )
     }
 
     /// What the phase is warm-started with.
     pub fn mip_start(self) -> MipStartRule {
         match self {
-            PhaseKind::Restricted | PhaseKind::Full | PhaseKind::HorizonEffort => {
-                MipStartRule::BestPlan
-            }
+            PhaseKind::Restricted
+            | PhaseKind::Full
+            | PhaseKind::HorizonEffort
+            | PhaseKind::HorizonRestricted => MipStartRule::BestPlan,
             PhaseKind::Probe
             | PhaseKind::Feasibility
             | PhaseKind::HorizonFeasibility
-            | PhaseKind::HorizonRest => MipStartRule::None,
+            | PhaseKind::HorizonRest
+            | PhaseKind::HorizonRestrictedFeasibility => MipStartRule::None,
         }
     }
 }
@@ -390,7 +406,9 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
         | PhaseKind::Full
         | PhaseKind::HorizonFeasibility
         | PhaseKind::HorizonEffort
-        | PhaseKind::HorizonRest => Next::Continue,
+        | PhaseKind::HorizonRest
+        | PhaseKind::HorizonRestrictedFeasibility
+        | PhaseKind::HorizonRestricted => Next::Continue,
     }
 }
 
