@@ -64,6 +64,10 @@ fn assert_expected_optimum(who: &str, name: &str, obj: f64) {
     );
 }
 
+/// Runs the pipeline with a 180 s limit. The tests ask for proven optima, so the limit is a
+/// safety net, not a budget: microlp (no cuts) proves one_relay_wall in the default formulation
+/// (safe between the samples) after about 20 s in a debug build, and more when the machine is
+/// loaded (`docs/measurements.md`).
 fn solve(
     s: &Scenario,
     kind: BackendKind,
@@ -72,7 +76,7 @@ fn solve(
 ) -> rccs::pipeline::PlanOutcome {
     let options = PipelineOptions {
         backend: kind,
-        time_limit: Duration::from_secs(60),
+        time_limit: Duration::from_secs(180),
         formulation,
         strategy,
         ..PipelineOptions::default()
@@ -120,7 +124,7 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 }
 
 /// The pairs `skip` leaves out of the plain solve, through the default pipeline (`probe_first`;
-/// on microlp that is `staged`) with a 10 s limit: verified plans with the proven optimum of
+/// on microlp that is `staged`) with a 30 s limit: verified plans with the proven optimum of
 /// `expected.toml`, also where the backend cannot prove it (microlp reports no bound), so their
 /// status is `optimal` or `feasible`.
 #[test]
@@ -131,9 +135,11 @@ fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
                 continue;
             }
             let s = scenario(name);
+            // microlp reports no bound, so the pipeline always runs to this limit; it is the
+            // budget of a weak backend on a loaded machine, not a claim about its speed.
             let options = PipelineOptions {
                 backend: kind,
-                time_limit: Duration::from_secs(10),
+                time_limit: Duration::from_secs(30),
                 ..PipelineOptions::default()
             };
             let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -607,15 +613,16 @@ fn fixed_chain_portfolio_keeps_the_optimum() {
 
 /// bnb proves one_relay_wall's optimum with the plain solve, deterministically: one worker and a
 /// node limit (the 600 s time limit is only a safety net), so the same tree is searched on every
-/// machine, and its bound and gap are checked. The tree of this test (incumbents from the root
-/// pump, root RINS, restarts with objective-cutoff probing, the tree's RINS; proven after 20 nodes)
-/// is described in `docs/measurements.md`. Before root probing, cuts and restarts the bound stalled
-/// 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified here as the
-/// pipeline does.
+/// machine, and its bound and gap are checked. The tree of the paper's sample-only formulation
+/// (incumbents from the root pump, root RINS, restarts with objective-cutoff probing, the tree's
+/// RINS; proven after 20 nodes) is described in `docs/measurements.md`; the default formulation,
+/// safe between the samples, needs 216 nodes. Before root probing, cuts and restarts the bound
+/// stalled 2.7e-6 below the optimum after thousands of nodes. The plan is decoded and verified
+/// here as the pipeline does.
 #[cfg(feature = "bnb")]
 #[test]
 fn bnb_proves_the_one_relay_wall_optimum_within_a_node_limit() {
-    bnb_proves_one_relay_wall(FormulationOptions::default(), 200);
+    bnb_proves_one_relay_wall(FormulationOptions::default(), 1000);
 }
 
 /// The same with the adjacency heading encoding, whose tree sat on a dual-degenerate LP plateau
