@@ -11,12 +11,18 @@
 //! objective).
 //!
 //! The run:
-//! 1. **Feasibility at fixed horizons** (phase `horizon-feasibility`, zero objective, so each
-//!    solve ends at its first plan): N = N_lo, N_lo + 1, … until one has a plan. Each horizon
-//!    proven infeasible is closed for good; that horizon N* is the least one with a plan (all
-//!    below it are proven infeasible). The loop stops at [`FEASIBILITY_SHARE`] of the time limit.
-//! 2. **Effort at N*** (phase `horizon-effort`): the group [N*, N*] with its objective, warm-started
-//!    with the plan of step 1.
+//! 1. **Feasibility at fixed horizons**: N = N_lo, N_lo + 1, … until one has a plan. At each N a
+//!    quick solve of the mission's slab with a zero objective (phase `horizon-feasibility`,
+//!    [`QUICK_SHARE`] of the limit; presolve often proves a short horizon infeasible at once);
+//!    if it settles nothing, the fixed-chain restriction's slab
+//!    ([`restricted_formulation`], phase
+//!    `horizon-fixed-chain-feasibility`) looks for a plan, and without one the mission's slab
+//!    goes on. Each horizon proven infeasible (by the mission's slab only: the restriction proves
+//!    nothing) is closed for good; N* is the least horizon with a plan (all below it proven
+//!    infeasible). The loop stops at [`FEASIBILITY_SHARE`] of the time limit.
+//! 2. **Effort at N***: the restriction's slab [N*, N*] with its objective (phase
+//!    `horizon-fixed-chain`, as in strategy `staged`), then the mission's (phase
+//!    `horizon-effort`), each warm-started with the best plan.
 //! 3. **Longer horizons** (phase `horizon-rest`): the group [N* + 1, N̄] is solved only while its
 //!    trivial bound N* + 1 + e_lo is below the incumbent; otherwise it is closed by that bound.
 //!
