@@ -87,6 +87,28 @@ fn horizon_decomposition_matches_the_plain_optimum_and_proves_it() {
 }
 
 #[test]
+fn the_restricted_phases_as_a_portfolio_keep_the_optimum() {
+    // corner: N = 3 infeasible, the restriction's slab finds N = 4's plans with two seeds.
+    let s = scenario("corner.toml");
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(120),
+        strategy: Strategy::Horizon,
+        restricted_portfolio: 2,
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).expect("runs");
+    let plain = solve(&s, Strategy::Plain);
+    assert_eq!(out.status, SolveStatus::Optimal);
+    let (obj, reference) = (out.objective.expect("plan"), plain.objective.expect("plan"));
+    assert!(
+        (obj - reference).abs() <= 1e-6 * reference,
+        "{obj} vs {reference}"
+    );
+    assert!(out.bound.expect("bound") <= obj + 1e-9);
+}
+
+#[test]
 fn every_horizon_of_an_unreachable_target_is_proven_infeasible() {
     let s = scenario("unreachable_target.toml");
     let out = solve(&s, Strategy::Horizon);

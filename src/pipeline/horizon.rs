@@ -215,12 +215,25 @@ struct Slabs<'a> {
 }
 
 impl Slabs<'_> {
+    /// The phase's spec: the restriction's phases run as a seed portfolio of
+    /// [`PipelineOptions::restricted_portfolio`] members (as in the staged strategies), the
+    /// mission's as one solve.
     fn spec(&self, kind: PhaseKind, f: &Formulation, budget: Budget) -> PhaseSpec {
+        let restricted = matches!(
+            kind,
+            PhaseKind::HorizonRestrictedFeasibility | PhaseKind::HorizonRestricted
+        );
         PhaseSpec {
             kind,
             formulation: f.options,
             budget,
-            solver: PhaseSolver::Single,
+            solver: if restricted {
+                PhaseSolver::Portfolio {
+                    members: self.options.restricted_portfolio,
+                }
+            } else {
+                PhaseSolver::Single
+            },
             seed: self.options.seed,
             mip_start: kind.mip_start(),
         }
