@@ -236,6 +236,8 @@ impl Slabs<'_> {
             },
             seed: self.options.seed,
             mip_start: kind.mip_start(),
+            max_binaries: None,
+            min_binaries: None,
         }
     }
 

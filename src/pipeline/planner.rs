@@ -65,12 +65,16 @@ pub enum PhaseKind {
     /// Strategy `horizon`: the restriction's model of the least feasible horizon, with its
     /// objective.
     HorizonRestricted,
+    /// The receding-horizon planner ([`super::receding`]): windows of the requested formulation's
+    /// families, not one model.
+    Receding,
 }
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 9] = [
+    pub const ALL: [PhaseKind; 10] = [
         PhaseKind::Probe,
+        PhaseKind::Receding,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
         PhaseKind::Full,
@@ -93,6 +97,7 @@ impl PhaseKind {
             PhaseKind::HorizonRest => "horizon-rest",
             PhaseKind::HorizonRestrictedFeasibility => "horizon-fixed-chain-feasibility",
             PhaseKind::HorizonRestricted => "horizon-fixed-chain",
+            PhaseKind::Receding => "receding",
         }
     }
 
@@ -122,6 +127,7 @@ impl PhaseKind {
             | PhaseKind::HorizonRestricted => MipStartRule::BestPlan,
             PhaseKind::Probe
             | PhaseKind::Feasibility
+            | PhaseKind::Receding
             | PhaseKind::HorizonFeasibility
             | PhaseKind::HorizonRest
             | PhaseKind::HorizonRestrictedFeasibility => MipStartRule::None,
@@ -254,6 +260,11 @@ pub struct PhaseSpec {
     pub seed: u64,
     /// What it is warm-started with.
     pub mip_start: MipStartRule,
+    /// The phase runs only when the full model has at most this many binaries (`None`: always).
+    pub max_binaries: Option<usize>,
+    /// The phase runs only when the full model has more than this many binaries (`None`:
+    /// always).
+    pub min_binaries: Option<usize>,
 }
 
 impl PhaseSpec {
@@ -292,6 +303,13 @@ impl PhasePlan {
     ///   the backend, `staged` elsewhere;
     /// - `probe_first`: `probe`, then `feasibility_first`'s phases, where the backend can be
     ///   stopped while it solves; `feasibility_first` elsewhere;
+    /// - `receding`: `receding`;
+    /// - `receding_first`: where the backend can be stopped, `probe_first`'s phases for a full
+    ///   model of at most [`PipelineOptions::probe_max_binaries`] binaries
+    ///   ([`PhaseSpec::max_binaries`]) and `receding`, then `feasibility_first`'s phases for a
+    ///   larger one ([`PhaseSpec::min_binaries`]); elsewhere `receding`, then
+    ///   `feasibility_first`'s phases. A receding plan skips the restricted phases to `full`
+    ///   ([`next_after`]);
     /// - `horizon`: not a sequence of phases over one model ([`run_pipeline`](super::run_pipeline)
     ///   runs [`super::horizon`]); as a phase plan it is `plain`.
     ///
@@ -312,27 +330,59 @@ impl PhasePlan {
             },
             seed: options.seed,
             mip_start: kind.mip_start(),
+            max_binaries: None,
+            min_binaries: None,
         };
         let feasibility_budget = Budget::Shares {
             end_share: options.feasibility_share.min(1.0 - options.full_reserve),
             soft_share: 0.0,
         };
         let mut phases = Vec::new();
-        if options.strategy == Strategy::ProbeFirst && traits.honours_stop_requests {
+        let probes = matches!(
+            options.strategy,
+            Strategy::ProbeFirst | Strategy::RecedingFirst
+        );
+        if probes && traits.honours_stop_requests {
             let give_up_after = options
                 .time_limit
                 .mul_f64(options.probe_share)
                 .max(options.probe_at_least)
                 .min(options.time_limit);
-            phases.push(spec(
+            let mut probe = spec(
                 PhaseKind::Probe,
                 requested,
                 Budget::GiveUpWithoutPlan { give_up_after },
-            ));
+            );
+            if options.strategy == Strategy::RecedingFirst {
+                probe.max_binaries = Some(options.probe_max_binaries);
+            }
+            phases.push(probe);
+        }
+        match options.strategy {
+            Strategy::Receding => {
+                phases.push(spec(PhaseKind::Receding, requested, Budget::Remaining));
+                return PhasePlan { phases };
+            }
+            Strategy::RecedingFirst => {
+                let mut receding = spec(
+                    PhaseKind::Receding,
+                    requested,
+                    Budget::Shares {
+                        end_share: 1.0 - options.full_reserve,
+                        soft_share: 0.0,
+                    },
+                );
+                if traits.honours_stop_requests {
+                    // A model the probe gets is left to probe_first's phases.
+                    receding.min_binaries = Some(options.probe_max_binaries);
+                }
+                phases.push(receding);
+            }
+            _ => {}
         }
         let feasibility_first = matches!(
             options.strategy,
-            Strategy::FeasibilityFirst | Strategy::ProbeFirst
+            Strategy::FeasibilityFirst | Strategy::ProbeFirst | Strategy::RecedingFirst
         ) && traits.zero_objective_speeds_feasibility;
         if options.strategy.is_staged() && requested.chain == ChainMode::Free {
             let restricted = restricted_formulation(&requested);
@@ -365,8 +415,8 @@ impl PhasePlan {
 pub enum Next {
     /// The next phase of the plan.
     Continue,
-    /// The restriction was proved infeasible: skip the restricted phases, go on with the full
-    /// model.
+    /// Skip the restricted phases, go on with the full model: the restriction was proved
+    /// infeasible, or the receding planner has a plan.
     SkipRestricted,
     /// The plan is done: the phase settled the model or ran as the final one.
     Finish,
@@ -378,7 +428,8 @@ pub enum Next {
 /// A probe that did not give up ran to the end of the budget or settled the model: it was the
 /// final phase; one that gave up but proved something (optimal, infeasible, unbounded) ends the
 /// plan too. A feasibility phase that proves the restriction infeasible skips the other
-/// restricted phases.
+/// restricted phases; so does a receding phase with a plan (status `feasible`): the full model
+/// takes it as its MIP start.
 ///
 /// ```
 /// use rccs::backends::SolveStatus;
@@ -401,9 +452,11 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
             }
         }
         PhaseKind::Feasibility if status == SolveStatus::Infeasible => Next::SkipRestricted,
+        PhaseKind::Receding if status == SolveStatus::Feasible => Next::SkipRestricted,
         PhaseKind::Feasibility
         | PhaseKind::Restricted
         | PhaseKind::Full
+        | PhaseKind::Receding
         | PhaseKind::HorizonFeasibility
         | PhaseKind::HorizonEffort
         | PhaseKind::HorizonRest
@@ -464,6 +517,49 @@ mod tests {
             ["probe", "fixed-chain", "full"]
         );
         assert_eq!(names(Strategy::ProbeFirst, CBC), ["fixed-chain", "full"]);
+        for traits in [HIGHS, BNB, CBC] {
+            assert_eq!(names(Strategy::Receding, traits), ["receding"]);
+        }
+        assert_eq!(
+            names(Strategy::RecedingFirst, HIGHS),
+            ["probe", "receding", "feasibility", "fixed-chain", "full"]
+        );
+        assert_eq!(
+            names(Strategy::RecedingFirst, CBC),
+            ["receding", "fixed-chain", "full"]
+        );
+    }
+
+    #[test]
+    fn receding_first_leaves_small_models_to_the_probe() {
+        // Where the backend can be stopped, a full model of at most probe_max_binaries binaries
+        // gets probe_first's phases, a larger one the receding planner instead of the probe.
+        let o = options(Strategy::RecedingFirst);
+        let plan = PhasePlan::new(&o, HIGHS);
+        let most = Some(o.probe_max_binaries);
+        assert_eq!(
+            (plan.phases[0].max_binaries, plan.phases[0].min_binaries),
+            (most, None)
+        );
+        assert_eq!(
+            (plan.phases[1].kind, plan.phases[1].min_binaries),
+            (PhaseKind::Receding, most)
+        );
+        assert!(plan.phases[2..]
+            .iter()
+            .all(|p| p.max_binaries.is_none() && p.min_binaries.is_none()));
+        // Without a probe the receding planner always runs.
+        let plan = PhasePlan::new(&o, CBC);
+        assert!(plan.phases.iter().all(|p| p.min_binaries.is_none()));
+        // A receding plan skips the restricted phases.
+        assert_eq!(
+            next_after(PhaseKind::Receding, SolveStatus::Feasible, false),
+            Next::SkipRestricted
+        );
+        assert_eq!(
+            next_after(PhaseKind::Receding, SolveStatus::NoSolution, false),
+            Next::Continue
+        );
     }
 
     #[test]

@@ -454,8 +454,9 @@ pub struct FormulationOptions {
     pub cone: ConeEncoding,
     /// One-hot or logarithmic heading binaries (see [`dynamics`](super::dynamics)).
     pub heading_binaries: HeadingBinaries,
-    /// Bound positions, speeds and displacements by what a robot starting at rest can reach by
-    /// each step (valid bounds: no plan is cut; they shrink the big-M constants of early steps).
+    /// Bound positions, speeds and displacements by what a robot can reach by each step from its
+    /// initial speed (valid bounds: no plan is cut; they shrink the big-M constants of early
+    /// steps).
     pub reach_bounds: bool,
 }
 

@@ -24,7 +24,7 @@
 //! - **leads** ([`add_leads`], added by `dynamics` when the options need them): ℓ_x(i,k), ℓ_y(i,k)
 //!   continuous, |ℓ| ≤ (T/2)·ξ_max, with `ℓ_x − (T/2)cos ψ_g·ξ(k) = 0` and
 //!   `ℓ_y − (T/2)sin ψ_g·ξ(k) = 0` when `b_ori(i,k,g) = 1` (like the dynamics rows); 0 for the base
-//!   and at k = 0 (every robot starts at rest). They also give the positions at kT + Δt exactly
+//!   and fixed at k = 0 (0 when the robot starts at rest, as every robot of a scenario does). They also give the positions at kT + Δt exactly
 //!   ([`window_point`]), which the light-cone and line-of-sight rows of
 //!   [`super::LinkWindow::Rotation`] use.
 //! - the region: the free region is convex, so a segment whose ends are inside lies inside; the
@@ -272,7 +272,8 @@ impl ConstraintFamily for SweptCollision {
 
 /// Adds the leads ℓ(i, k) = (T/2)·ξ(k)·(cos ψ(k), sin ψ(k)) of every agent and step k in 0..N̄ to
 /// the model, tagged with `family`, and records them in [`Variables::lead`]: continuous,
-/// |ℓ| ≤ (T/2)·ξ_max (0 for the base and at k = 0), with `ℓ_x − (T/2)cos ψ_g·ξ(k) = 0` and
+/// |ℓ| ≤ (T/2)·ξ_max (0 for the base; fixed at k = 0, to 0 from rest or to the
+/// [`InitialState`](super::InitialState)'s speed along the initial heading), with `ℓ_x − (T/2)cos ψ_g·ξ(k) = 0` and
 /// `ℓ_y − (T/2)sin ψ_g·ξ(k) = 0` when `b_ori(i,k,g) = 1`. `dynamics` calls it when the options
 /// need leads ([`super::FormulationOptions::needs_leads`]); [`SweptCollision`] when no family has.
 pub fn add_leads(
@@ -291,17 +292,25 @@ pub fn add_leads(
         let mut row = Vec::with_capacity(v.steps);
         for k in 0..v.steps {
             let bound = if i == base || k == 0 { 0.0 } else { lead_max };
+            // At k = 0 the lead is data: (T/2)·ξ(0)·(cos ψ(0), sin ψ(0)), 0 from rest.
+            let (cx, cy) = if i != base && k == 0 {
+                let l0 = half_t * v.initial_speed.get(i).copied().unwrap_or(0.0);
+                let psi = s.heading_angle(s.agents[i].heading_index);
+                (clean(l0 * psi.cos()), clean(l0 * psi.sin()))
+            } else {
+                (0.0, 0.0)
+            };
             let lx = b.add_var(
                 format!("lead_x_{i}_{k}"),
-                -bound,
-                bound,
+                cx - bound,
+                cx + bound,
                 VarKind::Continuous,
                 family,
             );
             let ly = b.add_var(
                 format!("lead_y_{i}_{k}"),
-                -bound,
-                bound,
+                cy - bound,
+                cy + bound,
                 VarKind::Continuous,
                 family,
             );
