@@ -338,7 +338,10 @@ impl ConstraintFamily for Dynamics {
                     (v0, v0)
                 } else if tight {
                     // Never below ξ_min: an infeasible speed window stays the rows' business.
-                    (p.speed_min, vmax[k].max(p.speed_min))
+                    (
+                        p.speed_min,
+                        vmax.get(k).map_or(p.speed_max, |&m| m.max(p.speed_min)),
+                    )
                 } else {
                     (p.speed_min, p.speed_max)
                 };
