@@ -53,6 +53,18 @@ pub enum PhaseKind {
     Restricted,
     /// The requested formulation.
     Full,
+    /// Strategy `horizon`: the model of one fixed horizon with a zero objective
+    /// ([`super::horizon`]).
+    HorizonFeasibility,
+    /// Strategy `horizon`: the model of the least feasible horizon, with its objective.
+    HorizonEffort,
+    /// Strategy `horizon`: the model of the longer horizons, with its objective.
+    HorizonRest,
+    /// Strategy `horizon`: the restriction's model of one fixed horizon, zero objective.
+    HorizonRestrictedFeasibility,
+    /// Strategy `horizon`: the restriction's model of the least feasible horizon, with its
+    /// objective.
+    HorizonRestricted,
     /// The receding-horizon planner ([`super::receding`]): windows of the requested formulation's
     /// families, not one model.
     Receding,
@@ -60,12 +72,17 @@ pub enum PhaseKind {
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 5] = [
+    pub const ALL: [PhaseKind; 10] = [
         PhaseKind::Probe,
         PhaseKind::Receding,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
         PhaseKind::Full,
+        PhaseKind::HorizonFeasibility,
+        PhaseKind::HorizonEffort,
+        PhaseKind::HorizonRest,
+        PhaseKind::HorizonRestrictedFeasibility,
+        PhaseKind::HorizonRestricted,
     ];
 
     /// The phase's name in outcomes, reports and observer calls.
@@ -75,6 +92,11 @@ impl PhaseKind {
             PhaseKind::Feasibility => "feasibility",
             PhaseKind::Restricted => "fixed-chain",
             PhaseKind::Full => "full",
+            PhaseKind::HorizonFeasibility => "horizon-feasibility",
+            PhaseKind::HorizonEffort => "horizon-effort",
+            PhaseKind::HorizonRest => "horizon-rest",
+            PhaseKind::HorizonRestrictedFeasibility => "horizon-fixed-chain-feasibility",
+            PhaseKind::HorizonRestricted => "horizon-fixed-chain",
             PhaseKind::Receding => "receding",
         }
     }
@@ -88,14 +110,27 @@ impl PhaseKind {
     /// Whether the phase solves its model with a zero objective: every feasible point is then
     /// optimal, so the solver stops at its first plan.
     pub fn zero_objective(self) -> bool {
-        self == PhaseKind::Feasibility
+        matches!(
+            self,
+            PhaseKind::Feasibility
+                | PhaseKind::HorizonFeasibility
+                | PhaseKind::HorizonRestrictedFeasibility
+        )
     }
 
     /// What the phase is warm-started with.
     pub fn mip_start(self) -> MipStartRule {
         match self {
-            PhaseKind::Restricted | PhaseKind::Full => MipStartRule::BestPlan,
-            PhaseKind::Probe | PhaseKind::Feasibility | PhaseKind::Receding => MipStartRule::None,
+            PhaseKind::Restricted
+            | PhaseKind::Full
+            | PhaseKind::HorizonEffort
+            | PhaseKind::HorizonRestricted => MipStartRule::BestPlan,
+            PhaseKind::Probe
+            | PhaseKind::Feasibility
+            | PhaseKind::Receding
+            | PhaseKind::HorizonFeasibility
+            | PhaseKind::HorizonRest
+            | PhaseKind::HorizonRestrictedFeasibility => MipStartRule::None,
         }
     }
 }
@@ -274,7 +309,9 @@ impl PhasePlan {
     ///   ([`PhaseSpec::max_binaries`]) and `receding`, then `feasibility_first`'s phases for a
     ///   larger one ([`PhaseSpec::min_binaries`]); elsewhere `receding`, then
     ///   `feasibility_first`'s phases. A receding plan skips the restricted phases to `full`
-    ///   ([`next_after`]).
+    ///   ([`next_after`]);
+    /// - `horizon`: not a sequence of phases over one model ([`run_pipeline`](super::run_pipeline)
+    ///   runs [`super::horizon`]); as a phase plan it is `plain`.
     ///
     /// A requested fixed chain is its own restriction: there is no `fixed-chain` phase, and the
     /// feasibility phase (where it runs) solves the requested model with a zero objective.
@@ -416,9 +453,15 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
         }
         PhaseKind::Feasibility if status == SolveStatus::Infeasible => Next::SkipRestricted,
         PhaseKind::Receding if status == SolveStatus::Feasible => Next::SkipRestricted,
-        PhaseKind::Feasibility | PhaseKind::Restricted | PhaseKind::Full | PhaseKind::Receding => {
-            Next::Continue
-        }
+        PhaseKind::Feasibility
+        | PhaseKind::Restricted
+        | PhaseKind::Full
+        | PhaseKind::Receding
+        | PhaseKind::HorizonFeasibility
+        | PhaseKind::HorizonEffort
+        | PhaseKind::HorizonRest
+        | PhaseKind::HorizonRestrictedFeasibility
+        | PhaseKind::HorizonRestricted => Next::Continue,
     }
 }
 

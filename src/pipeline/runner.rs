@@ -220,7 +220,7 @@ pub(super) fn run_phase(
             formulation,
             verify: &options.verify,
             prior_best: tracker.best_objective(),
-            feasibility: spec.kind == PhaseKind::Feasibility,
+            feasibility: spec.kind.zero_objective(),
             limits,
         },
     );
@@ -362,6 +362,18 @@ impl Tracker {
         self.best_plan().map(|p| p.objective)
     }
 
+    /// Adds a trace point with a bound that a strategy of its own proved (`+∞` is left out).
+    pub(super) fn push_bound(&mut self, time_s: f64, bound: f64, phase: &str) {
+        if bound.is_finite() {
+            self.trace.push(PipelineTracePoint {
+                time_s,
+                incumbent: self.best_objective(),
+                bound: Some(bound),
+                phase: phase.to_string(),
+            });
+        }
+    }
+
     /// Keeps `plan` if it improves on the best verified plan.
     fn offer(&mut self, plan: Plan, check: VerifyReport) -> bool {
         let better = improves(plan.objective, self.best_objective());
@@ -382,7 +394,7 @@ impl Tracker {
         run: PhaseRun,
     ) {
         let name = spec.name();
-        let feasibility = spec.kind == PhaseKind::Feasibility;
+        let feasibility = spec.kind.zero_objective();
         let offset_s = run.offset_s;
         let report = run.report;
         let mut incumbents = run.incumbents;
@@ -524,6 +536,7 @@ impl Tracker {
             verification: self.best.map(|(_, v)| v),
             rejected: self.rejected,
             receding: self.receding,
+            horizon_proof: None,
         }
     }
 }

@@ -2,9 +2,10 @@
 
 use clap::Args;
 use rccs::backends::{BackendKind, Verbosity};
+use rccs::formulation::cone::ConeEncoding;
 use rccs::formulation::{
-    ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
-    NoFacingEncoding,
+    ChainMode, CollisionEncoding, DynamicsEncoding, FormulationOptions, HeadingBinaries,
+    HeadingEncoding, LinkWindow, LosEncoding, NoFacingEncoding,
 };
 use rccs::scenario::Scenario;
 use std::time::Duration;
@@ -87,10 +88,27 @@ pub struct FormulationArgs {
     /// Default: the scenario's `[formulation]`, else free.
     #[arg(long, value_name = "MODE")]
     pub chain: Option<ChainMode>,
-    /// Heading increments: wrap (the paper's) or adjacency (tighter, no wrap binaries).
+    /// Heading increments: wrap (the paper's), adjacency (tighter, no wrap binaries) or flow
+    /// (transitions as a network flow: the ideal formulation of the heading sequence).
     /// Default: the scenario's `[formulation]`, else wrap.
     #[arg(long, value_name = "ENC")]
     pub heading: Option<HeadingEncoding>,
+    /// Position update per heading: big_m (indicator rows) or hull (one displacement per heading).
+    /// Default: the scenario's `[formulation]`, else big_m.
+    #[arg(long, value_name = "ENC")]
+    pub dynamics: Option<DynamicsEncoding>,
+    /// Light-cone rows: big_m (indicator rows) or hull (receiver position split per heading).
+    /// Default: the scenario's `[formulation]`, else big_m.
+    #[arg(long, value_name = "ENC")]
+    pub cone: Option<ConeEncoding>,
+    /// Heading binaries: one_hot (n_ψ per robot and step) or log (⌈log₂ n_ψ⌉, Gray code).
+    /// Default: the scenario's `[formulation]`, else one_hot.
+    #[arg(long, value_name = "ENC")]
+    pub heading_binaries: Option<HeadingBinaries>,
+    /// Bound positions, speeds and step lengths by what a robot starting at rest can reach
+    /// (valid bounds, no plan is cut). Default: the scenario's `[formulation]`, else off.
+    #[arg(long)]
+    pub reach_bounds: bool,
     /// No-facing rule: compact (default) or paper (one set of binaries per heading).
     /// Default: the scenario's `[formulation]`, else compact.
     #[arg(long = "no-facing", value_name = "ENC")]
@@ -120,6 +138,10 @@ impl FormulationArgs {
             heading: self.heading.unwrap_or(file.heading),
             collision: self.collision.unwrap_or(file.collision),
             links: self.links.unwrap_or(file.links),
+            dynamics: self.dynamics.unwrap_or(file.dynamics),
+            cone: self.cone.unwrap_or(file.cone),
+            heading_binaries: self.heading_binaries.unwrap_or(file.heading_binaries),
+            reach_bounds: self.reach_bounds || file.reach_bounds,
         }
     }
 }
@@ -158,7 +180,7 @@ mod tests {
         assert_eq!(cli.f.los, Some(LosEncoding::SeparatingLines));
         assert_eq!(
             describe_formulation(&cli.f.options(&paper)),
-            "los separating_lines, chain fixed, heading adjacency, no-facing paper, collision segments, links rotation"
+            "los separating_lines, chain fixed, heading adjacency, no-facing paper, collision segments, links rotation, dynamics big_m, cone big_m, heading binaries one_hot"
         );
         // The paper's rows at the sample instants only.
         let cli = Cli::try_parse_from(["rccs", "--collision", "samples", "--links", "Samples"])
@@ -170,6 +192,25 @@ mod tests {
         );
         assert!(Cli::try_parse_from(["rccs", "--collision", "swept"]).is_err());
         assert!(Cli::try_parse_from(["rccs", "--links", "always"]).is_err());
+        let cli = Cli::try_parse_from([
+            "rccs",
+            "--heading",
+            "flow",
+            "--dynamics",
+            "hull",
+            "--cone",
+            "hull",
+            "--heading-binaries",
+            "log",
+            "--reach-bounds",
+        ])
+        .expect("ideal-formulation flags");
+        assert_eq!(
+            cli.f.options(&paper).to_string(),
+            "los separating_lines, chain free, heading flow, no-facing compact, collision segments, \
+             links rotation, dynamics hull, cone hull, heading binaries log, reach bounds"
+        );
+        assert!(Cli::try_parse_from(["rccs", "--dynamics", "convex"]).is_err());
         let cli = Cli::try_parse_from(["rccs", "--los", "sampled:3"]).expect("sampled:3");
         assert_eq!(cli.f.los, Some(LosEncoding::Sampled { points: 3 }));
         // Flags override the scenario's [formulation] entry by entry.
@@ -181,7 +222,7 @@ mod tests {
         });
         assert_eq!(
             cli.f.options(&carrying).to_string(),
-            "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation"
+            "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation, dynamics big_m, cone big_m, heading binaries one_hot"
         );
         let none = Cli::try_parse_from(["rccs"]).expect("no flags");
         assert_eq!(none.f.options(&carrying), carrying.formulation.unwrap());
@@ -194,7 +235,8 @@ mod tests {
                 "(expected separating_lines, faces or sampled:N)",
             ),
             ("--chain", "loose", "(expected free or fixed)"),
-            ("--heading", "north", "(expected wrap or adjacency)"),
+            ("--heading", "north", "(expected wrap, adjacency or flow)"),
+            ("--dynamics", "convex", "(expected big_m or hull)"),
             ("--no-facing", "front", "(expected compact or paper)"),
         ] {
             let err = Cli::try_parse_from(["rccs", flag, value])

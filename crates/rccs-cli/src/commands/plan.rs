@@ -38,7 +38,9 @@ pub struct PlanArgs {
     /// only if it has no plan after the probe share of the limit; receding: the receding-horizon
     /// planner alone (windows of a few steps, the first ones committed); receding_first: the
     /// receding-horizon plan first, then the full model warm-started with it (a full model of at
-    /// most 1000 binaries gets probe_first instead).
+    /// most 1000 binaries gets probe_first instead); horizon: feasibility at fixed horizons N from
+    /// the earliest up, then the effort at the least feasible N, with the proof (which horizons
+    /// are infeasible) in the report.
     #[arg(long, value_name = "S", default_value = "receding_first")]
     pub strategy: Strategy,
     /// Receding horizon: the steps of a window.

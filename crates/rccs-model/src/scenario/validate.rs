@@ -823,6 +823,10 @@ fn validate_formulation(
         heading,
         collision,
         links,
+        dynamics,
+        cone,
+        heading_binaries,
+        reach_bounds,
     } = f.get_ref();
     let d = FormulationOptions::default();
     let o = FormulationOptions {
@@ -832,6 +836,14 @@ fn validate_formulation(
         heading: heading.as_ref().map_or(d.heading, |v| *v.get_ref()),
         collision: collision.as_ref().map_or(d.collision, |v| *v.get_ref()),
         links: links.as_ref().map_or(d.links, |v| *v.get_ref()),
+        dynamics: dynamics.as_ref().map_or(d.dynamics, |v| *v.get_ref()),
+        cone: cone.as_ref().map_or(d.cone, |v| *v.get_ref()),
+        heading_binaries: heading_binaries
+            .as_ref()
+            .map_or(d.heading_binaries, |v| *v.get_ref()),
+        reach_bounds: reach_bounds
+            .as_ref()
+            .map_or(d.reach_bounds, |v| *v.get_ref()),
     };
     if let (LosEncoding::Sampled { points: 0 }, Some(v)) = (o.los, los) {
         return cx.fail(
@@ -1125,6 +1137,10 @@ pub(crate) fn to_file(s: &Scenario) -> ScenarioFile {
                 heading: Some(unspanned(o.heading)),
                 collision: Some(unspanned(o.collision)),
                 links: Some(unspanned(o.links)),
+                dynamics: Some(unspanned(o.dynamics)),
+                cone: Some(unspanned(o.cone)),
+                heading_binaries: Some(unspanned(o.heading_binaries)),
+                reach_bounds: Some(unspanned(o.reach_bounds)),
             })
         }),
     }
