@@ -26,6 +26,10 @@ pub enum Strategy {
     /// On backends that cannot be stopped while solving
     /// ([`rccs_backends::Backend::honours_stop_requests`]) it is `feasibility_first`.
     ProbeFirst,
+    /// Decomposition by the mission horizon N ([`super::horizon`]): feasibility at fixed horizons
+    /// from the earliest up, the effort at the least feasible one, longer horizons only while
+    /// they could hold a better plan; the bound is the minimum over the groups of horizons.
+    Horizon,
     /// The receding-horizon planner alone (phase `receding`, see [`super::receding`]): windows of
     /// a few steps of the full model's families, the first steps of each committed; it ends with
     /// its plan. No bound.
@@ -43,17 +47,18 @@ pub enum Strategy {
 
 impl Strategy {
     /// Every strategy, in the order of [`Strategy::as_str`]'s list.
-    pub const ALL: [Strategy; 6] = [
+    pub const ALL: [Strategy; 7] = [
         Strategy::Plain,
         Strategy::Staged,
         Strategy::FeasibilityFirst,
         Strategy::ProbeFirst,
         Strategy::Receding,
         Strategy::RecedingFirst,
+        Strategy::Horizon,
     ];
 
     /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`,
-    /// `probe_first`, `receding`, `receding_first`).
+    /// `probe_first`, `receding`, `receding_first`, `horizon`).
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Plain => "plain",
@@ -62,12 +67,16 @@ impl Strategy {
             Strategy::ProbeFirst => "probe_first",
             Strategy::Receding => "receding",
             Strategy::RecedingFirst => "receding_first",
+            Strategy::Horizon => "horizon",
         }
     }
 
     /// Whether the strategy may run restricted (fixed-chain) phases before the full model.
     pub fn is_staged(self) -> bool {
-        !matches!(self, Strategy::Plain | Strategy::Receding)
+        !matches!(
+            self,
+            Strategy::Plain | Strategy::Receding | Strategy::Horizon
+        )
     }
 
     /// Whether the strategy runs the receding-horizon planner.
@@ -92,7 +101,7 @@ impl std::str::FromStr for Strategy {
     /// assert_eq!("probe_first".parse::<Strategy>(), Ok(Strategy::ProbeFirst));
     /// assert_eq!("receding-first".parse::<Strategy>(), Ok(Strategy::RecedingFirst));
     /// let err = "fast".parse::<Strategy>().unwrap_err();
-    /// assert!(err.contains("plain, staged, feasibility_first, probe_first, receding or receding_first"));
+    /// assert!(err.contains("plain, staged, feasibility_first, probe_first, receding, receding_first or horizon"));
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
@@ -102,8 +111,9 @@ impl std::str::FromStr for Strategy {
             "probe_first" | "probe-first" => Ok(Strategy::ProbeFirst),
             "receding" => Ok(Strategy::Receding),
             "receding_first" | "receding-first" => Ok(Strategy::RecedingFirst),
+            "horizon" => Ok(Strategy::Horizon),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first, receding or receding_first)"
+                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first, receding, receding_first or horizon)"
             )),
         }
     }
@@ -124,7 +134,8 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain, staged, feasibility_first, probe_first, receding or receding_first (default).
+    /// Plain, staged, feasibility_first, probe_first, receding, receding_first (default) or
+    /// horizon.
     pub strategy: Strategy,
     /// The receding-horizon planner's options (`receding`, `receding_first`).
     pub receding: RecedingOptions,

@@ -97,6 +97,7 @@ pub mod targets;
 pub mod window;
 
 pub use decode::EncodeError;
+pub use dynamics::{DynamicsEncoding, HeadingBinaries};
 pub use family::{
     Assignment, ConstraintFamily, DecodeContext, FamilySet, FamilySetError, FormulationContext,
     InitialCheck,
@@ -169,18 +170,29 @@ pub struct Variables {
     pub accel: Vec<Vec<VarId>>,
     /// Displacements σ, `[i][k]` (inputs).
     pub disp: Vec<Vec<VarId>>,
+    /// Displacements per heading `(g, σ_g)`, `[i][k]` ([`DynamicsEncoding::Hull`] only: empty with
+    /// big-M dynamics; an empty list for the static base).
+    pub disp_heading: Vec<Vec<Vec<(usize, VarId)>>>,
     /// Position increments x(k+1) − x(k), `[i][k]`.
     pub dx: Vec<Vec<VarId>>,
     /// Position increments y(k+1) − y(k), `[i][k]`.
     pub dy: Vec<Vec<VarId>>,
-    /// Heading one-hot binaries b_ori, `[i][k][g]`.
+    /// Heading one-hot binaries b_ori, `[i][k][g]` (continuous with [`HeadingBinaries::Log`], except
+    /// where the heading is fixed).
     pub heading: Vec<Vec<Vec<VarId>>>,
-    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Gray-code bits of the heading, `[i][k][l]` ([`HeadingBinaries::Log`] only; empty where the
+    /// heading is fixed).
+    pub heading_code: Vec<Vec<Vec<VarId>>>,
+    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub psi: Vec<Vec<VarId>>,
-    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub dpsi: Vec<Vec<VarId>>,
-    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub wrap: Vec<Vec<(VarId, VarId)>>,
+    /// Heading transitions `(g, g', z(k,g,g'))`, `[i][k]` ([`HeadingEncoding::Flow`] only).
+    pub heading_arcs: Vec<Vec<Vec<(usize, usize, VarId)>>>,
+    /// The split receiver positions per link ([`cone::ConeEncoding::Hull`] only), keyed like `link`.
+    pub cone_split: BTreeMap<(usize, usize), Vec<cone::ConeSplit>>,
     /// Link binaries b_con(i→j), per step, keyed by `(transmitter, receiver)`.
     pub link: BTreeMap<(usize, usize), Vec<VarId>>,
     /// Target visit binaries b_tar, `[e][k]` (`None` where a visit is impossible and no column exists).
