@@ -3,7 +3,7 @@
 
 use super::receding::RecedingOptions;
 use rccs_backends::{BackendError, BackendKind, Verbosity};
-use rccs_model::formulation::{FormulationError, FormulationOptions};
+use rccs_model::formulation::{FormulationError, FormulationOptions, ModelSizeLimit};
 use rccs_model::verify::VerifyOptions;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -169,6 +169,20 @@ pub struct PipelineOptions {
     pub verify: VerifyOptions,
     /// Solver log verbosity.
     pub verbosity: Verbosity,
+    /// Branch-and-bound nodes the whole run may use (`--node-limit`): each phase's solver gets
+    /// what the earlier phases left (a seed portfolio's members each get it), and once it is used
+    /// up the run ends with [`StopReason::NodeLimit`](super::StopReason::NodeLimit). `None`
+    /// (default): no limit. Backends without node limits refuse it
+    /// ([`rccs_backends::BackendError::Unsupported`]).
+    pub node_limit: Option<u64>,
+    /// Bound in bytes on each solve's search memory ([`rccs_backends::SolveOptions::memory_limit`],
+    /// `--memory-limit`; bnb only, others refuse it). `None` (default): no bound.
+    pub memory_limit: Option<u64>,
+    /// The largest model the run may build (`--model-limit`): a scenario whose full model would
+    /// be larger is refused before it is built ([`FamilySet::formulate_within`]
+    /// (rccs_model::formulation::FamilySet::formulate_within),
+    /// [`FormulationError::TooLarge`](rccs_model::formulation::FormulationError::TooLarge)).
+    pub model_limit: ModelSizeLimit,
 }
 
 impl Default for PipelineOptions {
@@ -191,6 +205,9 @@ impl Default for PipelineOptions {
             restricted_portfolio: 1,
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
+            node_limit: None,
+            memory_limit: None,
+            model_limit: ModelSizeLimit::default(),
         }
     }
 }

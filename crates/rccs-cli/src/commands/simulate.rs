@@ -3,6 +3,7 @@
 use crate::commands::{load_scenario, safe_dir_name};
 use crate::exit::{CliError, Exit, OrExit};
 use clap::Args;
+use rccs::files::write_atomic;
 use rccs::plan::Plan;
 use rccs::render::{chain_svg, error_histogram_svg, tracking_svg};
 use rccs::scenario::Scenario;
@@ -125,8 +126,9 @@ pub const OUTPUT_FILES: [&str; 5] = [
     "error_histogram.svg",
 ];
 
+/// Writes one output file atomically ([`write_atomic`]: a temporary file renamed into place).
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).or_exit_with(Exit::Internal, || {
+    write_atomic(path, text.as_bytes()).or_exit_with(Exit::Internal, || {
         format!("cannot write {}", path.display())
     })
 }
