@@ -49,6 +49,16 @@
 //! Progress goes to a [`PipelineObserver`] (no-op by default): phase starts and every solver event,
 //! with times measured from the start of the pipeline.
 //!
+//! # Stopping early
+//!
+//! [`PipelineObserver::stop_requested`] is polled while a backend that honours stop requests
+//! solves (HiGHS, bnb: the solve ends at once), and before and after every phase (CBC and
+//! microlp cannot be stopped while they solve: their running phase ends at its own limit, and no
+//! phase follows). The run then ends as a limit would end it, with everything found so far and
+//! [`PlanOutcome::stop_reason`] `interrupted`. A node budget
+//! ([`PipelineOptions::node_limit`]) is shared by the phases; once used up the run ends with
+//! stop reason `node_limit`.
+//!
 //! # Layout
 //!
 //! - [`options`]: [`Strategy`], [`PipelineOptions`] (and their validation), [`PipelineError`];
@@ -59,7 +69,8 @@
 //!   full model, the incumbents and the trace;
 //! - [`outcome`]: the serialisable [`PlanOutcome`] and [`PlanSettings`] that `rccs plan` and
 //!   `rccs-bench` embed;
-//! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it.
+//! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it;
+//! - [`horizon`]: strategy `horizon`, the decomposition by the mission horizon N and its proof.
 //!
 //! A new strategy that is a sequence of phases over the scenario is a [`Strategy`] variant and a
 //! branch of [`planner::PhasePlan::new`]. One that changes the problem it solves (a receding
@@ -77,6 +88,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod horizon;
 pub mod observer;
 pub mod options;
 pub mod outcome;
@@ -88,7 +100,7 @@ pub use observer::PipelineObserver;
 pub use options::{check_share, PipelineError, PipelineOptions, ShareError, Strategy};
 pub use outcome::{
     IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint, PlanOutcome, PlanSettings,
-    ViolationRecord,
+    StopReason, ViolationRecord,
 };
 pub use planner::is_full_model_phase;
 
@@ -107,6 +119,9 @@ pub fn run_pipeline(
     options.validate()?;
     let start = Instant::now();
     let backend = options.backend.backend();
+    if options.strategy == Strategy::Horizon {
+        return horizon::run_horizon(scenario, options, backend.as_ref(), observer, start);
+    }
     let plan = PhasePlan::new(options, BackendTraits::of(backend.as_ref()));
     runner::run_plan(scenario, options, &plan, backend.as_ref(), observer, start)
 }

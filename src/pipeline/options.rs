@@ -3,7 +3,7 @@
 
 use super::receding::RecedingOptions;
 use rccs_backends::{BackendError, BackendKind, Verbosity};
-use rccs_model::formulation::{FormulationError, FormulationOptions};
+use rccs_model::formulation::{FormulationError, FormulationOptions, ModelSizeLimit};
 use rccs_model::verify::VerifyOptions;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -26,6 +26,10 @@ pub enum Strategy {
     /// On backends that cannot be stopped while solving
     /// ([`rccs_backends::Backend::honours_stop_requests`]) it is `feasibility_first`.
     ProbeFirst,
+    /// Decomposition by the mission horizon N ([`super::horizon`]): feasibility at fixed horizons
+    /// from the earliest up, the effort at the least feasible one, longer horizons only while
+    /// they could hold a better plan; the bound is the minimum over the groups of horizons.
+    Horizon,
     /// The receding-horizon planner alone (phase `receding`, see [`super::receding`]): windows of
     /// a few steps of the full model's families, the first steps of each committed; it ends with
     /// its plan. No bound.
@@ -43,17 +47,18 @@ pub enum Strategy {
 
 impl Strategy {
     /// Every strategy, in the order of [`Strategy::as_str`]'s list.
-    pub const ALL: [Strategy; 6] = [
+    pub const ALL: [Strategy; 7] = [
         Strategy::Plain,
         Strategy::Staged,
         Strategy::FeasibilityFirst,
         Strategy::ProbeFirst,
         Strategy::Receding,
         Strategy::RecedingFirst,
+        Strategy::Horizon,
     ];
 
     /// The name `FromStr`, `Display` and serde use (`plain`, `staged`, `feasibility_first`,
-    /// `probe_first`, `receding`, `receding_first`).
+    /// `probe_first`, `receding`, `receding_first`, `horizon`).
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Plain => "plain",
@@ -62,12 +67,16 @@ impl Strategy {
             Strategy::ProbeFirst => "probe_first",
             Strategy::Receding => "receding",
             Strategy::RecedingFirst => "receding_first",
+            Strategy::Horizon => "horizon",
         }
     }
 
     /// Whether the strategy may run restricted (fixed-chain) phases before the full model.
     pub fn is_staged(self) -> bool {
-        !matches!(self, Strategy::Plain | Strategy::Receding)
+        !matches!(
+            self,
+            Strategy::Plain | Strategy::Receding | Strategy::Horizon
+        )
     }
 
     /// Whether the strategy runs the receding-horizon planner.
@@ -92,7 +101,7 @@ impl std::str::FromStr for Strategy {
     /// assert_eq!("probe_first".parse::<Strategy>(), Ok(Strategy::ProbeFirst));
     /// assert_eq!("receding-first".parse::<Strategy>(), Ok(Strategy::RecedingFirst));
     /// let err = "fast".parse::<Strategy>().unwrap_err();
-    /// assert!(err.contains("plain, staged, feasibility_first, probe_first, receding or receding_first"));
+    /// assert!(err.contains("plain, staged, feasibility_first, probe_first, receding, receding_first or horizon"));
     /// ```
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
@@ -102,8 +111,9 @@ impl std::str::FromStr for Strategy {
             "probe_first" | "probe-first" => Ok(Strategy::ProbeFirst),
             "receding" => Ok(Strategy::Receding),
             "receding_first" | "receding-first" => Ok(Strategy::RecedingFirst),
+            "horizon" => Ok(Strategy::Horizon),
             other => Err(format!(
-                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first, receding or receding_first)"
+                "unknown strategy '{other}' (expected plain, staged, feasibility_first, probe_first, receding, receding_first or horizon)"
             )),
         }
     }
@@ -124,7 +134,8 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
-    /// Plain, staged, feasibility_first, probe_first, receding or receding_first (default).
+    /// Plain, staged, feasibility_first, probe_first, receding, receding_first (default) or
+    /// horizon.
     pub strategy: Strategy,
     /// The receding-horizon planner's options (`receding`, `receding_first`).
     pub receding: RecedingOptions,
@@ -158,6 +169,20 @@ pub struct PipelineOptions {
     pub verify: VerifyOptions,
     /// Solver log verbosity.
     pub verbosity: Verbosity,
+    /// Branch-and-bound nodes the whole run may use (`--node-limit`): each phase's solver gets
+    /// what the earlier phases left (a seed portfolio's members each get it), and once it is used
+    /// up the run ends with [`StopReason::NodeLimit`](super::StopReason::NodeLimit). `None`
+    /// (default): no limit. Backends without node limits refuse it
+    /// ([`rccs_backends::BackendError::Unsupported`]).
+    pub node_limit: Option<u64>,
+    /// Bound in bytes on each solve's search memory ([`rccs_backends::SolveOptions::memory_limit`],
+    /// `--memory-limit`; bnb only, others refuse it). `None` (default): no bound.
+    pub memory_limit: Option<u64>,
+    /// The largest model the run may build (`--model-limit`): a scenario whose full model would
+    /// be larger is refused before it is built ([`FamilySet::formulate_within`]
+    /// (rccs_model::formulation::FamilySet::formulate_within),
+    /// [`FormulationError::TooLarge`](rccs_model::formulation::FormulationError::TooLarge)).
+    pub model_limit: ModelSizeLimit,
 }
 
 impl Default for PipelineOptions {
@@ -180,6 +205,9 @@ impl Default for PipelineOptions {
             restricted_portfolio: 1,
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
+            node_limit: None,
+            memory_limit: None,
+            model_limit: ModelSizeLimit::default(),
         }
     }
 }

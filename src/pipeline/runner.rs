@@ -11,7 +11,7 @@
 use super::observer::{feasibility_report, PhaseContext, PhaseObserver, PipelineObserver};
 use super::outcome::{
     final_status, improves, IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint,
-    PlanOutcome, ViolationRecord,
+    PlanOutcome, StopReason, ViolationRecord,
 };
 use super::planner::{
     next_after, MipStartRule, Next, PhaseKind, PhasePlan, PhaseSolver, PhaseSpec,
@@ -21,7 +21,8 @@ use super::{PipelineError, PipelineOptions};
 use rccs_backends::portfolio::solve_portfolio;
 use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, SolveStatus};
 use rccs_model::formulation::{
-    formulate, FamilySet, Formulation, FormulationError, FormulationOptions,
+    formulate, formulate_within, FamilySet, Formulation, FormulationError, FormulationOptions,
+    ModelSizeLimit,
 };
 use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
@@ -39,7 +40,7 @@ pub(super) fn run_plan(
     observer: &mut dyn PipelineObserver,
     start: Instant,
 ) -> Result<PlanOutcome, PipelineError> {
-    let mut models = Formulations::new(scenario, options.formulation)?;
+    let mut models = Formulations::new(scenario, options.formulation, &options.model_limit)?;
     let statistics = models.full.statistics();
     let mut tracker = Tracker::new(models.full.model.objective().sense);
     let receding_phase = plan.phases.iter().any(|p| p.kind == PhaseKind::Receding);
@@ -51,6 +52,15 @@ pub(super) fn run_plan(
         let solves_full = spec.kind.solves_full_model();
         if !solves_full && skip_restricted {
             continue;
+        }
+        // A stop requested while a backend that cannot be stopped solved, or between phases.
+        if observer.stop_requested() {
+            tracker.stop_reason = Some(StopReason::Interrupted);
+            break;
+        }
+        if tracker.nodes_left(options.node_limit) == Some(0) {
+            tracker.stop_reason = Some(StopReason::NodeLimit);
+            break;
         }
         if spec
             .max_binaries
@@ -76,7 +86,8 @@ pub(super) fn run_plan(
             )?;
             let (stopped, status) = (run.stopped, run.report.status);
             tracker.record_receding(spec, run, offset_s);
-            if stopped {
+            if stopped || observer.stop_requested() {
+                tracker.stop_reason = Some(StopReason::Interrupted);
                 break;
             }
             if next_after(spec.kind, status, false) == Next::SkipRestricted {
@@ -99,7 +110,13 @@ pub(super) fn run_plan(
         )?;
         let (stopped, gave_up, status) = (run.stopped, run.gave_up, run.report.status);
         tracker.record(scenario, options, spec, formulation, run);
-        if stopped {
+        if stopped || observer.stop_requested() {
+            tracker.stop_reason = Some(StopReason::Interrupted);
+            break;
+        }
+        let at_a_limit = matches!(status, SolveStatus::Feasible | SolveStatus::NoSolution);
+        if at_a_limit && tracker.nodes_left(options.node_limit) == Some(0) {
+            tracker.stop_reason = Some(StopReason::NodeLimit);
             break;
         }
         match next_after(spec.kind, status, gave_up) {
@@ -124,11 +141,16 @@ struct Formulations<'s> {
 }
 
 impl<'s> Formulations<'s> {
-    fn new(scenario: &'s Scenario, requested: FormulationOptions) -> Result<Self, PipelineError> {
+    /// The full model, refused before it is built when larger than `limit`.
+    fn new(
+        scenario: &'s Scenario,
+        requested: FormulationOptions,
+        limit: &ModelSizeLimit,
+    ) -> Result<Self, PipelineError> {
         Ok(Formulations {
             scenario,
             requested,
-            full: formulate(scenario, &requested)?,
+            full: formulate_within(scenario, &requested, limit)?,
             restricted: None,
         })
     }
@@ -207,6 +229,8 @@ pub(super) fn run_phase(
         seed: spec.seed,
         verbosity: options.verbosity,
         mip_start,
+        node_limit: tracker.nodes_left(options.node_limit),
+        memory_limit: options.memory_limit,
         ..SolveOptions::default()
     };
     observer.phase_started(spec.name(), &formulation.statistics());
@@ -220,7 +244,7 @@ pub(super) fn run_phase(
             formulation,
             verify: &options.verify,
             prior_best: tracker.best_objective(),
-            feasibility: spec.kind == PhaseKind::Feasibility,
+            feasibility: spec.kind.zero_objective(),
             limits,
         },
     );
@@ -266,6 +290,8 @@ pub(super) struct Tracker {
     /// The last solve of the full model (the probe's or the full phase's) and whether its plan
     /// passed the verifier.
     final_report: Option<(SolveReport, Option<bool>)>,
+    /// Why the run ended before its phases did.
+    pub(super) stop_reason: Option<StopReason>,
     /// The receding phase's windows.
     receding: Option<RecedingSummary>,
     /// `Some(N̄)` when reported plans may have N > N̄ (see [`Tracker::plans_may_exceed`]).
@@ -292,6 +318,7 @@ impl Tracker {
             final_report: None,
             receding: None,
             beyond: None,
+            stop_reason: None,
         }
     }
 
@@ -352,6 +379,13 @@ impl Tracker {
         self.receding = Some(run.summary);
     }
 
+    /// The nodes a node budget of `limit` leaves after the phases so far (`None` without a
+    /// limit). A phase that reports no node count counts none.
+    pub(super) fn nodes_left(&self, limit: Option<u64>) -> Option<u64> {
+        let used: u64 = self.phases.iter().filter_map(|p| p.report.nodes).sum();
+        limit.map(|l| l.saturating_sub(used))
+    }
+
     /// The best verified plan so far.
     pub(super) fn best_plan(&self) -> Option<&Plan> {
         self.best.as_ref().map(|(p, _)| p)
@@ -360,6 +394,18 @@ impl Tracker {
     /// Its objective.
     pub(super) fn best_objective(&self) -> Option<f64> {
         self.best_plan().map(|p| p.objective)
+    }
+
+    /// Adds a trace point with a bound that a strategy of its own proved (`+∞` is left out).
+    pub(super) fn push_bound(&mut self, time_s: f64, bound: f64, phase: &str) {
+        if bound.is_finite() {
+            self.trace.push(PipelineTracePoint {
+                time_s,
+                incumbent: self.best_objective(),
+                bound: Some(bound),
+                phase: phase.to_string(),
+            });
+        }
     }
 
     /// Keeps `plan` if it improves on the best verified plan.
@@ -382,7 +428,7 @@ impl Tracker {
         run: PhaseRun,
     ) {
         let name = spec.name();
-        let feasibility = spec.kind == PhaseKind::Feasibility;
+        let feasibility = spec.kind.zero_objective();
         let offset_s = run.offset_s;
         let report = run.report;
         let mut incumbents = run.incumbents;
@@ -495,6 +541,7 @@ impl Tracker {
         let plan = self.best_plan().cloned();
         PlanOutcome {
             status,
+            stop_reason: self.stop_reason,
             objective,
             bound,
             gap: relative_gap(objective, bound),
@@ -524,6 +571,7 @@ impl Tracker {
             verification: self.best.map(|(_, v)| v),
             rejected: self.rejected,
             receding: self.receding,
+            horizon_proof: None,
         }
     }
 }

@@ -5,8 +5,9 @@
 //! every machine for the same experiment file and scenarios) has `i mod N = K − 1`. The run list
 //! is repetition-major, so each shard gets a share of every cell's repetitions spread over the
 //! list. Each shard's output directory gets a [`ShardManifest`] (`shard.json`) next to its
-//! `results.json`; [`merge`] checks that the shards come from the same experiment, that no run
-//! appears twice and, with manifests, that every shard 1..N is there, then orders the runs by id:
+//! `results.json`; [`merge`] checks that the shards come from the same experiment, that none was
+//! interrupted (resume it first), that no run appears twice and, with manifests, that every shard
+//! 1..N is there, then orders the runs by id:
 //! the merged `results.json` lists the same runs, specs and statuses as one unsharded run.
 //!
 //! ```
@@ -234,6 +235,14 @@ pub fn merge(parts: Vec<Part>) -> Result<Results, MergeError> {
                 first: first_exp.name.clone(),
             });
         }
+    }
+    if let Some(p) = parts.iter().find(|p| !p.results.is_complete()) {
+        return Err(MergeError::Shards(format!(
+            "{} holds an interrupted experiment (cut: {:?}, not run: {:?}): finish it with `rccs-bench run … --resume` (and its --shard) before merging",
+            p.dir.display(),
+            p.results.cut_runs(),
+            p.results.not_run
+        )));
     }
     check_shards(&parts)?;
     let mut merged = first.results.clone();

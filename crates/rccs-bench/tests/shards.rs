@@ -247,6 +247,13 @@ fn sharded_then_merged_equals_one_run() {
     other.results.experiment.name = "another".into();
     let err = merge(vec![one(), other]).expect_err("another experiment");
     assert!(matches!(err, MergeError::OtherExperiment { .. }), "{err}");
+    let mut cut = Part::read(&dirs[1]).expect("reads");
+    cut.results.not_run = vec![3];
+    let err = merge(vec![one(), cut]).expect_err("an interrupted shard");
+    assert!(
+        err.to_string().contains("interrupted") && err.to_string().contains("--resume"),
+        "{err}"
+    );
     let err = merge(vec![one(), Part::read(&whole_dir).expect("reads")]).expect_err("not a shard");
     assert!(err.to_string().contains("not a shard"), "{err}");
 }

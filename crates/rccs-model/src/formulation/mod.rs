@@ -92,10 +92,12 @@ mod initial;
 pub mod los;
 mod options;
 pub mod segments;
+pub mod size;
 pub mod targets;
 pub mod window;
 
 pub use decode::EncodeError;
+pub use dynamics::{DynamicsEncoding, HeadingBinaries};
 pub use family::{
     Assignment, ConstraintFamily, DecodeContext, FamilySet, FamilySetError, FormulationContext,
     InitialCheck,
@@ -105,6 +107,7 @@ pub use options::{
     ChainMode, CollisionEncoding, FormulationOptions, HeadingEncoding, LinkWindow, LosEncoding,
     NoFacingEncoding, ParseOptionError,
 };
+pub use size::{ModelSize, ModelSizeLimit};
 
 use crate::ir::{IrError, MilpModel, ModelStatistics, VarId};
 use crate::scenario::Scenario;
@@ -129,6 +132,17 @@ pub enum FormulationError {
     /// Geometry failed (e.g. an empty shrunk cone).
     #[error("geometry: {0}")]
     Geometry(String),
+    /// The model would exceed the size limit ([`FamilySet::formulate_within`]); it was not built.
+    #[error("{message}")]
+    TooLarge {
+        /// The estimated size ([`FamilySet::estimate_size`]; a lower bound when the one-step model
+        /// alone exceeds the limit).
+        estimate: ModelSize,
+        /// The limit.
+        limit: ModelSizeLimit,
+        /// What is too large, the limit and the scenario fields the size grows with.
+        message: String,
+    },
     /// The assembled model failed IR validation (a bug in a family).
     #[error("the formulated model is invalid: {0}")]
     Ir(#[from] IrError),
@@ -156,18 +170,29 @@ pub struct Variables {
     pub accel: Vec<Vec<VarId>>,
     /// Displacements σ, `[i][k]` (inputs).
     pub disp: Vec<Vec<VarId>>,
+    /// Displacements per heading `(g, σ_g)`, `[i][k]` ([`DynamicsEncoding::Hull`] only: empty with
+    /// big-M dynamics; an empty list for the static base).
+    pub disp_heading: Vec<Vec<Vec<(usize, VarId)>>>,
     /// Position increments x(k+1) − x(k), `[i][k]`.
     pub dx: Vec<Vec<VarId>>,
     /// Position increments y(k+1) − y(k), `[i][k]`.
     pub dy: Vec<Vec<VarId>>,
-    /// Heading one-hot binaries b_ori, `[i][k][g]`.
+    /// Heading one-hot binaries b_ori, `[i][k][g]` (continuous with [`HeadingBinaries::Log`], except
+    /// where the heading is fixed).
     pub heading: Vec<Vec<Vec<VarId>>>,
-    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Gray-code bits of the heading, `[i][k][l]` ([`HeadingBinaries::Log`] only; empty where the
+    /// heading is fixed).
+    pub heading_code: Vec<Vec<Vec<VarId>>>,
+    /// Heading angles ψ = Ψᵀ b_ori, `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub psi: Vec<Vec<VarId>>,
-    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrapped heading increments Δψ̄, `[i][k]` (inputs; empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub dpsi: Vec<Vec<VarId>>,
-    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`]).
+    /// Wrap binaries (b_disc1, b_disc2), `[i][k]` (empty with [`HeadingEncoding::Adjacency`] and [`HeadingEncoding::Flow`]).
     pub wrap: Vec<Vec<(VarId, VarId)>>,
+    /// Heading transitions `(g, g', z(k,g,g'))`, `[i][k]` ([`HeadingEncoding::Flow`] only).
+    pub heading_arcs: Vec<Vec<Vec<(usize, usize, VarId)>>>,
+    /// The split receiver positions per link ([`cone::ConeEncoding::Hull`] only), keyed like `link`.
+    pub cone_split: BTreeMap<(usize, usize), Vec<cone::ConeSplit>>,
     /// Link binaries b_con(i→j), per step, keyed by `(transmitter, receiver)`.
     pub link: BTreeMap<(usize, usize), Vec<VarId>>,
     /// Target visit binaries b_tar, `[e][k]` (`None` where a visit is impossible and no column exists).
@@ -217,6 +242,17 @@ pub fn formulate(
     options: &FormulationOptions,
 ) -> Result<Formulation, FormulationError> {
     FamilySet::builtin().formulate(scenario, options)
+}
+
+/// Formulates `scenario` with the built-in families after the size guard
+/// ([`FamilySet::formulate_within`]): a model whose estimated size exceeds `limit` is refused
+/// with [`FormulationError::TooLarge`] before it is built.
+pub fn formulate_within(
+    scenario: &Scenario,
+    options: &FormulationOptions,
+    limit: &ModelSizeLimit,
+) -> Result<Formulation, FormulationError> {
+    FamilySet::builtin().formulate_within(scenario, options, limit)
 }
 
 /// Formulates `scenario` with the families of `families` (built-in ones replaced, removed or

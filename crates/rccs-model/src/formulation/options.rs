@@ -6,7 +6,11 @@
 //! | `los` ([`LosEncoding`]) | `separating_lines` (default), `faces`, `sampled:N` |
 //! | `no_facing` ([`NoFacingEncoding`]) | `compact` (default), `paper` |
 //! | `chain` ([`ChainMode`]) | `free` (default), `fixed` |
-//! | `heading` ([`HeadingEncoding`]) | `wrap` (default), `adjacency` |
+//! | `heading` ([`HeadingEncoding`]) | `wrap` (default), `adjacency`, `flow` |
+//! | `dynamics` ([`DynamicsEncoding`]) | `big_m` (default), `hull` |
+//! | `cone` ([`ConeEncoding`]) | `big_m` (default), `hull` |
+//! | `heading_binaries` ([`HeadingBinaries`]) | `one_hot` (default), `log` |
+//! | `reach_bounds` (bool) | `false` (default), `true` |
 //! | `collision` ([`CollisionEncoding`]) | `segments` (default), `segment_lines`, `samples` |
 //! | `links` ([`LinkWindow`]) | `rotation` (default), `samples` |
 //!
@@ -28,7 +32,8 @@ use std::str::FromStr;
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 
-use super::FormulationError;
+use super::cone::ConeEncoding;
+use super::{DynamicsEncoding, FormulationError, HeadingBinaries};
 
 /// A formulation choice that could not be parsed; the message lists the valid choices.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -263,7 +268,8 @@ impl FromStr for ChainMode {
 display_as_str!(ChainMode);
 deserialize_from_str!(ChainMode, "a chain mode: free or fixed");
 
-/// How heading increments are encoded (see [`heading`](super::heading)): `wrap` or `adjacency`.
+/// How heading increments are encoded (see [`heading`](super::heading)): `wrap`, `adjacency` or
+/// `flow`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum HeadingEncoding {
@@ -274,6 +280,10 @@ pub enum HeadingEncoding {
     /// `b_ori(k+1, g') ≤ Σ_{g within the increment bounds of g'} b_ori(k, g)`, and |Δψ̄| from the
     /// active pair (`τ ≥ |Δψ̄(g,g')|·(b_ori(k,g) + b_ori(k+1,g') − 1)`); no wrap binaries.
     Adjacency,
+    /// Ideal: the heading sequence as a network flow, one continuous z(k,g,g') ≥ 0 per allowed
+    /// transition with `Σ_g' z(k,g,g') = b_ori(k,g)`, `Σ_g z(k,g,g') = b_ori(k+1,g')`, and
+    /// |Δψ̄| = Σ |Δψ̄(g,g')|·z(k,g,g'); no wrap binaries.
+    Flow,
 }
 
 impl HeadingEncoding {
@@ -282,6 +292,7 @@ impl HeadingEncoding {
         match self {
             HeadingEncoding::Wrap => "wrap",
             HeadingEncoding::Adjacency => "adjacency",
+            HeadingEncoding::Flow => "flow",
         }
     }
 }
@@ -292,17 +303,21 @@ impl FromStr for HeadingEncoding {
         match s.trim().to_ascii_lowercase().as_str() {
             "wrap" => Ok(HeadingEncoding::Wrap),
             "adjacency" => Ok(HeadingEncoding::Adjacency),
+            "flow" => Ok(HeadingEncoding::Flow),
             _ => Err(ParseOptionError::Unknown {
                 what: "heading encoding",
                 given: s.to_string(),
-                expected: "wrap or adjacency",
+                expected: "wrap, adjacency or flow",
             }),
         }
     }
 }
 
 display_as_str!(HeadingEncoding);
-deserialize_from_str!(HeadingEncoding, "a heading encoding: wrap or adjacency");
+deserialize_from_str!(
+    HeadingEncoding,
+    "a heading encoding: wrap, adjacency or flow"
+);
 
 /// How bodies are kept clear of obstacles and of each other (see [`collision`](super::collision)
 /// and [`segments`](super::segments)): `segments`, `segment_lines` or `samples`.
@@ -406,7 +421,8 @@ deserialize_from_str!(LinkWindow, "a link window: rotation or samples");
 /// Options of the formulation; serde so a scenario file may carry them in a `[formulation]` table.
 ///
 /// `Display` is a short description: `los separating_lines, chain free, heading wrap, no-facing
-/// compact, collision segments, links rotation`.
+/// compact, collision segments, links rotation, dynamics big_m, cone big_m, heading binaries
+/// one_hot` (`, reach bounds` appended when they are on).
 ///
 /// ```
 /// use rccs_model::formulation::{FormulationOptions, LosEncoding};
@@ -415,7 +431,7 @@ deserialize_from_str!(LinkWindow, "a link window: rotation or samples");
 /// o.validate().unwrap();
 /// let same: FormulationOptions = toml::from_str("los = \"sampled:3\"\nchain = \"fixed\"").unwrap();
 /// assert_eq!(o, same);
-/// assert_eq!(o.to_string(), "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation");
+/// assert_eq!(o.to_string(), "los sampled:3, chain fixed, heading wrap, no-facing compact, collision segments, links rotation, dynamics big_m, cone big_m, heading binaries one_hot");
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
@@ -432,6 +448,16 @@ pub struct FormulationOptions {
     pub collision: CollisionEncoding,
     /// When the links must hold: at kT and at kT + Δt (default), or at kT only.
     pub links: LinkWindow,
+    /// Position-update encoding (see [`dynamics`](super::dynamics)).
+    pub dynamics: DynamicsEncoding,
+    /// Light-cone encoding (see [`cone`](super::cone)).
+    pub cone: ConeEncoding,
+    /// One-hot or logarithmic heading binaries (see [`dynamics`](super::dynamics)).
+    pub heading_binaries: HeadingBinaries,
+    /// Bound positions, speeds and displacements by what a robot can reach by each step from its
+    /// initial speed (valid bounds: no plan is cut; they shrink the big-M constants of early
+    /// steps).
+    pub reach_bounds: bool,
 }
 
 impl FormulationOptions {
@@ -459,9 +485,22 @@ impl fmt::Display for FormulationOptions {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "los {}, chain {}, heading {}, no-facing {}, collision {}, links {}",
-            self.los, self.chain, self.heading, self.no_facing, self.collision, self.links
-        )
+            "los {}, chain {}, heading {}, no-facing {}, collision {}, links {}, dynamics {}, cone {}, \
+             heading binaries {}",
+            self.los,
+            self.chain,
+            self.heading,
+            self.no_facing,
+            self.collision,
+            self.links,
+            self.dynamics,
+            self.cone,
+            self.heading_binaries
+        )?;
+        if self.reach_bounds {
+            f.write_str(", reach bounds")?;
+        }
+        Ok(())
     }
 }
 
@@ -481,7 +520,11 @@ mod tests {
         for c in [ChainMode::Free, ChainMode::Fixed] {
             assert_eq!(c.to_string().parse::<ChainMode>(), Ok(c));
         }
-        for h in [HeadingEncoding::Wrap, HeadingEncoding::Adjacency] {
+        for h in [
+            HeadingEncoding::Wrap,
+            HeadingEncoding::Adjacency,
+            HeadingEncoding::Flow,
+        ] {
             assert_eq!(h.to_string().parse::<HeadingEncoding>(), Ok(h));
         }
         for n in [NoFacingEncoding::Compact, NoFacingEncoding::Paper] {
@@ -537,7 +580,7 @@ mod tests {
         );
         assert_eq!(
             "north".parse::<HeadingEncoding>().unwrap_err().to_string(),
-            "unknown heading encoding 'north' (expected wrap or adjacency)"
+            "unknown heading encoding 'north' (expected wrap, adjacency or flow)"
         );
         assert_eq!(
             "front".parse::<NoFacingEncoding>().unwrap_err().to_string(),

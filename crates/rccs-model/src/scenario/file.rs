@@ -11,8 +11,10 @@ use serde::{Deserialize, Serialize};
 use toml::Spanned;
 
 use super::ScenarioError;
+use crate::formulation::cone::ConeEncoding;
 use crate::formulation::{
-    ChainMode, CollisionEncoding, HeadingEncoding, LinkWindow, LosEncoding, NoFacingEncoding,
+    ChainMode, CollisionEncoding, DynamicsEncoding, HeadingBinaries, HeadingEncoding, LinkWindow,
+    LosEncoding, NoFacingEncoding,
 };
 
 /// A whole scenario file, as written (the format: `docs/design.md`, "Scenario file (TOML)";
@@ -83,6 +85,18 @@ pub struct FormulationFile {
     /// When the links must hold (default `rotation`: at kT and at kT + Δt).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub links: Option<Spanned<LinkWindow>>,
+    /// Position-update encoding (default `big_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dynamics: Option<Spanned<DynamicsEncoding>>,
+    /// Light-cone encoding (default `big_m`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cone: Option<Spanned<ConeEncoding>>,
+    /// Heading binaries (default `one_hot`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_binaries: Option<Spanned<HeadingBinaries>>,
+    /// Reach bounds (default `false`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach_bounds: Option<Spanned<bool>>,
 }
 
 /// `[region]`: an axis-aligned box.

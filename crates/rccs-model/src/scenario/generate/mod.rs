@@ -1035,6 +1035,7 @@ pub fn checked_options() -> [FormulationOptions; 2] {
             heading: HeadingEncoding::Adjacency,
             collision: CollisionEncoding::SegmentLines,
             links: LinkWindow::Samples,
+            ..FormulationOptions::default()
         },
     ]
 }

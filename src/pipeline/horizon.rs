@@ -1,0 +1,661 @@
+//! Strategy `horizon`: decomposition by the mission horizon N, with a proof of the bound.
+//!
+//! The objective is N + effort, with N an integer in [N_lo, N̄] (N_lo: the earliest step at which
+//! the leader can have reached every target; see [`rccs_model::formulation::targets`]) and an
+//! effort bounded below by `e_lo` (the least value of the rest of the objective over the column
+//! bounds; 0 with the paper's nonnegative weights). Plans are grouped by horizon, and each group
+//! [a, b] is the full model with `a ≤ N ≤ b` and every visit binary past step b fixed to 0
+//! ([`horizon_slab`]): a restriction of the full model, so every plan it finds is a plan of the
+//! mission (verified like any other), and its bound holds for every plan whose horizon lies in
+//! [a, b] (a plan that visits every target before a is priced at N = a there, never below its own
+//! objective).
+//!
+//! The run:
+//! 1. **Feasibility at fixed horizons**: N = N_lo, N_lo + 1, … until one has a plan. At each N a
+//!    quick solve of the mission's slab with a zero objective (phase `horizon-feasibility`,
+//!    [`QUICK_SHARE`] of the limit; presolve often proves a short horizon infeasible at once);
+//!    if it settles nothing, the fixed-chain restriction's slab
+//!    ([`restricted_formulation`], phase
+//!    `horizon-fixed-chain-feasibility`) looks for a plan, and without one the mission's slab
+//!    goes on. Each horizon proven infeasible (by the mission's slab only: the restriction proves
+//!    nothing) is closed for good; N* is the least horizon with a plan (all below it proven
+//!    infeasible). The loop stops at [`FEASIBILITY_SHARE`] of the time limit.
+//! 2. **Effort at N***: the restriction's slab [N*, N*] with its objective (phase
+//!    `horizon-fixed-chain`, as in strategy `staged`), then the mission's (phase
+//!    `horizon-effort`), each warm-started with the best plan.
+//! 3. **Longer horizons** (phase `horizon-rest`): the group [N* + 1, N̄] is solved only while its
+//!    trivial bound N* + 1 + e_lo is below the incumbent; otherwise it is closed by that bound.
+//!
+//! If step 1 runs out of time before a plan, the group [h, N̄] of the horizons not proven infeasible
+//! is solved with its objective for the rest of the time.
+//!
+//! **The combined bound** ([`combined_bound`]) is the minimum over the groups, which cover
+//! [N_lo, N̄], of each group's bound: +∞ for a group proven infeasible, max(its solver bound,
+//! a + e_lo) for a solved one, a + e_lo for one not solved. It is a valid lower bound of the
+//! mission: every plan lies in one group and is bounded by that group's bound. The run is proven
+//! optimal when the combined bound reaches the best verified plan's objective within the relative
+//! gap, and proven infeasible when every group is. The outcome's [`HorizonProof`] lists the
+//! groups, which horizons were proven infeasible and by which solve.
+
+use super::observer::PipelineObserver;
+use super::outcome::PlanOutcome;
+use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
+use super::runner::{run_phase, Tracker};
+use super::{PipelineError, PipelineOptions};
+use rccs_backends::{relative_gap, Backend, SolveStatus};
+use rccs_model::formulation::{formulate, ChainMode, Formulation, FormulationError};
+use rccs_model::ir::{MilpModel, Sense, VarId};
+use rccs_model::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Share of the time limit after which the feasibility solves of step 1 stop (the horizon then
+/// open and all above it are solved together with the objective).
+pub const FEASIBILITY_SHARE: f64 = 0.6;
+
+/// Share of the time limit the first, quick feasibility solve of each horizon gets (presolve and
+/// the root often prove a short horizon infeasible within it) before the restriction looks for a
+/// plan at that horizon.
+pub const QUICK_SHARE: f64 = 0.05;
+
+/// What is known of the plans of one group of horizons.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind", content = "value")]
+pub enum GroupBound {
+    /// Proven infeasible: no plan has its horizon in the group.
+    Infeasible,
+    /// A solver's dual bound of the group's model (valid for every plan in the group).
+    Solved(f64),
+    /// Not solved (or the solve gave no bound): only the trivial bound a + e_lo.
+    Unsolved,
+}
+
+/// One group [from, to] of horizons and what is known of it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HorizonGroup {
+    /// Least horizon of the group.
+    pub from: usize,
+    /// Largest horizon of the group.
+    pub to: usize,
+    /// Its bound.
+    pub bound: GroupBound,
+    /// The phase that settled it (`horizon-feasibility`, `horizon-effort`, `horizon-rest`), or
+    /// `trivial` when it was closed by its trivial bound.
+    pub phase: String,
+    /// The solver status of that phase (`None` for a trivial group).
+    pub status: Option<SolveStatus>,
+    /// Seconds since the start of the run when the phase ended.
+    pub time_s: f64,
+    /// Nodes of that solve, where the backend reports them.
+    pub nodes: Option<u64>,
+}
+
+impl HorizonGroup {
+    /// The group's lower bound on the objective of its plans: +∞ when infeasible, otherwise at
+    /// least `from + effort_lower`.
+    pub fn lower_bound(&self, effort_lower: f64) -> f64 {
+        let trivial = self.from as f64 + effort_lower;
+        match self.bound {
+            GroupBound::Infeasible => f64::INFINITY,
+            GroupBound::Solved(b) if b.is_finite() => b.max(trivial),
+            GroupBound::Solved(_) | GroupBound::Unsolved => trivial,
+        }
+    }
+}
+
+/// The combined bound: the minimum over `groups` of their lower bounds (+∞ when every group is
+/// infeasible, or there is none). Sound when the groups cover every horizon a plan can have.
+///
+/// ```
+/// use rccs::pipeline::horizon::{combined_bound, GroupBound, HorizonGroup};
+/// let g = |from, to, bound| HorizonGroup {
+///     from, to, bound, phase: String::new(), status: None, time_s: 0.0, nodes: None,
+/// };
+/// let groups = [
+///     g(5, 7, GroupBound::Infeasible),
+///     g(8, 8, GroupBound::Solved(8.79)),
+///     g(9, 12, GroupBound::Unsolved),
+/// ];
+/// assert_eq!(combined_bound(&groups, 0.0), 8.79);
+/// assert_eq!(combined_bound(&groups[..1], 0.0), f64::INFINITY);
+/// ```
+pub fn combined_bound(groups: &[HorizonGroup], effort_lower: f64) -> f64 {
+    groups
+        .iter()
+        .map(|g| g.lower_bound(effort_lower))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Whether `groups` cover every horizon in `[lo, hi]` (each at least once, none outside).
+pub fn covers(groups: &[HorizonGroup], lo: usize, hi: usize) -> bool {
+    groups
+        .iter()
+        .all(|g| g.from <= g.to && g.from >= lo && g.to <= hi)
+        && (lo..=hi).all(|n| groups.iter().any(|g| g.from <= n && n <= g.to))
+}
+
+/// How a run of strategy `horizon` proved its bound (in the outcome, report.json and report.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HorizonProof {
+    /// N_lo: the least horizon of any plan (from the targets' reachability).
+    pub earliest: usize,
+    /// N̄.
+    pub max_horizon: usize,
+    /// e_lo: the least effort over the column bounds.
+    pub effort_lower_bound: f64,
+    /// The groups of horizons, covering [earliest, max_horizon], in order.
+    pub groups: Vec<HorizonGroup>,
+    /// The combined bound (`None` when +∞: every horizon proven infeasible).
+    pub bound: Option<f64>,
+}
+
+impl HorizonProof {
+    /// The horizons proven infeasible, in order.
+    pub fn infeasible_horizons(&self) -> Vec<usize> {
+        self.groups
+            .iter()
+            .filter(|g| g.bound == GroupBound::Infeasible)
+            .flat_map(|g| g.from..=g.to)
+            .collect()
+    }
+}
+
+/// The model of the plans whose horizon lies in `[from, to]`: `full` with `from ≤ N ≤ to` and
+/// every target-visit binary past step `to` fixed to 0. `None` when the group is empty by the
+/// column bounds (no solve needed: it is infeasible).
+pub fn horizon_slab(full: &Formulation, from: usize, to: usize) -> Option<MilpModel> {
+    let n = full.vars.horizon?;
+    let mut changes: Vec<(VarId, f64, f64)> = vec![(n, from as f64, to as f64)];
+    for cols in &full.vars.target {
+        for (k, c) in cols.iter().enumerate() {
+            if let (Some(id), true) = (*c, k > to) {
+                changes.push((id, 0.0, 0.0));
+            }
+        }
+    }
+    full.model.with_tightened_bounds(&changes).ok()
+}
+
+/// The least value of the objective without its N term over the column bounds (−∞ when
+/// unbounded below), and the coefficient of N.
+fn effort_lower_bound(model: &MilpModel, n: VarId) -> (f64, f64) {
+    let o = model.objective();
+    let mut lo = o.constant;
+    let mut n_coef = 0.0;
+    for (j, (&c, v)) in o.coefficients.iter().zip(model.vars()).enumerate() {
+        if j == n.0 {
+            n_coef = c;
+            continue;
+        }
+        if c > 0.0 {
+            lo += c * v.lower;
+        } else if c < 0.0 {
+            lo += c * v.upper;
+        }
+    }
+    (if lo.is_nan() { f64::NEG_INFINITY } else { lo }, n_coef)
+}
+
+/// One solve of a slab: the solver report, whether a verified plan exists now, whether the
+/// user stopped the run.
+struct SlabRun {
+    status: SolveStatus,
+    bound: Option<f64>,
+    objective: Option<f64>,
+    nodes: Option<u64>,
+    stopped: bool,
+}
+
+/// What the run needs to solve slabs: the scenario, options, backend and clock.
+struct Slabs<'a> {
+    scenario: &'a Scenario,
+    options: &'a PipelineOptions,
+    backend: &'a dyn Backend,
+    start: Instant,
+}
+
+impl Slabs<'_> {
+    /// The phase's spec: the restriction's phases run as a seed portfolio of
+    /// [`PipelineOptions::restricted_portfolio`] members (as in the staged strategies), the
+    /// mission's as one solve.
+    fn spec(&self, kind: PhaseKind, f: &Formulation, budget: Budget) -> PhaseSpec {
+        let restricted = matches!(
+            kind,
+            PhaseKind::HorizonRestrictedFeasibility | PhaseKind::HorizonRestricted
+        );
+        PhaseSpec {
+            kind,
+            formulation: f.options,
+            budget,
+            solver: if restricted {
+                PhaseSolver::Portfolio {
+                    members: self.options.restricted_portfolio,
+                }
+            } else {
+                PhaseSolver::Single
+            },
+            seed: self.options.seed,
+            mip_start: kind.mip_start(),
+            max_binaries: None,
+            min_binaries: None,
+        }
+    }
+
+    /// Solves the slab [from, to] of `f` as `kind` says with `budget`; `None` when the slab is
+    /// empty by its column bounds.
+    fn solve(
+        &self,
+        tracker: &mut Tracker,
+        observer: &mut dyn PipelineObserver,
+        f: &Formulation,
+        (from, to): (usize, usize),
+        kind: PhaseKind,
+        budget: Budget,
+    ) -> Result<Option<SlabRun>, PipelineError> {
+        let Some(model) = horizon_slab(f, from, to) else {
+            return Ok(None);
+        };
+        let slab = Formulation {
+            model,
+            vars: f.vars.clone(),
+            options: f.options,
+            families: f.families.clone(),
+        };
+        let spec = self.spec(kind, f, budget);
+        let run = run_phase(
+            self.scenario,
+            self.options,
+            &spec,
+            &slab,
+            self.backend,
+            observer,
+            tracker,
+            self.start,
+        )?;
+        let r = SlabRun {
+            status: run.report.status,
+            bound: run.report.bound,
+            objective: run.report.objective,
+            nodes: run.report.nodes,
+            stopped: run.stopped,
+        };
+        tracker.record(self.scenario, self.options, &spec, &slab, run);
+        Ok(Some(r))
+    }
+
+    /// The group [from, to] of the full model after `run` (`None`: empty by its column bounds).
+    fn group(
+        &self,
+        (from, to): (usize, usize),
+        kind: PhaseKind,
+        run: Option<&SlabRun>,
+    ) -> HorizonGroup {
+        let time_s = self.start.elapsed().as_secs_f64();
+        let Some(r) = run else {
+            return HorizonGroup {
+                from,
+                to,
+                bound: GroupBound::Infeasible,
+                phase: "bounds".to_string(),
+                status: Some(SolveStatus::Infeasible),
+                time_s,
+                nodes: Some(0),
+            };
+        };
+        let bound = match r.status {
+            SolveStatus::Infeasible => GroupBound::Infeasible,
+            // A zero-objective solve proves nothing about the effort.
+            _ if kind.zero_objective() => GroupBound::Unsolved,
+            SolveStatus::Optimal => {
+                GroupBound::Solved(r.bound.or(r.objective).unwrap_or(f64::NEG_INFINITY))
+            }
+            _ => r.bound.map_or(GroupBound::Unsolved, GroupBound::Solved),
+        };
+        HorizonGroup {
+            from,
+            to,
+            bound,
+            phase: kind.name().to_string(),
+            status: Some(r.status),
+            time_s,
+            nodes: r.nodes,
+        }
+    }
+
+    /// The end of a phase that may run `share` of the limit from now, capped at `cap`.
+    fn share_from_now(&self, share: f64, cap: f64) -> f64 {
+        let now = self.start.elapsed().as_secs_f64() / self.options.time_limit.as_secs_f64();
+        (now + share).min(cap)
+    }
+}
+
+/// Runs strategy `horizon` (see the module docs).
+pub(super) fn run_horizon(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    backend: &dyn Backend,
+    observer: &mut dyn PipelineObserver,
+    start: Instant,
+) -> Result<PlanOutcome, PipelineError> {
+    let full = formulate(scenario, &options.formulation)?;
+    let statistics = full.statistics();
+    let mut tracker = Tracker::new(full.model.objective().sense);
+    let n_var = full.vars.horizon.ok_or_else(|| {
+        PipelineError::Formulation(FormulationError::Options(
+            "strategy horizon needs the horizon column N".to_string(),
+        ))
+    })?;
+    let (effort_lower, n_coef) = effort_lower_bound(&full.model, n_var);
+    if full.model.objective().sense != Sense::Minimize || n_coef != 1.0 {
+        return Err(PipelineError::Options(
+            "strategy horizon needs an objective N + effort (minimised, N with coefficient 1)"
+                .to_string(),
+        ));
+    }
+    // The restriction of the staged strategies finds plans much sooner (its plans are plans of
+    // the mission; its bounds and infeasibility prove nothing about the mission).
+    let restricted = if options.formulation.chain == ChainMode::Free {
+        match formulate(scenario, &restricted_formulation(&options.formulation)) {
+            Ok(f) => Some(f),
+            Err(FormulationError::InitialDataRejected(_)) => None,
+            Err(e) => return Err(e.into()),
+        }
+    } else {
+        None
+    };
+    let var = &full.model.vars()[n_var.0];
+    let (earliest, max_horizon) = (var.lower.round() as usize, var.upper.round() as usize);
+    let slabs = Slabs {
+        scenario,
+        options,
+        backend,
+        start,
+    };
+    let mut groups: Vec<HorizonGroup> = Vec::new();
+    let mut stopped = false;
+    let feasibility_end = options.time_limit.mul_f64(FEASIBILITY_SHARE);
+
+    // 1. Feasibility at fixed horizons.
+    let mut h = earliest;
+    let mut n_star = None;
+    while h <= max_horizon && start.elapsed() < feasibility_end && !stopped {
+        let kind = PhaseKind::HorizonFeasibility;
+        // A quick try of the mission's slab: presolve often proves a short horizon infeasible.
+        let quick = Budget::Shares {
+            end_share: slabs.share_from_now(QUICK_SHARE, FEASIBILITY_SHARE),
+            soft_share: 0.0,
+        };
+        let run = slabs.solve(&mut tracker, observer, &full, (h, h), kind, quick)?;
+        stopped = run.as_ref().is_some_and(|r| r.stopped);
+        let mut settled = run
+            .as_ref()
+            .is_none_or(|r| r.status == SolveStatus::Infeasible);
+        let mut last = run;
+        if !settled && tracker.best_plan().is_none() && !stopped {
+            // The restriction's slab with a zero objective for a plan at this horizon.
+            if let Some(r) = &restricted {
+                let budget = Budget::Shares {
+                    end_share: FEASIBILITY_SHARE,
+                    soft_share: 0.0,
+                };
+                let kind = PhaseKind::HorizonRestrictedFeasibility;
+                let run = slabs.solve(&mut tracker, observer, r, (h, h), kind, budget)?;
+                stopped = run.as_ref().is_some_and(|r| r.stopped);
+            }
+            if tracker.best_plan().is_none() && !stopped && start.elapsed() < feasibility_end {
+                // No plan from the restriction: the mission's slab for the rest of the share.
+                let budget = Budget::Shares {
+                    end_share: FEASIBILITY_SHARE,
+                    soft_share: 0.0,
+                };
+                last = slabs.solve(&mut tracker, observer, &full, (h, h), kind, budget)?;
+                stopped = last.as_ref().is_some_and(|r| r.stopped);
+                settled = last
+                    .as_ref()
+                    .is_none_or(|r| r.status == SolveStatus::Infeasible);
+            }
+        }
+        if settled {
+            groups.push(slabs.group((h, h), kind, last.as_ref()));
+            h += 1;
+        } else {
+            if tracker.best_plan().is_some() {
+                n_star = Some(h);
+            }
+            break;
+        }
+    }
+    let push_trace = |tracker: &mut Tracker, groups: &[HorizonGroup], phase: &str| {
+        let b = combined_bound(groups, effort_lower);
+        tracker.push_bound(start.elapsed().as_secs_f64(), b, phase);
+    };
+    if !stopped && h <= max_horizon {
+        match n_star {
+            Some(n) => {
+                push_trace(
+                    &mut tracker,
+                    &[groups.as_slice(), &[trivial_group(n, max_horizon, start)]].concat(),
+                    "horizon-feasibility",
+                );
+                // 2. The effort at N*: the restriction's slab first (as in `staged`), then the
+                //    mission's, each warm-started with the best plan.
+                if let Some(r) = &restricted {
+                    let budget = Budget::Shares {
+                        end_share: 1.0 - options.full_reserve,
+                        soft_share: slabs.share_from_now(options.restricted_share, 1.0),
+                    };
+                    let kind = PhaseKind::HorizonRestricted;
+                    let run = slabs.solve(&mut tracker, observer, r, (n, n), kind, budget)?;
+                    stopped = run.as_ref().is_some_and(|r| r.stopped);
+                }
+                let kind = PhaseKind::HorizonEffort;
+                let run = if stopped {
+                    None
+                } else {
+                    slabs.solve(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        (n, n),
+                        kind,
+                        Budget::Remaining,
+                    )?
+                };
+                match &run {
+                    Some(r) => {
+                        stopped = r.stopped;
+                        groups.push(slabs.group((n, n), kind, Some(r)));
+                    }
+                    None => groups.push(trivial_group(n, n, start)),
+                }
+                // 3. Longer horizons, only while they could hold a better plan.
+                if n < max_horizon {
+                    let trivial = (n + 1) as f64 + effort_lower;
+                    let incumbent = tracker.best_objective().unwrap_or(f64::INFINITY);
+                    let tol = options.relative_gap * incumbent.abs().max(1.0);
+                    let left = options.time_limit.saturating_sub(start.elapsed());
+                    if !stopped && trivial < incumbent - tol && !left.is_zero() {
+                        push_trace(
+                            &mut tracker,
+                            &[
+                                groups.as_slice(),
+                                &[trivial_group(n + 1, max_horizon, start)],
+                            ]
+                            .concat(),
+                            "horizon-effort",
+                        );
+                        let kind = PhaseKind::HorizonRest;
+                        let range = (n + 1, max_horizon);
+                        let run = slabs.solve(
+                            &mut tracker,
+                            observer,
+                            &full,
+                            range,
+                            kind,
+                            Budget::Remaining,
+                        )?;
+                        groups.push(slabs.group(range, kind, run.as_ref()));
+                    } else {
+                        groups.push(trivial_group(n + 1, max_horizon, start));
+                    }
+                }
+            }
+            None => {
+                // Step 1 ran out of time at h: the open horizons together, with the objective.
+                let left = options.time_limit.saturating_sub(start.elapsed());
+                if left.is_zero() {
+                    groups.push(trivial_group(h, max_horizon, start));
+                } else {
+                    let kind = PhaseKind::HorizonRest;
+                    let range = (h, max_horizon);
+                    let run = slabs.solve(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        range,
+                        kind,
+                        Budget::Remaining,
+                    )?;
+                    groups.push(slabs.group(range, kind, run.as_ref()));
+                }
+            }
+        }
+    } else if h <= max_horizon {
+        groups.push(trivial_group(h, max_horizon, start));
+    }
+    debug_assert!(earliest > max_horizon || covers(&groups, earliest, max_horizon));
+    let bound = combined_bound(&groups, effort_lower);
+    tracker.push_bound(start.elapsed().as_secs_f64(), bound, "horizon");
+    let mut outcome = tracker.finish(&statistics, backend.name(), start.elapsed().as_secs_f64());
+    outcome.bound = bound.is_finite().then_some(bound);
+    outcome.gap = relative_gap(outcome.objective, outcome.bound);
+    outcome.status = match outcome.objective {
+        Some(obj) if bound >= obj - options.relative_gap * obj.abs().max(1e-9) => {
+            SolveStatus::Optimal
+        }
+        Some(_) => SolveStatus::Feasible,
+        None if bound == f64::INFINITY => SolveStatus::Infeasible,
+        None => SolveStatus::NoSolution,
+    };
+    outcome.horizon_proof = Some(HorizonProof {
+        earliest,
+        max_horizon,
+        effort_lower_bound: effort_lower,
+        groups,
+        bound: outcome.bound,
+    });
+    Ok(outcome)
+}
+
+/// A group closed (or left open) by its trivial bound only.
+fn trivial_group(from: usize, to: usize, start: Instant) -> HorizonGroup {
+    HorizonGroup {
+        from,
+        to,
+        bound: GroupBound::Unsolved,
+        phase: "trivial".to_string(),
+        status: None,
+        time_s: start.elapsed().as_secs_f64(),
+        nodes: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn group(from: usize, to: usize, bound: GroupBound) -> HorizonGroup {
+        HorizonGroup {
+            from,
+            to,
+            bound,
+            phase: String::new(),
+            status: None,
+            time_s: 0.0,
+            nodes: None,
+        }
+    }
+
+    #[test]
+    fn infeasible_groups_do_not_bound_and_unsolved_ones_bound_trivially() {
+        let groups = [
+            group(3, 4, GroupBound::Infeasible),
+            group(5, 5, GroupBound::Solved(5.2)),
+            group(6, 9, GroupBound::Unsolved),
+        ];
+        assert_eq!(combined_bound(&groups, 0.0), 5.2);
+        // A solver bound below the trivial one is lifted to it.
+        let low = [group(5, 5, GroupBound::Solved(4.0))];
+        assert_eq!(combined_bound(&low, 0.25), 5.25);
+        assert_eq!(combined_bound(&[], 0.0), f64::INFINITY);
+        assert_eq!(combined_bound(&groups[..1], 0.0), f64::INFINITY);
+        assert_eq!(combined_bound(&groups[2..], 0.5), 6.5);
+        assert!(covers(&groups, 3, 9));
+        assert!(!covers(&groups[1..], 3, 9));
+        assert!(!covers(&groups, 3, 8));
+    }
+
+    /// A random mission: per horizon n in [lo, hi] either no plan or a set of plan objectives
+    /// n + effort (effort ≥ e_lo). The groups partition [lo, hi]; each group is proven infeasible
+    /// only if it has no plan, and a solved group's bound is at most its best plan's objective.
+    /// (lo, hi, efforts per horizon, group lengths, (kind, fraction) per group).
+    type Mission = (usize, usize, Vec<Vec<f64>>, Vec<usize>, Vec<(u8, f64)>);
+
+    fn mission() -> impl Strategy<Value = Mission> {
+        (0usize..4, 1usize..6).prop_flat_map(|(lo, len)| {
+            let hi = lo + len - 1;
+            (
+                Just(lo),
+                Just(hi),
+                prop::collection::vec(prop::collection::vec(0.0f64..0.999, 0..3), len),
+                prop::collection::vec(1usize..3, len),
+                prop::collection::vec((0u8..3, 0.0f64..1.0), len),
+            )
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn the_combined_bound_never_exceeds_a_plan((lo, hi, efforts, cuts, kinds) in mission()) {
+            // Plans per horizon: objective n + effort.
+            let plans: Vec<Vec<f64>> = efforts
+                .iter()
+                .enumerate()
+                .map(|(i, es)| es.iter().map(|e| (lo + i) as f64 + e).collect())
+                .collect();
+            // Partition [lo, hi] into groups of the random lengths.
+            let mut groups = Vec::new();
+            let mut from = lo;
+            let mut i = 0;
+            while from <= hi {
+                let to = (from + cuts[i] - 1).min(hi);
+                let best = (from..=to)
+                    .flat_map(|n| plans[n - lo].iter().copied())
+                    .fold(f64::INFINITY, f64::min);
+                let (kind, frac) = kinds[i];
+                let bound = match kind {
+                    // Infeasible only when it truly has no plan.
+                    0 if best.is_infinite() => GroupBound::Infeasible,
+                    1 if best.is_finite() => GroupBound::Solved(from as f64 + frac * (best - from as f64)),
+                    1 => GroupBound::Solved(from as f64 + 1e6 * frac),
+                    _ => GroupBound::Unsolved,
+                };
+                groups.push(group(from, to, bound));
+                from = to + 1;
+                i += 1;
+            }
+            prop_assert!(covers(&groups, lo, hi));
+            let b = combined_bound(&groups, 0.0);
+            let optimum = plans.iter().flatten().copied().fold(f64::INFINITY, f64::min);
+            // Never above any plan's objective; +∞ exactly when there is no plan and every
+            // group is proven infeasible.
+            prop_assert!(b <= optimum + 1e-12, "bound {b} above the optimum {optimum}");
+            if b == f64::INFINITY {
+                prop_assert!(optimum.is_infinite());
+            }
+            // Never below lo (every plan costs at least its horizon).
+            prop_assert!(b >= lo as f64);
+        }
+    }
+}
