@@ -5,7 +5,11 @@
 //! rccs-bench run [EXPERIMENT.toml] [--out DIR]   # default: benches/experiments/default.toml → bench-out/<name>/
 //! rccs-bench list [EXPERIMENT.toml]              # validate and print the runs, no solving
 //! rccs-bench report RESULTS.json [--out DIR]      # re-write summary.md, results.csv and charts from results.json
+//! rccs-bench run EXPERIMENT.toml --shard K/N --out DIR   # only the runs with id mod N = K − 1
+//! rccs-bench merge DIR... --out DIR                # shards' results → one results.json, summary, charts
 //! ```
+//!
+//! Sweeps over several machines or processes (Slurm job arrays, GNU parallel): `docs/sweeps.md`.
 //!
 //! `run` clears the outputs of an earlier experiment in its directory first (results.json, .csv,
 //! summary.md, charts/, plans/, the checkpoint), and writes every file atomically. The first
@@ -27,6 +31,7 @@ use interrupt::Interrupt;
 use progress::{ProgressMode, ProgressObserver};
 use rccs_bench::experiment::strategy_name;
 use rccs_bench::output::charts::safe_name;
+use rccs_bench::shard::{self, Part, Shard, ShardManifest};
 use rccs_bench::{
     output, CheckpointObserver, Executor, Experiment, ExperimentPlan, Observe, ObserverMode,
 };
@@ -75,6 +80,20 @@ enum Command {
         /// results.json holds as finished, run the cut one and those not run.
         #[arg(long)]
         resume: bool,
+        /// Run shard K of N only: the runs whose id mod N is K − 1 (K from 1); writes shard.json
+        /// beside results.json for `rccs-bench merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<Shard>,
+    },
+    /// Merge the output directories of an experiment's shards (or of runs of disjoint ids) into
+    /// one results.json, results.csv, summary.md, charts/ and plans/.
+    Merge {
+        /// The shards' output directories (each with results.json and shard.json).
+        #[arg(value_name = "DIR", required = true, num_args = 1..)]
+        dirs: Vec<PathBuf>,
+        /// Output directory of the merged results.
+        #[arg(long, short = 'o', value_name = "DIR")]
+        out: PathBuf,
     },
     /// Validate an experiment and list its runs without solving.
     List {
@@ -164,10 +183,42 @@ fn main() -> ExitCode {
     }
 }
 
+/// Prints the points of `[[generated]]` groups the generator refused (left out).
+fn print_refused(plan: &ExperimentPlan) {
+    if !plan.refused_points.is_empty() {
+        println!(
+            "{} generated point(s) refused by the generator, left out:",
+            plan.refused_points.len()
+        );
+        for p in &plan.refused_points {
+            println!("  {p}");
+        }
+    }
+}
+
 fn run() -> Result<ExitCode> {
     let cli = Cli::parse();
     init_logging(cli.verbose);
     match cli.command {
+        Command::Merge { dirs, out } => {
+            if dirs.iter().any(|d| d == &out) {
+                anyhow::bail!(
+                    "--out {} is one of the shards: merge into another directory",
+                    out.display()
+                );
+            }
+            let parts = dirs
+                .iter()
+                .map(|d| Part::read(d))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mut merged = shard::merge(parts)?;
+            let stale = out.join(shard::MANIFEST_FILE);
+            if stale.is_file() {
+                std::fs::remove_file(&stale)
+                    .with_context(|| format!("cannot remove {}", stale.display()))?;
+            }
+            write(&mut merged, &out)?;
+        }
         Command::Report { results, out } => {
             // The plans are not part of results.json: they are read back from the files it lists
             // (writing the outputs replaces plans/).
@@ -181,6 +232,7 @@ fn run() -> Result<ExitCode> {
         }
         Command::List { experiment } => {
             let plan = load(experiment)?;
+            print_refused(&plan);
             for r in &plan.runs {
                 println!(
                     "{:>4}  group {:<2} rep {:<2} {:<22} {:<8} {:<7} {:<12} {:>6} s",
@@ -207,8 +259,15 @@ fn run() -> Result<ExitCode> {
             quiet,
             progress_interval,
             resume,
+            shard,
         } => {
-            let plan = load(experiment)?;
+            let mut plan = load(experiment)?;
+            print_refused(&plan);
+            let total_runs = plan.runs.len();
+            if let Some(s) = shard {
+                plan = plan.shard(s);
+            }
+            let manifest = shard.map(|s| ShardManifest::new(s, &plan, total_runs));
             if !(progress_interval.is_finite() && progress_interval > 0.0) {
                 anyhow::bail!(
                     "--progress-interval must be a positive number of seconds, got {progress_interval}"
@@ -231,6 +290,11 @@ fn run() -> Result<ExitCode> {
                 // Fail before solving if the results could not be written.
                 output::prepare_dir(&dir)
                     .with_context(|| format!("cannot use output directory {}", dir.display()))?;
+                let stale = dir.join(shard::MANIFEST_FILE);
+                if stale.is_file() {
+                    std::fs::remove_file(&stale)
+                        .with_context(|| format!("cannot remove {}", stale.display()))?;
+                }
                 None
             };
             let checkpoint = dir.join(output::CHECKPOINT_FILE);
@@ -267,6 +331,17 @@ fn run() -> Result<ExitCode> {
             }
             let mut results = executor.run();
             write(&mut results, &dir)?;
+            if let Some(m) = &manifest {
+                let path = m.write(&dir)?;
+                println!(
+                    "shard {} of experiment '{}': {} of its {} runs; {} written",
+                    m.shard,
+                    m.experiment,
+                    m.run_ids.len(),
+                    m.total_runs,
+                    path.display()
+                );
+            }
             if !results.is_complete() {
                 println!(
                     "interrupted: {} run(s) finished, cut: {:?}, not run: {}; continue with `rccs-bench run {} --out {} --resume`",

@@ -10,6 +10,7 @@
 
 pub mod charts;
 pub mod csv;
+pub mod scaling;
 pub mod summary;
 
 use crate::record::{Results, ResultsError};
