@@ -69,6 +69,8 @@ fn s(p: &Path) -> &str {
 }
 
 /// Elements with `class` attribute exactly `class` in an SVG document (which must parse as XML).
+/// Used by the HiGHS-only plan test.
+#[cfg(feature = "highs")]
 fn count_class(svg_path: &Path, class: &str) -> usize {
     let text = std::fs::read_to_string(svg_path).expect("SVG file");
     let doc = roxmltree::Document::parse(&text)
