@@ -30,8 +30,9 @@ pub(crate) const MAX_HORIZON_LIMIT: i64 = 10_000;
 /// Largest accepted `orientations`.
 pub(crate) const MAX_ORIENTATIONS: i64 = 3_600;
 /// Largest accepted `cone_sides`: the cone polytopes are built by intersecting every pair of
-/// sides (cubic in the sides), so 1 000 sides took minutes to validate (256: 88 s, debug
-/// build); 64 approximate the 60° sector far below any robot's size.
+/// sides (cubic in the sides), so a thousand sides made validation hang for minutes
+/// (`docs/robustness.md` has the measurements); 64 approximate the 60° sector far below any
+/// robot's size.
 pub(crate) const MAX_CONE_SIDES: i64 = 64;
 
 type Res<T> = Result<T, ScenarioError>;
