@@ -22,7 +22,7 @@
 //! Exit codes: 0 all runs done, 1 an error (a bad experiment, a failed run, unwritable output),
 //! 130 interrupted.
 
-mod interrupt;
+use rccs_cli_support::interrupt;
 mod progress;
 
 use anyhow::{Context, Result};
@@ -135,22 +135,6 @@ fn write(results: &mut rccs_bench::Results, dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Routes the `log` records of the libraries (a checkpoint that cannot be written, the solvers'
-/// statistics) to stderr: warnings by default, more with `-v`, or what `RUST_LOG` says.
-fn init_logging(verbose: u8) {
-    let level = match verbose {
-        0 => "warn",
-        1 => "info",
-        2 => "debug",
-        _ => "trace",
-    };
-    let env = env_logger::Env::default().default_filter_or(level);
-    // main runs once, so this is the only initialisation; ignore the error all the same.
-    let _ = env_logger::Builder::from_env(env)
-        .format_timestamp_millis()
-        .try_init();
-}
-
 /// Stops the experiment at the first signal and says so.
 struct StopOnSignal {
     interrupt: Interrupt,
@@ -198,7 +182,7 @@ fn print_refused(plan: &ExperimentPlan) {
 
 fn run() -> Result<ExitCode> {
     let cli = Cli::parse();
-    init_logging(cli.verbose);
+    rccs_cli_support::init_logging(cli.verbose);
     match cli.command {
         Command::Merge { dirs, out } => {
             if dirs.iter().any(|d| d == &out) {

@@ -48,7 +48,7 @@
 mod args;
 mod commands;
 mod exit;
-mod interrupt;
+use rccs_cli_support::interrupt;
 mod progress;
 mod report;
 
@@ -146,26 +146,10 @@ fn install_panic_hook() {
     }));
 }
 
-/// Routes the `log` records of the libraries to stderr: warnings by default, more with `-v`
-/// (repeated), or whatever `RUST_LOG` says.
-fn init_logging(verbose: u8) {
-    let level = match verbose {
-        0 => "warn",
-        1 => "info",
-        2 => "debug",
-        _ => "trace",
-    };
-    let env = env_logger::Env::default().default_filter_or(level);
-    // A second initialisation cannot happen here (main runs once); ignore the error all the same.
-    let _ = env_logger::Builder::from_env(env)
-        .format_timestamp_millis()
-        .try_init();
-}
-
 fn main() -> ExitCode {
     install_panic_hook();
     let cli = Cli::parse();
-    init_logging(cli.verbose);
+    rccs_cli_support::init_logging(cli.verbose);
     let result = match &cli.command {
         Command::Plan(a) => commands::plan::run(a),
         Command::Verify(a) => commands::verify::run(a),

@@ -35,6 +35,8 @@ struct Running {
     seen: Vec<String>,
 }
 
+// The signal tests need HiGHS or CBC; the abort-before-rename tests run in every build.
+#[cfg_attr(not(any(feature = "highs", feature = "cbc")), allow(dead_code))]
 impl Running {
     fn spawn(args: &[&str], env: &[(&str, &str)]) -> Running {
         let mut command = Command::new(env!("CARGO_BIN_EXE_rccs"));

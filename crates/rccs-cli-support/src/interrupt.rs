@@ -1,19 +1,19 @@
-//! SIGINT (Ctrl-C), SIGTERM and SIGHUP while `rccs-bench run` runs an experiment: the first
-//! stops the running run (as its time limit would, keeping what it found) and starts no other,
-//! a second exits at once with status 130 (the same handling as `rccs plan`'s).
+//! SIGINT (Ctrl-C), SIGTERM and SIGHUP while a command of `rccs` or `rccs-bench` solves: the
+//! first asks the work to stop (as a time limit would end it, keeping the best plan or the
+//! finished runs so far), a second exits at once with status 130.
 //!
 //! [`Interrupt::install`] sets the process's handler (the `ctrlc` crate; the handler runs on a
 //! thread of its own, not in signal context). The first signal only raises a flag, which the
-//! executor polls through an observer ([`Interrupt::requested`]): HiGHS and bnb stop at once, CBC
-//! and microlp at the end of their running solve. A second signal ends the process with
-//! `_exit(130)` (128 + SIGINT): no destructor runs while solver threads may still be working, and
-//! the files already written stay whole (every output is renamed into place complete; the
-//! checkpoint `results.partial.json` keeps the finished runs' records).
+//! command polls ([`Interrupt::requested`]): the pipeline's observer returns it from
+//! `stop_requested`, so HiGHS and bnb stop at once and CBC and microlp at the end of their running
+//! solve. A second signal ends the process with `_exit(130)` (128 + SIGINT): no destructor runs
+//! while solver threads may still be working, and the files already written stay whole (every
+//! output is renamed into place complete).
 //!
 //! CBC's solver library installs its own SIGINT handler while it solves (`signal(SIGINT, …)` in
-//! `CbcMain1`), which would take Ctrl-C away from this one; [`Interrupt::install`] therefore also
-//! starts a thread that puts this handler back within [`REASSERT_EVERY`] whenever a library
-//! replaced it (as `rccs plan` does).
+//! `CbcMain1`), which would take Ctrl-C away from this one: the run would go on to its next
+//! phase and a second Ctrl-C would not exit. [`Interrupt::install`] therefore also starts a
+//! thread that puts this handler back within [`REASSERT_EVERY`] whenever a library replaced it.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, OnceLock};
@@ -82,7 +82,7 @@ fn keep_sigint_handler() -> Result<(), String> {
         ));
     }
     std::thread::Builder::new()
-        .name("rccs-bench-sigint".to_string())
+        .name("rccs-sigint".to_string())
         .spawn(move || loop {
             std::thread::sleep(REASSERT_EVERY);
             // SAFETY: as above for the read; the write installs the disposition read from the
