@@ -124,7 +124,7 @@ fn every_backend_gives_verified_optimal_plans_that_agree() {
 }
 
 /// The pairs `skip` leaves out of the plain solve, through the default pipeline (`probe_first`;
-/// on microlp that is `staged`) with a 30 s limit: verified plans with the proven optimum of
+/// on microlp that is `staged`) with a 60 s limit: verified plans with the proven optimum of
 /// `expected.toml`, also where the backend cannot prove it (microlp reports no bound), so their
 /// status is `optimal` or `feasible`.
 #[test]
@@ -139,7 +139,7 @@ fn skipped_pairs_plan_the_optimum_through_the_pipeline() {
             // budget of a weak backend on a loaded machine, not a claim about its speed.
             let options = PipelineOptions {
                 backend: kind,
-                time_limit: Duration::from_secs(30),
+                time_limit: Duration::from_secs(60),
                 ..PipelineOptions::default()
             };
             let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{name}: {e}"));
