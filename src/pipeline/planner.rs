@@ -363,7 +363,11 @@ impl PhasePlan {
                 phases.push(spec(PhaseKind::Receding, requested, Budget::Remaining));
                 return PhasePlan { phases };
             }
-            Strategy::RecedingFirst => {
+            // A backend that cannot be stopped inside a solve (CBC, microlp) gets no receding
+            // phase by default: each window would run to its own cap whatever the budget says,
+            // and CBC 2.10 crashed (SIGSEGV in CglPreProcess::postProcess) in a time-limited
+            // window of the paper mission. `--strategy receding` still runs it.
+            Strategy::RecedingFirst if traits.honours_stop_requests => {
                 let mut receding = spec(
                     PhaseKind::Receding,
                     requested,
@@ -372,10 +376,8 @@ impl PhasePlan {
                         soft_share: 0.0,
                     },
                 );
-                if traits.honours_stop_requests {
-                    // A model the probe gets is left to probe_first's phases.
-                    receding.min_binaries = Some(options.probe_max_binaries);
-                }
+                // A model the probe gets is left to probe_first's phases.
+                receding.min_binaries = Some(options.probe_max_binaries);
                 phases.push(receding);
             }
             _ => {}
@@ -524,10 +526,7 @@ mod tests {
             names(Strategy::RecedingFirst, HIGHS),
             ["probe", "receding", "feasibility", "fixed-chain", "full"]
         );
-        assert_eq!(
-            names(Strategy::RecedingFirst, CBC),
-            ["receding", "fixed-chain", "full"]
-        );
+        assert_eq!(names(Strategy::RecedingFirst, CBC), ["fixed-chain", "full"]);
     }
 
     #[test]
@@ -548,8 +547,9 @@ mod tests {
         assert!(plan.phases[2..]
             .iter()
             .all(|p| p.max_binaries.is_none() && p.min_binaries.is_none()));
-        // Without a probe the receding planner always runs.
+        // A backend that cannot be stopped gets no receding phase and no size gates.
         let plan = PhasePlan::new(&o, CBC);
+        assert!(plan.phases.iter().all(|p| p.kind != PhaseKind::Receding));
         assert!(plan.phases.iter().all(|p| p.min_binaries.is_none()));
         // A receding plan skips the restricted phases.
         assert_eq!(
