@@ -358,6 +358,15 @@ pub(crate) fn region_ground(frame: &Frame) -> Rectangle {
         .set("stroke", "none")
 }
 
+/// The region's black border, `width` pixels wide, drawn over the world.
+pub(crate) fn region_border(frame: &Frame, width: f64) -> Rectangle {
+    frame
+        .region_rect()
+        .set("fill", "none")
+        .set("stroke", "#000")
+        .set("stroke-width", width)
+}
+
 /// The world group, clipped to the region (`clip_id` names the clip path), holding every grown
 /// obstacle's dashed outline and then every obstacle: what each figure of a scenario draws first.
 pub(crate) fn world_with_obstacles(

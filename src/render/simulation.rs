@@ -139,13 +139,7 @@ pub fn tracking_svg(
             FONT - 2.0,
         ));
     }
-    doc = doc.add(world).add(
-        frame
-            .region_rect()
-            .set("fill", "none")
-            .set("stroke", "#000")
-            .set("stroke-width", 1.2),
-    );
+    doc = doc.add(world).add(scene::region_border(&frame, 1.2));
 
     let marker_r = (frame.len(scenario.params.robot_size) / 10.0).clamp(1.5, 3.5);
     let mut paths = Group::new().set("class", "paths");

@@ -182,13 +182,7 @@ fn panel(c: &Checked<'_>, frame: &Frame, k: usize, clip: &str) -> Result<Group, 
                 .set("stroke-linecap", "round"),
         );
     }
-    g = g.add(world).add(
-        frame
-            .region_rect()
-            .set("fill", "none")
-            .set("stroke", "#000")
-            .set("stroke-width", 1),
-    );
+    g = g.add(world).add(scene::region_border(frame, 1.0));
     // Links of step k.
     for l in plan.links_at(k) {
         if let (Some((a, _)), Some((b, _))) = (

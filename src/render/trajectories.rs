@@ -81,13 +81,7 @@ pub fn trajectories_svg(scenario: &Scenario, plan: &Plan) -> Result<String, Rend
             FONT - 2.0,
         ));
     }
-    doc = doc.add(world).add(
-        frame
-            .region_rect()
-            .set("fill", "none")
-            .set("stroke", "#000")
-            .set("stroke-width", 1.2),
-    );
+    doc = doc.add(world).add(scene::region_border(&frame, 1.2));
 
     // Paths with step markers.
     let marker_r = (frame.len(scenario.params.robot_size) / 9.0).clamp(2.0, 4.0);
