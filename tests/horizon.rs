@@ -4,8 +4,11 @@
 #![cfg(feature = "highs")]
 
 use rccs::backends::{BackendKind, SolveStatus};
+use rccs::formulation::formulate;
 use rccs::formulation::FormulationOptions;
-use rccs::pipeline::horizon::{combined_bound, covers, GroupBound};
+use rccs::pipeline::horizon::{
+    combined_bound, covers, schedules_bound, visit_schedules, GroupBound, MAX_SCHEDULES,
+};
 use rccs::pipeline::{run_pipeline, PipelineOptions, Strategy};
 use rccs::scenario::Scenario;
 use rccs::verify::{verify_plan, VerifyOptions};
@@ -79,6 +82,44 @@ fn horizon_decomposition_matches_the_plain_optimum_and_proves_it() {
             out.bound,
             "{name}"
         );
+        // The split by visit schedule: the plain optimum's schedule is never pruned, every
+        // schedule ends at N, the plan's schedule is among the solved ones, and the group of N
+        // is bounded by the least schedule bound.
+        let plain_plan = plain.plan.as_ref().expect("plain plan");
+        if plain_plan.horizon == n {
+            let full = formulate(&s, &FormulationOptions::default()).expect("formulates");
+            if let Some(list) = visit_schedules(&s, &full, n, MAX_SCHEDULES) {
+                assert!(
+                    list.contains(&plain_plan.target_visits),
+                    "{name}: the plain optimum's visits {:?} pruned",
+                    plain_plan.target_visits
+                );
+            }
+        }
+        if !proof.schedules.is_empty() {
+            assert!(proof
+                .schedules
+                .iter()
+                .all(|r| r.visits.iter().max() == Some(&n)));
+            assert!(
+                proof
+                    .schedules
+                    .iter()
+                    .any(|r| r.visits == plan.target_visits),
+                "{name}: the plan's schedule is not listed"
+            );
+            let bounds: Vec<GroupBound> = proof.schedules.iter().map(|r| r.bound).collect();
+            let group = proof
+                .groups
+                .iter()
+                .find(|g| g.from == n && g.to == n)
+                .expect("group of N");
+            assert_eq!(
+                group.lower_bound(proof.effort_lower_bound),
+                schedules_bound(&bounds, n as f64 + proof.effort_lower_bound),
+                "{name}"
+            );
+        }
         // It serialises and reads back (report.json).
         let json = serde_json::to_string(&out).expect("json");
         let back: rccs::pipeline::PlanOutcome = serde_json::from_str(&json).expect("read back");
@@ -119,4 +160,52 @@ fn every_horizon_of_an_unreachable_target_is_proven_infeasible() {
         proof.infeasible_horizons(),
         (proof.earliest..=proof.max_horizon).collect::<Vec<_>>()
     );
+}
+
+/// Generated missions (the two that showed HiGHS presolve answering wrongly with the flow + hull
+/// encodings, and two more): strategy horizon with the flow + hull encodings (visit schedules and
+/// cutoffs) gives the optimum of a plain solve of the default encodings, to 1e-6.
+#[test]
+fn horizon_with_schedules_matches_plain_on_generated_missions() {
+    use rccs::formulation::{DynamicsEncoding, HeadingEncoding};
+    use rccs::scenario::generate::{generate, GenerateSpec, RegionSize};
+    for (relays, targets, obstacles, seed) in
+        [(0, 3, 0, 1), (0, 3, 3, 2), (0, 2, 1, 3), (0, 2, 3, 4)]
+    {
+        let spec = GenerateSpec {
+            relays,
+            targets,
+            obstacles,
+            region: RegionSize {
+                width: 4.0,
+                height: 3.0,
+            },
+            seed,
+            max_horizon: Some(12),
+        };
+        let s = generate(&spec).expect("generates").scenario;
+        let plain = solve(&s, Strategy::Plain);
+        let tight = FormulationOptions {
+            heading: HeadingEncoding::Flow,
+            dynamics: DynamicsEncoding::Hull,
+            ..FormulationOptions::default()
+        };
+        let options = PipelineOptions {
+            backend: BackendKind::Highs,
+            time_limit: Duration::from_secs(120),
+            formulation: tight,
+            strategy: Strategy::Horizon,
+            workers: 2,
+            ..PipelineOptions::default()
+        };
+        let out = run_pipeline(&s, &options, &mut ()).expect("runs");
+        assert_eq!(plain.status, SolveStatus::Optimal, "{}: plain", s.name);
+        assert_eq!(out.status, SolveStatus::Optimal, "{}: horizon", s.name);
+        let (a, b) = (plain.objective.expect("plan"), out.objective.expect("plan"));
+        assert!(
+            (a - b).abs() <= 1e-6 * a.abs(),
+            "{}: plain {a}, horizon {b}",
+            s.name
+        );
+    }
 }

@@ -40,7 +40,7 @@
 use super::observer::PipelineObserver;
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
-use super::runner::{run_phase, Tracker};
+use super::runner::{run_phase, run_queue_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
 use rccs_model::formulation::{formulate, ChainMode, Formulation, FormulationError};
@@ -57,6 +57,14 @@ pub const FEASIBILITY_SHARE: f64 = 0.6;
 /// the root often prove a short horizon infeasible within it) before the restriction looks for a
 /// plan at that horizon.
 pub const QUICK_SHARE: f64 = 0.05;
+
+/// Most visit schedules step 2 splits the least feasible horizon into; with more (many targets,
+/// long horizons) that horizon is solved as one model.
+pub const MAX_SCHEDULES: usize = 256;
+
+/// Share of the time limit (at least 1 s) each visit schedule gets in the triage round of step 2,
+/// before the schedules it left open share the rest.
+pub const TRIAGE_SHARE: f64 = 0.01;
 
 /// What is known of the plans of one group of horizons.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -147,6 +155,30 @@ pub struct HorizonProof {
     pub groups: Vec<HorizonGroup>,
     /// The combined bound (`None` when +∞: every horizon proven infeasible).
     pub bound: Option<f64>,
+    /// The visit schedules the least feasible horizon was split into (empty when it was solved as
+    /// one model): the group of that horizon is bounded by the least of their bounds.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub schedules: Vec<ScheduleRecord>,
+}
+
+/// One visit schedule of the least feasible horizon N*: every target's visit step, and what its
+/// solve settled.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScheduleRecord {
+    /// Per target (in the scenario's order), the step of its visit; the last is N*.
+    pub visits: Vec<usize>,
+    /// Its bound: `Infeasible` (no plan has this schedule), `Solved(b)` (every plan with this
+    /// schedule costs at least b: its optimum, its solver bound, or the cutoff no plan of it
+    /// beat), `Unsolved` (not settled: only the trivial bound N* + e_lo).
+    pub bound: GroupBound,
+    /// The objective cutoff its solve ran with (the best plan's objective when it started).
+    pub cutoff: Option<f64>,
+    /// Its solve's status (`None`: never started).
+    pub status: Option<SolveStatus>,
+    /// Its best objective, if it found a plan.
+    pub objective: Option<f64>,
+    /// Its nodes, where the backend reports them.
+    pub nodes: Option<u64>,
 }
 
 impl HorizonProof {
@@ -174,6 +206,150 @@ pub fn horizon_slab(full: &Formulation, from: usize, to: usize) -> Option<MilpMo
         }
     }
     full.model.with_tightened_bounds(&changes).ok()
+}
+
+/// The visit schedules of horizon `n`: per target a step k ≤ n at which its visit column exists,
+/// with the latest visit at exactly `n` (valid when every horizon below `n` is proven infeasible:
+/// a plan whose visits all end earlier is a plan of a shorter horizon), and, in the order of the
+/// visits, every two consecutive targets no farther apart than the leader can drive between their
+/// steps (T·ξ_max per step; [`polygon_distance`] of the target polygons, 0 when they meet).
+/// `None` when there are no targets, or more than `limit` schedules.
+///
+/// [`polygon_distance`]: rccs_model::scenario::generate::tour::polygon_distance
+pub fn visit_schedules(
+    scenario: &Scenario,
+    full: &Formulation,
+    n: usize,
+    limit: usize,
+) -> Option<Vec<Vec<usize>>> {
+    use rccs_model::scenario::generate::tour::polygon_distance;
+    let targets = &full.vars.target;
+    if targets.is_empty() || targets.len() != scenario.targets.len() {
+        return None;
+    }
+    let vars = full.model.vars();
+    let steps: Vec<Vec<usize>> = targets
+        .iter()
+        .map(|cols| {
+            cols.iter()
+                .enumerate()
+                .filter(|&(k, c)| k <= n && c.is_some_and(|id| vars[id.0].upper > 0.5))
+                .map(|(k, _)| k)
+                .collect()
+        })
+        .collect();
+    let per_step = scenario.params.sampling_period * scenario.params.speed_max;
+    let apart: Vec<Vec<f64>> = scenario
+        .targets
+        .iter()
+        .map(|a| {
+            scenario
+                .targets
+                .iter()
+                .map(|b| polygon_distance(a, b))
+                .collect()
+        })
+        .collect();
+    let feasible = |visits: &[usize]| {
+        let mut order: Vec<usize> = (0..visits.len()).collect();
+        order.sort_by_key(|&e| visits[e]);
+        order.windows(2).all(|w| {
+            let gap = (visits[w[1]] - visits[w[0]]) as f64;
+            apart[w[0]][w[1]] <= gap * per_step + 1e-9
+        })
+    };
+    let mut out = Vec::new();
+    let mut visits = vec![0usize; targets.len()];
+    // Depth-first over the targets' steps; the count is checked as schedules are found.
+    fn walk(
+        e: usize,
+        steps: &[Vec<usize>],
+        visits: &mut Vec<usize>,
+        n: usize,
+        out: &mut Vec<Vec<usize>>,
+        limit: usize,
+        keep: &dyn Fn(&[usize]) -> bool,
+    ) -> bool {
+        if e == steps.len() {
+            if visits.iter().max() == Some(&n) && keep(visits) {
+                out.push(visits.clone());
+            }
+            return out.len() <= limit;
+        }
+        for &k in &steps[e] {
+            visits[e] = k;
+            if !walk(e + 1, steps, visits, n, out, limit, keep) {
+                return false;
+            }
+        }
+        true
+    }
+    walk(0, &steps, &mut visits, n, &mut out, limit, &feasible).then_some(out)
+}
+
+/// The model of the plans of horizon `n` with the target visits `visits`: the slab [n, n] with
+/// every visit column fixed (1 at the schedule's step, 0 elsewhere). `None` when empty by the
+/// column bounds.
+pub fn schedule_slab(full: &Formulation, n: usize, visits: &[usize]) -> Option<MilpModel> {
+    let n_var = full.vars.horizon?;
+    let mut changes: Vec<(VarId, f64, f64)> = vec![(n_var, n as f64, n as f64)];
+    for (cols, &at) in full.vars.target.iter().zip(visits) {
+        if cols.get(at).copied().flatten().is_none() {
+            return None;
+        }
+        for (k, c) in cols.iter().enumerate() {
+            if let Some(id) = *c {
+                let v = if k == at { 1.0 } else { 0.0 };
+                changes.push((id, v, v));
+            }
+        }
+    }
+    full.model.with_tightened_bounds(&changes).ok()
+}
+
+/// What one schedule's solve proves about the plans with that schedule: `Infeasible` when it
+/// proved there is none (without a cutoff), `Solved(cutoff)` when it proved none beats its cutoff,
+/// `Solved(objective)` when optimal, `Solved(bound)` at a limit with a bound, else `Unsolved`.
+pub fn schedule_bound(
+    status: Option<SolveStatus>,
+    objective: Option<f64>,
+    bound: Option<f64>,
+    cutoff: Option<f64>,
+) -> GroupBound {
+    match (status, cutoff) {
+        (None, _) => GroupBound::Unsolved,
+        (Some(SolveStatus::Infeasible), None) => GroupBound::Infeasible,
+        (Some(SolveStatus::Infeasible), Some(c)) => GroupBound::Solved(c),
+        (Some(SolveStatus::Optimal), _) => match bound.or(objective) {
+            Some(b) => GroupBound::Solved(b),
+            None => GroupBound::Unsolved,
+        },
+        // Under a cutoff c a bound b covers the plans below c only: all cost at least min(b, c).
+        (Some(_), c) => bound.map_or(GroupBound::Unsolved, |b| {
+            GroupBound::Solved(c.map_or(b, |c| b.min(c)))
+        }),
+    }
+}
+
+/// The bound of a horizon split into schedules: the least schedule bound, each at least
+/// `trivial` (+∞ when every schedule is proven infeasible).
+///
+/// ```
+/// use rccs::pipeline::horizon::{schedules_bound, GroupBound};
+/// let b = [GroupBound::Infeasible, GroupBound::Solved(8.79), GroupBound::Solved(8.85)];
+/// assert_eq!(schedules_bound(&b, 8.0), 8.79);
+/// assert_eq!(schedules_bound(&[GroupBound::Unsolved, GroupBound::Solved(8.9)], 8.0), 8.0);
+/// assert_eq!(schedules_bound(&[GroupBound::Infeasible], 8.0), f64::INFINITY);
+/// ```
+pub fn schedules_bound(bounds: &[GroupBound], trivial: f64) -> f64 {
+    bounds
+        .iter()
+        .map(|b| match *b {
+            GroupBound::Infeasible => f64::INFINITY,
+            GroupBound::Solved(v) if v.is_finite() => v.max(trivial),
+            GroupBound::Solved(_) | GroupBound::Unsolved => trivial,
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The least value of the objective without its N term over the column bounds (−∞ when
@@ -322,6 +498,147 @@ impl Slabs<'_> {
         }
     }
 
+    /// Step 2 by visit schedule, in two rounds of a work queue on [`PipelineOptions::workers`]
+    /// threads, each solve with the best objective so far as its cutoff: a triage round gives
+    /// every schedule at most [`TRIAGE_SHARE`] of the limit (presolve settles most of them at
+    /// once), then the schedules it left open get the rest of the time (the best plan's schedule
+    /// first, with the plan as MIP start). Returns the group [n, n] bounded by the least schedule
+    /// bound, the schedules' records and whether the user stopped the run.
+    fn solve_schedules(
+        &self,
+        tracker: &mut Tracker,
+        observer: &mut dyn PipelineObserver,
+        full: &Formulation,
+        n: usize,
+        list: Vec<Vec<usize>>,
+        effort_lower: f64,
+    ) -> Result<(HorizonGroup, Vec<ScheduleRecord>, bool), PipelineError> {
+        let mut records: Vec<ScheduleRecord> = Vec::with_capacity(list.len());
+        let mut models: Vec<Option<MilpModel>> = Vec::with_capacity(list.len());
+        for visits in list {
+            let model = schedule_slab(full, n, &visits);
+            records.push(ScheduleRecord {
+                visits,
+                // Empty by its column bounds until a solve says otherwise.
+                bound: if model.is_some() {
+                    GroupBound::Unsolved
+                } else {
+                    GroupBound::Infeasible
+                },
+                cutoff: None,
+                status: if model.is_some() {
+                    None
+                } else {
+                    Some(SolveStatus::Infeasible)
+                },
+                objective: None,
+                nodes: Some(0),
+            });
+            models.push(model);
+        }
+        let kind = PhaseKind::HorizonSchedules;
+        let triage = self
+            .options
+            .time_limit
+            .mul_f64(TRIAGE_SHARE)
+            .max(std::time::Duration::from_secs(1));
+        let mut stopped = false;
+        let mut last_status = SolveStatus::NoSolution;
+        let mut nodes_total: Option<u64> = Some(0);
+        for round in 0..2 {
+            let left = self.options.time_limit.saturating_sub(self.start.elapsed());
+            if stopped || left.is_zero() {
+                break;
+            }
+            // The open schedules of this round, the best plan's first.
+            let incumbent = tracker.best_plan().map(|p| p.target_visits.clone());
+            let mut open: Vec<usize> = (0..records.len())
+                .filter(|&i| {
+                    models[i].is_some() && records[i].bound == GroupBound::Unsolved
+                        || (round == 1
+                            && matches!(
+                                records[i].status,
+                                Some(SolveStatus::Feasible | SolveStatus::NoSolution)
+                            ))
+                })
+                .collect();
+            if open.is_empty() {
+                break;
+            }
+            if let Some(pos) = open
+                .iter()
+                .position(|&i| Some(&records[i].visits) == incumbent.as_ref())
+            {
+                let first = open.remove(pos);
+                open.insert(0, first);
+            }
+            let items: Vec<QueueModel> = open
+                .iter()
+                .filter_map(|&i| {
+                    let model = models[i].clone()?;
+                    Some(QueueModel {
+                        model,
+                        takes_start: Some(&records[i].visits) == incumbent.as_ref(),
+                        time_limit: (round == 0).then_some(triage),
+                    })
+                })
+                .collect();
+            let spec = self.spec(kind, full, Budget::Remaining);
+            let (run, queue) = run_queue_phase(
+                self.scenario,
+                self.options,
+                &spec,
+                full,
+                &items,
+                self.options.workers,
+                observer,
+                tracker,
+                self.start,
+            )?;
+            for (&i, (report, cutoff)) in open.iter().zip(queue.reports.iter().zip(&queue.cutoffs))
+            {
+                let Some(report) = report else { continue };
+                let r = &mut records[i];
+                r.cutoff = *cutoff;
+                r.status = Some(report.status);
+                r.objective = report.objective;
+                r.nodes = match (r.nodes, report.nodes) {
+                    (Some(a), Some(b)) => Some(a + b),
+                    _ => None,
+                };
+                // A solve stopped without a plan reports no bound; the last one of its trace
+                // (the solver's dual bound then) still holds.
+                let bound = report
+                    .bound
+                    .or_else(|| report.trace.iter().rev().find_map(|p| p.bound));
+                r.bound = schedule_bound(r.status, r.objective, bound, *cutoff);
+            }
+            last_status = run.report.status;
+            nodes_total = match (nodes_total, run.report.nodes) {
+                (Some(a), Some(b)) => Some(a + b),
+                _ => None,
+            };
+            stopped = run.stopped;
+            tracker.record(self.scenario, self.options, &spec, full, run);
+        }
+        let bounds: Vec<GroupBound> = records.iter().map(|r| r.bound).collect();
+        let b = schedules_bound(&bounds, n as f64 + effort_lower);
+        let group = HorizonGroup {
+            from: n,
+            to: n,
+            bound: if b == f64::INFINITY {
+                GroupBound::Infeasible
+            } else {
+                GroupBound::Solved(b)
+            },
+            phase: kind.name().to_string(),
+            status: Some(last_status),
+            time_s: self.start.elapsed().as_secs_f64(),
+            nodes: nodes_total,
+        };
+        Ok((group, records, stopped))
+    }
+
     /// The end of a phase that may run `share` of the limit from now, capped at `cap`.
     fn share_from_now(&self, share: f64, cap: f64) -> f64 {
         let now = self.start.elapsed().as_secs_f64() / self.options.time_limit.as_secs_f64();
@@ -372,6 +689,7 @@ pub(super) fn run_horizon(
         start,
     };
     let mut groups: Vec<HorizonGroup> = Vec::new();
+    let mut schedules: Vec<ScheduleRecord> = Vec::new();
     let mut stopped = false;
     let feasibility_end = options.time_limit.mul_f64(FEASIBILITY_SHARE);
 
@@ -437,9 +755,13 @@ pub(super) fn run_horizon(
                     &[groups.as_slice(), &[trivial_group(n, max_horizon, start)]].concat(),
                     "horizon-feasibility",
                 );
-                // 2. The effort at N*: the restriction's slab first (as in `staged`), then the
-                //    mission's, each warm-started with the best plan.
-                if let Some(r) = &restricted {
+                // 2. The effort at N*: split by visit schedule when there are few schedules
+                //    (each far smaller and tighter than the slab; they find their own plans);
+                //    otherwise the restriction's slab first (as in `staged`), then the mission's,
+                //    each warm-started with the best plan.
+                let split =
+                    visit_schedules(scenario, &full, n, MAX_SCHEDULES).filter(|s| !s.is_empty());
+                if let (Some(r), None) = (&restricted, &split) {
                     let budget = Budget::Shares {
                         end_share: 1.0 - options.full_reserve,
                         soft_share: slabs.share_from_now(options.restricted_share, 1.0),
@@ -448,8 +770,21 @@ pub(super) fn run_horizon(
                     let run = slabs.solve(&mut tracker, observer, r, (n, n), kind, budget)?;
                     stopped = run.as_ref().is_some_and(|r| r.stopped);
                 }
+                if let Some(list) = split {
+                    let (group, records, was_stopped) = slabs.solve_schedules(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        n,
+                        list,
+                        effort_lower,
+                    )?;
+                    stopped = was_stopped;
+                    groups.push(group);
+                    schedules = records;
+                }
                 let kind = PhaseKind::HorizonEffort;
-                let run = if stopped {
+                let run = if stopped || !schedules.is_empty() {
                     None
                 } else {
                     slabs.solve(
@@ -466,7 +801,8 @@ pub(super) fn run_horizon(
                         stopped = r.stopped;
                         groups.push(slabs.group((n, n), kind, Some(r)));
                     }
-                    None => groups.push(trivial_group(n, n, start)),
+                    None if schedules.is_empty() => groups.push(trivial_group(n, n, start)),
+                    None => {}
                 }
                 // 3. Longer horizons, only while they could hold a better plan.
                 if n < max_horizon {
@@ -543,6 +879,7 @@ pub(super) fn run_horizon(
         effort_lower_bound: effort_lower,
         groups,
         bound: outcome.bound,
+        schedules,
     });
     Ok(outcome)
 }
@@ -594,6 +931,83 @@ mod tests {
         assert!(covers(&groups, 3, 9));
         assert!(!covers(&groups[1..], 3, 9));
         assert!(!covers(&groups, 3, 8));
+    }
+
+    #[test]
+    fn schedule_bounds_read_cutoffs_and_limits_soundly() {
+        use SolveStatus::*;
+        // Proven infeasible without a cutoff: no plan has the schedule.
+        assert_eq!(
+            schedule_bound(Some(Infeasible), None, None, None),
+            GroupBound::Infeasible
+        );
+        // Infeasible under a cutoff: no plan beats the cutoff.
+        assert_eq!(
+            schedule_bound(Some(Infeasible), None, None, Some(8.79)),
+            GroupBound::Solved(8.79)
+        );
+        assert_eq!(
+            schedule_bound(Some(Optimal), Some(8.85), Some(8.85), None),
+            GroupBound::Solved(8.85)
+        );
+        // At a limit: the solver bound, never above the cutoff it ran under.
+        assert_eq!(
+            schedule_bound(Some(Feasible), Some(8.9), Some(8.6), None),
+            GroupBound::Solved(8.6)
+        );
+        assert_eq!(
+            schedule_bound(Some(NoSolution), None, Some(8.95), Some(8.8)),
+            GroupBound::Solved(8.8)
+        );
+        assert_eq!(
+            schedule_bound(Some(NoSolution), None, None, None),
+            GroupBound::Unsolved
+        );
+        assert_eq!(
+            schedule_bound(None, None, None, Some(8.8)),
+            GroupBound::Unsolved
+        );
+        // The horizon's bound: the least schedule bound, lifted to the trivial one.
+        let b = [
+            GroupBound::Solved(8.79),
+            GroupBound::Infeasible,
+            GroupBound::Solved(7.5),
+        ];
+        assert_eq!(schedules_bound(&b, 8.0), 8.0);
+        assert_eq!(schedules_bound(&b[..2], 8.0), 8.79);
+        assert_eq!(schedules_bound(&[], 8.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn paper_schedules_end_at_the_horizon_and_respect_the_leader_speed() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper_4x3.toml");
+        let s = Scenario::from_file(path).expect("paper scenario");
+        let full = formulate(&s, &rccs_model::formulation::FormulationOptions::default())
+            .expect("formulates");
+        let list = visit_schedules(&s, &full, 8, MAX_SCHEDULES).expect("few schedules");
+        assert!(!list.is_empty());
+        let per_step = s.params.sampling_period * s.params.speed_max;
+        let d =
+            rccs_model::scenario::generate::tour::polygon_distance(&s.targets[0], &s.targets[1]);
+        for v in &list {
+            assert_eq!(v.iter().max(), Some(&8), "{v:?}");
+            let gap = v[0].abs_diff(v[1]) as f64;
+            assert!(d <= gap * per_step + 1e-9, "{v:?}: targets {d} m apart");
+        }
+        // The targets are 1.92 m apart and the leader drives at most 0.88 m per step: both at
+        // step 8 is pruned, and (4, 8) (the optimum's schedule) is kept.
+        assert!(!list.contains(&vec![8, 8]));
+        assert!(list.contains(&vec![4, 8]));
+        // Every schedule's slab fixes its visits; too small a limit gives up.
+        for v in &list {
+            let m = schedule_slab(&full, 8, v).expect("slab");
+            for (e, cols) in full.vars.target.iter().enumerate() {
+                if let Some(id) = cols[v[e]] {
+                    assert_eq!(m.vars()[id.0].lower, 1.0);
+                }
+            }
+        }
+        assert!(visit_schedules(&s, &full, 8, 1).is_none() || list.len() <= 1);
     }
 
     /// A random mission: per horizon n in [lo, hi] either no plan or a set of plan objectives

@@ -162,6 +162,10 @@ pub struct PipelineOptions {
     /// ≥ 1; see [`rccs_backends::portfolio`]): the phase ends with the first member's incumbent past the
     /// soft limit. 1 = one single-threaded solve.
     pub restricted_portfolio: usize,
+    /// Solves side by side in strategy `horizon`'s split by visit schedule (the schedules are a
+    /// work queue, [`rccs_backends::queue`]), ≥ 1. Default: the machine's cores
+    /// (`std::thread::available_parallelism`).
+    pub workers: usize,
     /// Share of the budget always left to the full phase (staged only), in [0, 1 − restricted_share]:
     /// the fixed-chain phase never runs past `time_limit · (1 − full_reserve)`.
     pub full_reserve: f64,
@@ -185,6 +189,11 @@ pub struct PipelineOptions {
     pub model_limit: ModelSizeLimit,
 }
 
+/// The default [`PipelineOptions::workers`]: the machine's cores (1 when unknown).
+pub fn default_workers() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+}
+
 impl Default for PipelineOptions {
     fn default() -> Self {
         PipelineOptions {
@@ -203,6 +212,7 @@ impl Default for PipelineOptions {
             feasibility_share: 0.25,
             full_reserve: 0.1,
             restricted_portfolio: 1,
+            workers: default_workers(),
             verify: VerifyOptions::default(),
             verbosity: Verbosity::Quiet,
             node_limit: None,
@@ -231,6 +241,11 @@ impl PipelineOptions {
             check_share(value).map_err(|e| PipelineError::Options(format!("{name} {e}")))?;
         }
         self.receding.validate().map_err(PipelineError::Options)?;
+        if self.workers == 0 {
+            return Err(PipelineError::Options(
+                "workers must be at least 1".to_string(),
+            ));
+        }
         if self.restricted_portfolio == 0 {
             return Err(PipelineError::Options(
                 "restricted_portfolio must be at least 1".to_string(),

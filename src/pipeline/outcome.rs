@@ -57,6 +57,9 @@ pub struct PlanSettings {
     pub full_reserve: f64,
     /// Restricted-phase solves side by side with consecutive seeds (staged strategies).
     pub restricted_portfolio: usize,
+    /// Visit-schedule solves side by side (strategy `horizon`; 0 in reports written before it).
+    #[serde(default)]
+    pub workers: usize,
     /// Branch-and-bound nodes the run could use (`None`: no limit).
     #[serde(default)]
     pub node_limit: Option<u64>,
@@ -83,6 +86,7 @@ impl PlanSettings {
             feasibility_share: options.feasibility_share,
             full_reserve: options.full_reserve,
             restricted_portfolio: options.restricted_portfolio,
+            workers: options.workers,
             node_limit: options.node_limit,
             memory_limit: options.memory_limit,
         }

@@ -58,6 +58,9 @@ pub enum PhaseKind {
     HorizonFeasibility,
     /// Strategy `horizon`: the model of the least feasible horizon, with its objective.
     HorizonEffort,
+    /// Strategy `horizon`: the least feasible horizon split by visit schedule, the schedules
+    /// solved as a work queue ([`rccs_backends::queue::solve_queue`]), with the objective.
+    HorizonSchedules,
     /// Strategy `horizon`: the model of the longer horizons, with its objective.
     HorizonRest,
     /// Strategy `horizon`: the restriction's model of one fixed horizon, zero objective.
@@ -72,7 +75,7 @@ pub enum PhaseKind {
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 10] = [
+    pub const ALL: [PhaseKind; 11] = [
         PhaseKind::Probe,
         PhaseKind::Receding,
         PhaseKind::Feasibility,
@@ -80,6 +83,7 @@ impl PhaseKind {
         PhaseKind::Full,
         PhaseKind::HorizonFeasibility,
         PhaseKind::HorizonEffort,
+        PhaseKind::HorizonSchedules,
         PhaseKind::HorizonRest,
         PhaseKind::HorizonRestrictedFeasibility,
         PhaseKind::HorizonRestricted,
@@ -94,6 +98,7 @@ impl PhaseKind {
             PhaseKind::Full => "full",
             PhaseKind::HorizonFeasibility => "horizon-feasibility",
             PhaseKind::HorizonEffort => "horizon-effort",
+            PhaseKind::HorizonSchedules => "horizon-schedules",
             PhaseKind::HorizonRest => "horizon-rest",
             PhaseKind::HorizonRestrictedFeasibility => "horizon-fixed-chain-feasibility",
             PhaseKind::HorizonRestricted => "horizon-fixed-chain",
@@ -124,6 +129,7 @@ impl PhaseKind {
             PhaseKind::Restricted
             | PhaseKind::Full
             | PhaseKind::HorizonEffort
+            | PhaseKind::HorizonSchedules
             | PhaseKind::HorizonRestricted => MipStartRule::BestPlan,
             PhaseKind::Probe
             | PhaseKind::Feasibility
@@ -461,6 +467,7 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
         | PhaseKind::Receding
         | PhaseKind::HorizonFeasibility
         | PhaseKind::HorizonEffort
+        | PhaseKind::HorizonSchedules
         | PhaseKind::HorizonRest
         | PhaseKind::HorizonRestrictedFeasibility
         | PhaseKind::HorizonRestricted => Next::Continue,

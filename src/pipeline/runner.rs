@@ -275,6 +275,146 @@ pub(super) fn run_phase(
     })
 }
 
+/// One item of a queue phase: a model with the columns of the phase's formulation, and whether
+/// the best plan so far may be its MIP start (it satisfies the item's column bounds).
+pub(super) struct QueueModel {
+    /// The model.
+    pub model: MilpModel,
+    /// Whether the best plan's encoding fits it.
+    pub takes_start: bool,
+    /// The longest it may run (`None`: the phase's budget).
+    pub time_limit: Option<std::time::Duration>,
+}
+
+/// Solves the `items` of one phase as a work queue on `workers` threads
+/// ([`rccs_backends::queue::solve_queue`]), every incumbent verified as it arrives as in
+/// [`run_phase`] (the items share `formulation`'s columns, so any item's solution decodes as a plan
+/// of it). The phase's report is the best item's, with the nodes of all; the per-item reports and
+/// cutoffs come back beside it for the caller, who knows what the items mean.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn run_queue_phase(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    spec: &PhaseSpec,
+    formulation: &Formulation,
+    items: &[QueueModel],
+    workers: usize,
+    observer: &mut dyn PipelineObserver,
+    tracker: &Tracker,
+    start: Instant,
+) -> Result<(PhaseRun, rccs_backends::queue::QueueReport), PipelineError> {
+    let elapsed = start.elapsed();
+    let limits = spec.budget.limits(options.time_limit, elapsed);
+    let mip_start = match (spec.mip_start, tracker.best_plan()) {
+        (MipStartRule::BestPlan, Some(plan)) => formulation.encode(plan).ok().map(MipStart::Full),
+        _ => None,
+    };
+    let solve_options = SolveOptions {
+        time_limit: Some(limits.time_limit),
+        relative_gap: options.relative_gap,
+        threads: 1,
+        seed: spec.seed,
+        verbosity: options.verbosity,
+        node_limit: tracker.nodes_left(options.node_limit),
+        memory_limit: options.memory_limit,
+        objective_cutoff: tracker.best_objective(),
+        ..SolveOptions::default()
+    };
+    let queue: Vec<rccs_backends::queue::QueueItem<'_>> = items
+        .iter()
+        .map(|i| rccs_backends::queue::QueueItem {
+            model: &i.model,
+            mip_start: if i.takes_start {
+                mip_start.as_ref()
+            } else {
+                None
+            },
+            time_limit: i.time_limit,
+        })
+        .collect();
+    observer.phase_started(spec.name(), &formulation.statistics());
+    let offset_s = elapsed.as_secs_f64();
+    let mut phase_observer = PhaseObserver::new(
+        observer,
+        PhaseContext {
+            phase: spec.name(),
+            offset_s,
+            scenario,
+            formulation,
+            verify: &options.verify,
+            prior_best: tracker.best_objective(),
+            feasibility: false,
+            limits,
+        },
+    );
+    let t0 = Instant::now();
+    let out = rccs_backends::queue::solve_queue(
+        options.backend,
+        &queue,
+        &solve_options,
+        workers,
+        &mut phase_observer,
+    )?;
+    let seen = phase_observer.finish();
+    let sense = formulation.model.objective().sense;
+    let best = out
+        .reports
+        .iter()
+        .flatten()
+        .filter(|r| r.objective.is_some())
+        .min_by(|a, b| {
+            let (x, y) = (
+                a.objective.unwrap_or(f64::NAN),
+                b.objective.unwrap_or(f64::NAN),
+            );
+            let (x, y) = if sense == Sense::Minimize {
+                (x, y)
+            } else {
+                (y, x)
+            };
+            x.total_cmp(&y)
+        });
+    let settled = out.reports.iter().all(|r| {
+        r.as_ref()
+            .is_some_and(|r| matches!(r.status, SolveStatus::Optimal | SolveStatus::Infeasible))
+    });
+    let report = SolveReport {
+        backend: options.backend.as_str().to_string(),
+        status: match (settled, best.is_some()) {
+            (true, true) => SolveStatus::Optimal,
+            (true, false) => SolveStatus::Infeasible,
+            (false, true) => SolveStatus::Feasible,
+            (false, false) => SolveStatus::NoSolution,
+        },
+        x: best.and_then(|r| r.x.clone()),
+        objective: best.and_then(|r| r.objective),
+        bound: None,
+        gap: None,
+        nodes: out
+            .reports
+            .iter()
+            .flatten()
+            .map(|r| r.nodes)
+            .try_fold(0u64, |acc, n| n.map(|n| acc + n)),
+        time_s: t0.elapsed().as_secs_f64(),
+        time_to_first_s: seen.first_verified_s.map(|t| t - offset_s),
+        trace: Vec::new(),
+    };
+    Ok((
+        PhaseRun {
+            report,
+            offset_s,
+            mip_start: mip_start.is_some(),
+            incumbents: seen.incumbents,
+            in_flight: seen.in_flight,
+            first_verified_s: seen.first_verified_s,
+            stopped: seen.stopped,
+            gave_up: seen.gave_up,
+        },
+        out,
+    ))
+}
+
 /// What the phases found so far: the best verified plan, a rejected one, the full model's bound,
 /// the phases, incumbents and trace.
 pub(super) struct Tracker {

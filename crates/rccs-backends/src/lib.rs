@@ -64,6 +64,7 @@ compile_error!(
 pub mod observer;
 pub mod options;
 pub mod portfolio;
+pub mod queue;
 pub mod registry;
 pub mod report;
 

@@ -127,6 +127,14 @@ pub struct SolveOptions {
     /// none) refuses the option ([`crate::BackendError::Unsupported`]).
     #[serde(default)]
     pub memory_limit: Option<u64>,
+    /// An objective value no solution of interest reaches: the search may prune every node whose
+    /// bound is not better than it (HiGHS `objective_bound`, minimisation only). A hint: backends
+    /// without cutoffs (CBC, bnb, microlp) and maximisation models ignore it, which is always
+    /// sound. A solve that used it and ends [`crate::SolveStatus::Infeasible`] has proven only that
+    /// no solution is *better* than the cutoff (the report's `bound` is then `None`); callers that
+    /// set a cutoff read that status so. `None` (default): no cutoff.
+    #[serde(default)]
+    pub objective_cutoff: Option<f64>,
 }
 
 impl Default for SolveOptions {
@@ -141,6 +149,7 @@ impl Default for SolveOptions {
             tick_interval: Duration::from_secs(1),
             node_limit: None,
             memory_limit: None,
+            objective_cutoff: None,
         }
     }
 }
@@ -184,6 +193,9 @@ pub enum OptionsError {
     /// A zero memory limit.
     #[error("memory_limit must be at least 1 byte")]
     MemoryLimit,
+    /// An objective cutoff that is NaN.
+    #[error("objective_cutoff must be a number, got NaN")]
+    Cutoff,
 }
 
 impl SolveOptions {
@@ -200,6 +212,9 @@ impl SolveOptions {
         }
         if self.memory_limit == Some(0) {
             return Err(OptionsError::MemoryLimit);
+        }
+        if self.objective_cutoff.is_some_and(f64::is_nan) {
+            return Err(OptionsError::Cutoff);
         }
         if let Some(start) = &self.mip_start {
             if let MipStart::Full(x) = start {

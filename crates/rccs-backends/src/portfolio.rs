@@ -19,7 +19,7 @@ use std::sync::mpsc;
 use std::time::Duration;
 
 /// Messages from the members to the coordinating thread.
-enum Message {
+pub(crate) enum Message {
     /// A member's event; `Finished` is never sent (the report comes with `Done`). An `Incumbent`'s
     /// solution travels beside it (the event itself holds no borrow).
     Event(usize, SolveEvent<'static>, Option<Vec<f64>>),
@@ -27,10 +27,10 @@ enum Message {
 }
 
 /// The observer each member solve runs with: it sends its events and obeys the shared stop flag.
-struct MemberObserver<'a> {
-    id: usize,
-    tx: mpsc::Sender<Message>,
-    stop: &'a AtomicBool,
+pub(crate) struct MemberObserver<'a> {
+    pub(crate) id: usize,
+    pub(crate) tx: mpsc::Sender<Message>,
+    pub(crate) stop: &'a AtomicBool,
 }
 
 impl SolveObserver for MemberObserver<'_> {
@@ -77,7 +77,7 @@ impl SolveObserver for MemberObserver<'_> {
 }
 
 /// `a` is better than `b` under `sense`.
-fn better(sense: Sense, a: f64, b: f64) -> bool {
+pub(crate) fn better(sense: Sense, a: f64, b: f64) -> bool {
     match sense {
         Sense::Minimize => a < b,
         Sense::Maximize => a > b,

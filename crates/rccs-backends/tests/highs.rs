@@ -73,3 +73,38 @@ fn observer_panic_resumes_after_the_run() {
 fn gas11_is_unbounded() {
     common::gas11_unbounded(&HighsBackend);
 }
+
+/// Two plan models (free-MPS exports of generated missions with `--heading flow --dynamics hull`;
+/// the second is one visit schedule of strategy horizon) on which HiGHS 1.16 with its default
+/// presolve answered wrongly: "optimal" at 5.533258 and 7.696784, or "infeasible", depending on the
+/// seed. Their optima are known independently: each has a verified plan whose encoding is feasible
+/// with objective 5.425637 / 7.688980 (the plain wrap + big-M solve of the same mission), HiGHS with
+/// presolve off proves those values, and on the second CBC and bnb prove 7.688980 as well. The
+/// backend's presolve settings (`PRESOLVE_RULES_OFF`) must give them on every seed.
+#[test]
+fn flow_hull_models_get_their_optimum_on_every_seed() {
+    use rccs_backends::{Backend, SolveOptions, SolveStatus};
+    for (file, optimum) in [
+        ("flow_hull_restart.mps", 5.425_636_653),
+        ("flow_hull_schedule.mps", 7.688_979_932),
+    ] {
+        let model = common::load_fixture(file);
+        for seed in 0..4 {
+            let options = SolveOptions {
+                seed,
+                time_limit: Some(common::INSTANCE_LIMIT),
+                ..SolveOptions::default()
+            };
+            let report = HighsBackend
+                .solve(&model, &options, &mut ())
+                .expect("solve");
+            assert_eq!(report.status, SolveStatus::Optimal, "{file}, seed {seed}");
+            let obj = report.objective.expect("objective");
+            assert!(
+                (obj - optimum).abs() <= 1e-6 * optimum,
+                "{file}, seed {seed}: {obj} instead of {optimum}"
+            );
+            common::check_report(&model, &report);
+        }
+    }
+}

@@ -146,6 +146,38 @@ fn horizon_proof_markdown(proof: &HorizonProof) -> String {
             num(g.time_s, 2),
         );
     }
+    if !proof.schedules.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nThe least feasible horizon split by visit schedule (the visit step of each target; \
+             a schedule whose latest visit is earlier belongs to a shorter, infeasible horizon, and \
+             one whose targets lie farther apart than the leader drives between their steps is not \
+             listed). Its group's bound is the least schedule bound; a schedule solved under a cutoff \
+             and ended infeasible has no plan better than that cutoff.\n\n\
+             | visits | status | cutoff | objective | bound | nodes |\n|---|---|---:|---:|---:|---:|"
+        );
+        for r in &proof.schedules {
+            let visits = r
+                .visits
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(", ");
+            let bound = match r.bound {
+                GroupBound::Infeasible => "+∞ (infeasible)".to_string(),
+                GroupBound::Solved(b) => num(b, 6),
+                GroupBound::Unsolved => "– (not settled)".to_string(),
+            };
+            let _ = writeln!(
+                s,
+                "| ({visits}) | {} | {} | {} | {bound} | {} |",
+                r.status.map_or("not run".to_string(), |st| st.to_string()),
+                opt_num(r.cutoff, 6),
+                opt_num(r.objective, 6),
+                r.nodes.map_or("–".into(), |n| n.to_string()),
+            );
+        }
+    }
     s
 }
 

@@ -6,7 +6,7 @@
 //! [`Backend::run`](crate::Backend::run), on the calling OS thread; it never crosses threads (it
 //! holds a raw pointer, so it is not `Send`).
 
-use super::{solver_error, MIP_ABS_GAP, NAME};
+use super::{solver_error, MIP_ABS_GAP, NAME, PRESOLVE_RULES_OFF};
 use crate::{BackendError, MipStart, SolveOptions, Verbosity};
 use highs_sys::*;
 use rccs_ir::{MilpModel, Sense, VarKind};
@@ -117,6 +117,11 @@ impl Highs {
         }
         self.set_double(c"mip_rel_gap", options.relative_gap)?;
         self.set_double(c"mip_abs_gap", MIP_ABS_GAP)?;
+        // HiGHS 1.16's MIP presolve returns wrong optima ("optimal" above a verified plan's
+        // objective, or "infeasible") on two plan models with the flow + hull encodings
+        // (tests/data/flow_hull_*.mps, checked against CBC, bnb and presolve off); switching
+        // off its dominated-column reduction gives the right optimum on every seed.
+        self.set_int(c"presolve_rule_off", PRESOLVE_RULES_OFF)?;
         let threads = to_highs_int(options.threads, "threads")?;
         self.set_int(c"threads", threads)?;
         // HiGHS seeds are in [0, i32::MAX].
@@ -128,6 +133,19 @@ impl Highs {
             self.set_int(c"mip_max_nodes", nodes)?;
         }
         Ok(())
+    }
+
+    /// Sets HiGHS's `objective_bound` (the MIP search's initial upper limit: nodes whose bound is
+    /// not below it are pruned) from [`SolveOptions::objective_cutoff`], for minimisation models.
+    pub(super) fn set_cutoff(
+        &mut self,
+        options: &SolveOptions,
+        sense: Sense,
+    ) -> Result<(), BackendError> {
+        match (options.objective_cutoff, sense) {
+            (Some(c), Sense::Minimize) if c.is_finite() => self.set_double(c"objective_bound", c),
+            _ => Ok(()),
+        }
     }
 
     pub(super) fn load(&mut self, model: &MilpModel, costs: &[f64]) -> Result<(), BackendError> {

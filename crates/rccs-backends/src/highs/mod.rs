@@ -36,6 +36,14 @@ const NAME: &str = "highs";
 /// Absolute MIP gap handed to HiGHS (its default, 1e-6, would stop early on objectives near zero).
 const MIP_ABS_GAP: f64 = 1e-9;
 
+/// HiGHS presolve rules switched off (`presolve_rule_off` bits): rule 5, dominated column. With
+/// it HiGHS 1.16 answered "optimal" at an objective above a verified plan's, or "infeasible", on
+/// two models of the plan pipeline (the fixtures `tests/data/flow_hull_*.mps`; CBC, bnb and HiGHS
+/// without presolve agree on their optima); without it the answer was right on every seed tried
+/// (8 seeds on one, 4 on the other). Switching off sparsify (rule 14) or the aggregator (rule 12)
+/// instead also fixed both, but cost more on the paper mission's schedule models (docs/formulations.md).
+const PRESOLVE_RULES_OFF: highs_sys::HighsInt = 1 << 5;
+
 /// The HiGHS backend (feature `highs`). Stateless: every solve creates and destroys its own instance.
 ///
 /// ```
@@ -91,6 +99,7 @@ impl Backend for HighsBackend {
         let mut highs = Highs::new()?;
         highs.configure(options, recorder.remaining_s())?;
         highs.load(model, costs)?;
+        highs.set_cutoff(options, model.objective().sense)?;
         if let Some(start) = &options.mip_start {
             highs.set_start(start)?;
         }

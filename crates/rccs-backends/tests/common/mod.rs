@@ -623,6 +623,40 @@ pub fn maximisation(backend: &dyn Backend) {
     check_report(&model, &report);
 }
 
+/// An objective cutoff never makes a solve wrong. Minimising 3x + 4y with 2x + 3y ≥ 7 (optimum
+/// 10 at x = 2, y = 1): a cutoff above the optimum leaves it optimal with the same objective; a cutoff
+/// below it gives either `infeasible` (no solution better than the cutoff: the backend prunes with
+/// it) or the optimum (the backend ignores the hint). `prunes`: the backend must prune with it.
+pub fn objective_cutoff(backend: &dyn Backend, prunes: bool) {
+    let mut b = ModelBuilder::new("cutoff");
+    let f = b.family("example");
+    let x = b.add_var("x", 0.0, 3.0, VarKind::Integer, f);
+    let y = b.add_var("y", 0.0, 3.0, VarKind::Integer, f);
+    b.add_row("cover", f, &[(x, 2.0), (y, 3.0)], 7.0, f64::INFINITY);
+    b.set_objective(Sense::Minimize, &[(x, 3.0), (y, 4.0)], 0.0);
+    let model = b.build().expect("model is valid");
+    let with = |cutoff: f64| SolveOptions {
+        objective_cutoff: Some(cutoff),
+        ..SolveOptions::default()
+    };
+    let above = backend.solve(&model, &with(10.5), &mut ()).expect("solve");
+    assert_eq!(above.status, SolveStatus::Optimal);
+    assert!(close(above.objective.expect("objective"), 10.0, 1e-9));
+    check_report(&model, &above);
+    let below = backend.solve(&model, &with(9.5), &mut ()).expect("solve");
+    match below.status {
+        SolveStatus::Infeasible => assert!(below.objective.is_none()),
+        SolveStatus::Optimal if !prunes => {
+            assert!(close(below.objective.expect("objective"), 10.0, 1e-9));
+            check_report(&model, &below);
+        }
+        other => panic!("cutoff 9.5 below the optimum 10 gave {other:?}"),
+    }
+    if prunes {
+        assert_eq!(below.status, SolveStatus::Infeasible);
+    }
+}
+
 /// A pure LP: optimal objective and, when reported, a bound equal to it.
 pub fn pure_lp(backend: &dyn Backend) {
     let mut b = ModelBuilder::new("lp");
@@ -896,6 +930,7 @@ macro_rules! backend_tests {
             maximisation => |b| common::maximisation(b),
             maximisation_with_start_and_constant => |b| common::maximisation_with_start_and_constant(b, $name),
             pure_lp => |b| common::pure_lp(b),
+            objective_cutoff_is_sound => |b| common::objective_cutoff(b, $name == "highs"),
             lp_statuses => |b| common::lp_statuses(b),
             unbounded => |b| common::unbounded(b),
             infeasible_mip_and_empty_model => |b| common::infeasible_mip_and_empty_model(b),

@@ -76,6 +76,10 @@ pub struct PlanArgs {
     #[arg(long, value_name = "N", default_value_t = 1,
           value_parser = clap::value_parser!(u32).range(1..=64))]
     pub portfolio: u32,
+    /// Strategy horizon: solves side by side in the split of the least feasible horizon by visit
+    /// schedule (each single-threaded). Default: the machine's cores.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub workers: Option<u32>,
     /// Staged strategies: the share of the time limit after which the fixed-chain phase hands its
     /// plan to the full model (once it has one); the rest goes to the full model, whose bound is
     /// the one reported. In (0, 1).
@@ -180,6 +184,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         formulation,
         strategy: args.strategy,
         restricted_portfolio: args.portfolio as usize,
+        workers: args.workers.map_or(defaults.workers, |w| w as usize),
         restricted_share: args.restricted_share,
         probe_share: args.probe_share,
         verbosity: args.solver.solver_log,
