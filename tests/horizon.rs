@@ -209,3 +209,25 @@ fn horizon_with_schedules_matches_plain_on_generated_missions() {
         );
     }
 }
+
+/// The default pipeline proves the paper mission's optimum (scenarios/expected.toml) within a
+/// 180 s limit on a 2-core machine: the receding plan, N = 3..7 infeasible, N = 8 split by visit
+/// schedule on both cores.
+#[test]
+#[ignore = "about 3 minutes of both cores (measured 144-171 s); run with --ignored on an idle machine"]
+fn default_pipeline_proves_the_paper_optimum() {
+    let s = scenario("paper_4x3.toml");
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(180),
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).expect("runs");
+    assert_eq!(out.status, SolveStatus::Optimal);
+    let obj = out.objective.expect("plan");
+    let expected = 8.791_904_789_044_974;
+    assert!((obj - expected).abs() <= 1e-6 * expected, "{obj}");
+    let proof = out.horizon_proof.as_ref().expect("proof");
+    assert_eq!(proof.infeasible_horizons(), vec![3, 4, 5, 6, 7]);
+    assert!(!proof.schedules.is_empty());
+}

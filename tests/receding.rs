@@ -215,10 +215,11 @@ fn plans_stitched_from_several_windows_that_start_moving_verify() {
 }
 
 #[test]
-fn the_receding_plan_warm_starts_the_full_model() {
+fn the_receding_plan_warm_starts_the_horizon_decomposition() {
     // receding_first with every model counted as large (probe_max_binaries = 0): the receding
-    // plan (within N̄) skips the restricted phases and is the full model's MIP start, which
-    // then proves the optimum expected.toml records.
+    // plan (within N̄) is the incumbent of the horizon decomposition that follows it (the MIP
+    // start of the visit schedule it belongs to, the cutoff of the others), which then proves
+    // the optimum expected.toml records.
     let s = scenario("one_relay_wall.toml");
     let options = PipelineOptions {
         backend: BackendKind::Highs,
@@ -230,9 +231,17 @@ fn the_receding_plan_warm_starts_the_full_model() {
     };
     let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
-    assert_eq!(names, ["receding", "full"], "{:?}", out.receding);
+    assert_eq!(names[0], "receding", "{names:?}");
+    assert!(
+        names[1..].iter().all(|n| n.starts_with("horizon-")),
+        "{names:?}"
+    );
     assert_eq!(out.phases[0].verified, Some(true));
-    assert!(out.phases[1].mip_start, "the full model got no MIP start");
+    assert!(
+        out.phases[1..].iter().any(|p| p.mip_start),
+        "no phase after the receding one got its plan as MIP start: {names:?}"
+    );
+    assert!(out.horizon_proof.is_some());
     assert_eq!(out.status, SolveStatus::Optimal);
     let obj = out.objective.expect("an objective");
     let expected = expected_optimum("one_relay_wall.toml");

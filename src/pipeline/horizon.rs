@@ -56,7 +56,7 @@ pub const FEASIBILITY_SHARE: f64 = 0.6;
 /// Share of the time limit the first, quick feasibility solve of each horizon gets (presolve and
 /// the root often prove a short horizon infeasible within it) before the restriction looks for a
 /// plan at that horizon.
-pub const QUICK_SHARE: f64 = 0.05;
+pub const QUICK_SHARE: f64 = 0.02;
 
 /// Most visit schedules step 2 splits the least feasible horizon into; with more (many targets,
 /// long horizons) that horizon is solved as one model.
@@ -655,8 +655,57 @@ pub(super) fn run_horizon(
     start: Instant,
 ) -> Result<PlanOutcome, PipelineError> {
     let full = formulate(scenario, &options.formulation)?;
+    run_horizon_of(scenario, options, backend, observer, start, full, false)
+}
+
+/// Strategy `horizon` on the built model `full`; with `receding_first` the receding-horizon
+/// planner runs first (as the first phase of `receding_first`, up to `1 − full_reserve` of the
+/// limit) and its plan is the incumbent the decomposition starts from: the feasibility loop then
+/// stops at the first horizon its quick solve does not prove infeasible (at the latest the plan's),
+/// and every schedule's cutoff is at most the plan's objective.
+pub(super) fn run_horizon_of(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    backend: &dyn Backend,
+    observer: &mut dyn PipelineObserver,
+    start: Instant,
+    full: Formulation,
+    receding_first: bool,
+) -> Result<PlanOutcome, PipelineError> {
     let statistics = full.statistics();
     let mut tracker = Tracker::new(full.model.objective().sense);
+    if receding_first {
+        let spec = PhaseSpec {
+            kind: PhaseKind::Receding,
+            formulation: options.formulation,
+            budget: Budget::Shares {
+                end_share: 1.0 - options.full_reserve,
+                soft_share: 0.0,
+            },
+            solver: PhaseSolver::Single,
+            seed: options.seed,
+            mip_start: PhaseKind::Receding.mip_start(),
+            max_binaries: None,
+            min_binaries: None,
+        };
+        let offset_s = start.elapsed().as_secs_f64();
+        let limits = spec.budget.limits(options.time_limit, start.elapsed());
+        let run = super::receding::run_receding(
+            scenario,
+            options,
+            &rccs_model::formulation::FamilySet::builtin(),
+            backend,
+            observer,
+            start,
+            Instant::now() + limits.time_limit,
+        )?;
+        let stopped = run.stopped;
+        tracker.record_receding(&spec, run, offset_s);
+        if stopped || observer.stop_requested() {
+            tracker.stop_reason = Some(super::outcome::StopReason::Interrupted);
+            return Ok(tracker.finish(&statistics, backend.name(), start.elapsed().as_secs_f64()));
+        }
+    }
     let n_var = full.vars.horizon.ok_or_else(|| {
         PipelineError::Formulation(FormulationError::Options(
             "strategy horizon needs the horizon column N".to_string(),
@@ -862,6 +911,9 @@ pub(super) fn run_horizon(
     debug_assert!(earliest > max_horizon || covers(&groups, earliest, max_horizon));
     let bound = combined_bound(&groups, effort_lower);
     tracker.push_bound(start.elapsed().as_secs_f64(), bound, "horizon");
+    if stopped || observer.stop_requested() {
+        tracker.stop_reason = Some(super::outcome::StopReason::Interrupted);
+    }
     let mut outcome = tracker.finish(&statistics, backend.name(), start.elapsed().as_secs_f64());
     outcome.bound = bound.is_finite().then_some(bound);
     outcome.gap = relative_gap(outcome.objective, outcome.bound);

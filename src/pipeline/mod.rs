@@ -122,7 +122,35 @@ pub fn run_pipeline(
     if options.strategy == Strategy::Horizon {
         return horizon::run_horizon(scenario, options, backend.as_ref(), observer, start);
     }
-    let plan = PhasePlan::new(options, BackendTraits::of(backend.as_ref()));
+    let traits = BackendTraits::of(backend.as_ref());
+    // receding_first on a model of more than `probe_max_binaries` binaries, on a backend that can
+    // be stopped while it solves: the receding plan, then the horizon decomposition (its visit
+    // schedules on both cores) instead of one solve of the full model. Receding plans longer than
+    // N̄ (`--max-steps`) keep the phase plan, whose bound accounts for them.
+    if options.strategy == Strategy::RecedingFirst
+        && traits.honours_stop_requests
+        && !options.receding.beyond_max_horizon(scenario)
+    {
+        let full = rccs_model::formulation::formulate_within(
+            scenario,
+            &options.formulation,
+            &options.model_limit,
+        )?;
+        if full.statistics().total.binary > options.probe_max_binaries
+            && full.vars.horizon.is_some()
+        {
+            return horizon::run_horizon_of(
+                scenario,
+                options,
+                backend.as_ref(),
+                observer,
+                start,
+                full,
+                true,
+            );
+        }
+    }
+    let plan = PhasePlan::new(options, traits);
     runner::run_plan(scenario, options, &plan, backend.as_ref(), observer, start)
 }
 

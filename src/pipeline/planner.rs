@@ -130,12 +130,12 @@ impl PhaseKind {
             | PhaseKind::Full
             | PhaseKind::HorizonEffort
             | PhaseKind::HorizonSchedules
+            | PhaseKind::HorizonRest
             | PhaseKind::HorizonRestricted => MipStartRule::BestPlan,
             PhaseKind::Probe
             | PhaseKind::Feasibility
             | PhaseKind::Receding
             | PhaseKind::HorizonFeasibility
-            | PhaseKind::HorizonRest
             | PhaseKind::HorizonRestrictedFeasibility => MipStartRule::None,
         }
     }

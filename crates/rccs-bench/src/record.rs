@@ -148,6 +148,15 @@ impl RunRecord {
         self.outcome.as_ref().and_then(|o| o.time_to_first_s)
     }
 
+    /// Seconds until the run proved its plan optimal (its whole time when it ended `optimal`;
+    /// `None` otherwise: no proof, or the run failed).
+    pub fn time_to_proof_s(&self) -> Option<f64> {
+        self.outcome
+            .as_ref()
+            .filter(|o| o.status == SolveStatus::Optimal && o.objective.is_some())
+            .map(|o| o.time_s)
+    }
+
     /// Size of the full model; `None` if the run failed.
     pub fn model(&self) -> Option<&ModelSummary> {
         self.outcome.as_ref().map(|o| &o.model)

@@ -38,6 +38,7 @@ pub fn header() -> Vec<String> {
         "time_s",
         "time_to_first_incumbent_s",
         "time_to_first_verified_s",
+        "time_to_proof_s",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -93,6 +94,7 @@ pub fn row(r: &RunRecord) -> Vec<String> {
         opt(r.time_s()),
         opt(r.time_to_first_incumbent_s()),
         opt(r.time_to_first_verified_s()),
+        opt(r.time_to_proof_s()),
     ];
     for t in GAP_TIMES_S {
         cells.push(opt(r.gap_at(t).value()));

@@ -282,7 +282,9 @@ pub enum HeadingEncoding {
     Adjacency,
     /// Ideal: the heading sequence as a network flow, one continuous z(k,g,g') ≥ 0 per allowed
     /// transition with `Σ_g' z(k,g,g') = b_ori(k,g)`, `Σ_g z(k,g,g') = b_ori(k+1,g')`, and
-    /// |Δψ̄| = Σ |Δψ̄(g,g')|·z(k,g,g'); no wrap binaries.
+    /// |Δψ̄| = Σ |Δψ̄(g,g')|·z(k,g,g'); no wrap binaries. With `dynamics = "hull"` and the
+    /// visit-schedule split of strategy horizon it proves the paper mission's optimum
+    /// (docs/formulations.md); `scenarios/paper_4x3.toml` asks for both in its `[formulation]`.
     Flow,
 }
 
