@@ -294,9 +294,7 @@ pub fn schedule_slab(full: &Formulation, n: usize, visits: &[usize]) -> Option<M
     let n_var = full.vars.horizon?;
     let mut changes: Vec<(VarId, f64, f64)> = vec![(n_var, n as f64, n as f64)];
     for (cols, &at) in full.vars.target.iter().zip(visits) {
-        if cols.get(at).copied().flatten().is_none() {
-            return None;
-        }
+        cols.get(at).copied().flatten()?;
         for (k, c) in cols.iter().enumerate() {
             if let Some(id) = *c {
                 let v = if k == at { 1.0 } else { 0.0 };

@@ -233,20 +233,14 @@ pub(super) fn run_phase(
         memory_limit: options.memory_limit,
         ..SolveOptions::default()
     };
-    observer.phase_started(spec.name(), &formulation.statistics());
     let offset_s = elapsed.as_secs_f64();
-    let mut phase_observer = PhaseObserver::new(
+    let mut phase_observer = observe_phase(
         observer,
-        PhaseContext {
-            phase: spec.name(),
-            offset_s,
-            scenario,
-            formulation,
-            verify: &options.verify,
-            prior_best: tracker.best_objective(),
-            feasibility: spec.kind.zero_objective(),
-            limits,
-        },
+        spec,
+        (scenario, formulation, options),
+        tracker,
+        limits,
+        offset_s,
     );
     // A portfolio of one is one solve (as `solve_portfolio` would run it); larger ones need a
     // backend per thread, built from the kind.
@@ -273,6 +267,32 @@ pub(super) fn run_phase(
         stopped: seen.stopped,
         gave_up: seen.gave_up,
     })
+}
+
+/// Announces the phase of `spec` to `observer` and wraps it in the [`PhaseObserver`] that decodes
+/// and verifies the incumbents the phase's solves hand over.
+fn observe_phase<'a>(
+    observer: &'a mut dyn PipelineObserver,
+    spec: &PhaseSpec,
+    (scenario, formulation, options): (&'a Scenario, &'a Formulation, &'a PipelineOptions),
+    tracker: &Tracker,
+    limits: super::planner::PhaseLimits,
+    offset_s: f64,
+) -> PhaseObserver<'a> {
+    observer.phase_started(spec.name(), &formulation.statistics());
+    PhaseObserver::new(
+        observer,
+        PhaseContext {
+            phase: spec.name(),
+            offset_s,
+            scenario,
+            formulation,
+            verify: &options.verify,
+            prior_best: tracker.best_objective(),
+            feasibility: spec.kind.zero_objective(),
+            limits,
+        },
+    )
 }
 
 /// One item of a queue phase: a model with the columns of the phase's formulation, and whether
@@ -332,20 +352,14 @@ pub(super) fn run_queue_phase(
             time_limit: i.time_limit,
         })
         .collect();
-    observer.phase_started(spec.name(), &formulation.statistics());
     let offset_s = elapsed.as_secs_f64();
-    let mut phase_observer = PhaseObserver::new(
+    let mut phase_observer = observe_phase(
         observer,
-        PhaseContext {
-            phase: spec.name(),
-            offset_s,
-            scenario,
-            formulation,
-            verify: &options.verify,
-            prior_best: tracker.best_objective(),
-            feasibility: false,
-            limits,
-        },
+        spec,
+        (scenario, formulation, options),
+        tracker,
+        limits,
+        offset_s,
     );
     let t0 = Instant::now();
     let out = rccs_backends::queue::solve_queue(

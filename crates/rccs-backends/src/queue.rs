@@ -248,6 +248,15 @@ mod tests {
     use crate::SolveStatus;
     use rccs_ir::{ModelBuilder, VarKind};
 
+    /// The least objective over the items' reports.
+    fn best_objective(out: &QueueReport) -> f64 {
+        out.reports
+            .iter()
+            .flatten()
+            .filter_map(|r| r.objective)
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// A knapsack split by x's value: every split solved; the best objective over the splits is the
     /// whole model's optimum, and an item started after a better objective was known is cut off.
     #[test]
@@ -286,12 +295,7 @@ mod tests {
             &mut (),
         )
         .expect("queue");
-        let best = out
-            .reports
-            .iter()
-            .flatten()
-            .filter_map(|r| r.objective)
-            .fold(f64::INFINITY, f64::min);
+        let best = best_objective(&out);
         assert_eq!(Some(best), whole.objective);
         assert_eq!(out.cutoffs[0], None);
         for (r, c) in out.reports.iter().zip(&out.cutoffs) {
@@ -314,12 +318,6 @@ mod tests {
             &mut (),
         )
         .expect("queue");
-        let best2 = two
-            .reports
-            .iter()
-            .flatten()
-            .filter_map(|r| r.objective)
-            .fold(f64::INFINITY, f64::min);
-        assert_eq!(best2, best);
+        assert_eq!(best_objective(&two), best);
     }
 }
