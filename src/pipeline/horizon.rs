@@ -40,7 +40,7 @@
 use super::observer::PipelineObserver;
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
-use super::runner::{run_phase, run_queue_phase, QueueModel, Tracker};
+use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
 use rccs_model::formulation::{formulate, ChainMode, Formulation, FormulationError};
@@ -515,22 +515,20 @@ impl Slabs<'_> {
         let mut models: Vec<Option<MilpModel>> = Vec::with_capacity(list.len());
         for visits in list {
             let model = schedule_slab(full, n, &visits);
+            // A schedule empty by its column bounds is infeasible without a solve; the others
+            // are open until one settles them.
+            let empty = model.is_none();
             records.push(ScheduleRecord {
                 visits,
-                // Empty by its column bounds until a solve says otherwise.
-                bound: if model.is_some() {
-                    GroupBound::Unsolved
-                } else {
+                bound: if empty {
                     GroupBound::Infeasible
+                } else {
+                    GroupBound::Unsolved
                 },
                 cutoff: None,
-                status: if model.is_some() {
-                    None
-                } else {
-                    Some(SolveStatus::Infeasible)
-                },
+                status: empty.then_some(SolveStatus::Infeasible),
                 objective: None,
-                nodes: Some(0),
+                nodes: empty.then_some(0),
             });
             models.push(model);
         }
@@ -550,14 +548,15 @@ impl Slabs<'_> {
             }
             // The open schedules of this round, the best plan's first.
             let incumbent = tracker.best_plan().map(|p| p.target_visits.clone());
+            // Open: a schedule with a model that no solve has settled yet (never run, or
+            // stopped at the triage round's limit).
             let mut open: Vec<usize> = (0..records.len())
                 .filter(|&i| {
-                    models[i].is_some() && records[i].bound == GroupBound::Unsolved
-                        || (round == 1
-                            && matches!(
-                                records[i].status,
-                                Some(SolveStatus::Feasible | SolveStatus::NoSolution)
-                            ))
+                    models[i].is_some()
+                        && !matches!(
+                            records[i].status,
+                            Some(SolveStatus::Optimal | SolveStatus::Infeasible)
+                        )
                 })
                 .collect();
             if open.is_empty() {
@@ -597,13 +596,16 @@ impl Slabs<'_> {
             {
                 let Some(report) = report else { continue };
                 let r = &mut records[i];
+                // Nodes over both rounds: a first solve's own count, then the sum (unknown once
+                // a solve could not count them).
+                r.nodes = match (r.status, r.nodes, report.nodes) {
+                    (None, _, b) => b,
+                    (Some(_), Some(a), Some(b)) => Some(a + b),
+                    _ => None,
+                };
                 r.cutoff = *cutoff;
                 r.status = Some(report.status);
                 r.objective = report.objective;
-                r.nodes = match (r.nodes, report.nodes) {
-                    (Some(a), Some(b)) => Some(a + b),
-                    _ => None,
-                };
                 // A solve stopped without a plan reports no bound; the last one of its trace
                 // (the solver's dual bound then) still holds.
                 let bound = report
@@ -686,21 +688,16 @@ pub(super) fn run_horizon_of(
             max_binaries: None,
             min_binaries: None,
         };
-        let offset_s = start.elapsed().as_secs_f64();
-        let limits = spec.budget.limits(options.time_limit, start.elapsed());
-        let run = super::receding::run_receding(
+        let (stopped, _) = run_receding_phase(
             scenario,
             options,
-            &rccs_model::formulation::FamilySet::builtin(),
+            &spec,
             backend,
             observer,
+            &mut tracker,
             start,
-            Instant::now() + limits.time_limit,
         )?;
-        let stopped = run.stopped;
-        tracker.record_receding(&spec, run, offset_s);
-        if stopped || observer.stop_requested() {
-            tracker.stop_reason = Some(super::outcome::StopReason::Interrupted);
+        if stopped {
             return Ok(tracker.finish(&statistics, backend.name(), start.elapsed().as_secs_f64()));
         }
     }

@@ -123,6 +123,7 @@ pub fn run_pipeline(
         return horizon::run_horizon(scenario, options, backend.as_ref(), observer, start);
     }
     let traits = BackendTraits::of(backend.as_ref());
+    let mut built = None;
     // receding_first on a model of more than `probe_max_binaries` binaries, on a backend that can
     // be stopped while it solves: the receding plan, then the horizon decomposition (its visit
     // schedules on both cores) instead of one solve of the full model. Receding plans longer than
@@ -149,9 +150,22 @@ pub fn run_pipeline(
                 true,
             );
         }
+        // A small model keeps the phase plan, on the model just built.
+        built = Some(full);
     }
     let plan = PhasePlan::new(options, traits);
-    runner::run_plan(scenario, options, &plan, backend.as_ref(), observer, start)
+    match built {
+        Some(full) => runner::run_plan_of(
+            scenario,
+            options,
+            &plan,
+            backend.as_ref(),
+            observer,
+            start,
+            full,
+        ),
+        None => runner::run_plan(scenario, options, &plan, backend.as_ref(), observer, start),
+    }
 }
 
 /// Runs a given phase plan (for instance one [`PhasePlan::new`] made and a caller changed) on

@@ -22,7 +22,6 @@ use rccs_backends::portfolio::solve_portfolio;
 use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, SolveStatus};
 use rccs_model::formulation::{
     formulate, formulate_within, FamilySet, Formulation, FormulationError, FormulationOptions,
-    ModelSizeLimit,
 };
 use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
 use rccs_model::plan::Plan;
@@ -40,7 +39,26 @@ pub(super) fn run_plan(
     observer: &mut dyn PipelineObserver,
     start: Instant,
 ) -> Result<PlanOutcome, PipelineError> {
-    let mut models = Formulations::new(scenario, options.formulation, &options.model_limit)?;
+    let full = formulate_within(scenario, &options.formulation, &options.model_limit)?;
+    run_plan_of(scenario, options, plan, backend, observer, start, full)
+}
+
+/// [`run_plan`] on `full`, the requested formulation already built (within the size limit).
+pub(super) fn run_plan_of(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    plan: &PhasePlan,
+    backend: &dyn Backend,
+    observer: &mut dyn PipelineObserver,
+    start: Instant,
+    full: Formulation,
+) -> Result<PlanOutcome, PipelineError> {
+    let mut models = Formulations {
+        scenario,
+        requested: options.formulation,
+        full,
+        restricted: None,
+    };
     let statistics = models.full.statistics();
     let mut tracker = Tracker::new(models.full.model.objective().sense);
     let receding_phase = plan.phases.iter().any(|p| p.kind == PhaseKind::Receding);
@@ -72,22 +90,16 @@ pub(super) fn run_plan(
             continue;
         }
         if spec.kind == PhaseKind::Receding {
-            let offset_s = start.elapsed().as_secs_f64();
-            let limits = spec.budget.limits(options.time_limit, start.elapsed());
-            let deadline = Instant::now() + limits.time_limit;
-            let run = receding::run_receding(
+            let (stopped, status) = run_receding_phase(
                 scenario,
                 options,
-                &FamilySet::builtin(),
+                spec,
                 backend,
                 observer,
+                &mut tracker,
                 start,
-                deadline,
             )?;
-            let (stopped, status) = (run.stopped, run.report.status);
-            tracker.record_receding(spec, run, offset_s);
-            if stopped || observer.stop_requested() {
-                tracker.stop_reason = Some(StopReason::Interrupted);
+            if stopped {
                 break;
             }
             if next_after(spec.kind, status, false) == Next::SkipRestricted {
@@ -141,20 +153,6 @@ struct Formulations<'s> {
 }
 
 impl<'s> Formulations<'s> {
-    /// The full model, refused before it is built when larger than `limit`.
-    fn new(
-        scenario: &'s Scenario,
-        requested: FormulationOptions,
-        limit: &ModelSizeLimit,
-    ) -> Result<Self, PipelineError> {
-        Ok(Formulations {
-            scenario,
-            requested,
-            full: formulate_within(scenario, &requested, limit)?,
-            restricted: None,
-        })
-    }
-
     /// The formulation `spec` solves; `None` if it is a restriction the scenario's data rule out.
     fn for_phase(&mut self, spec: &PhaseSpec) -> Result<Option<&Formulation>, PipelineError> {
         if spec.kind.solves_full_model() || spec.formulation == self.requested {
@@ -217,10 +215,7 @@ pub(super) fn run_phase(
     };
     let elapsed = start.elapsed();
     let limits = spec.budget.limits(options.time_limit, elapsed);
-    let mip_start = match (spec.mip_start, tracker.best_plan()) {
-        (MipStartRule::BestPlan, Some(plan)) => formulation.encode(plan).ok().map(MipStart::Full),
-        _ => None,
-    };
+    let mip_start = phase_mip_start(spec, formulation, tracker);
     let has_mip_start = mip_start.is_some();
     let solve_options = SolveOptions {
         time_limit: Some(limits.time_limit),
@@ -267,6 +262,52 @@ pub(super) fn run_phase(
         stopped: seen.stopped,
         gave_up: seen.gave_up,
     })
+}
+
+/// Runs the receding-horizon planner as the phase `spec` (its budget from the time left since
+/// `start`) and records it in `tracker`. Returns whether the user stopped the run (the stop
+/// reason is then set) and the phase's status.
+pub(super) fn run_receding_phase(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    spec: &PhaseSpec,
+    backend: &dyn Backend,
+    observer: &mut dyn PipelineObserver,
+    tracker: &mut Tracker,
+    start: Instant,
+) -> Result<(bool, SolveStatus), PipelineError> {
+    let offset_s = start.elapsed().as_secs_f64();
+    let limits = spec.budget.limits(options.time_limit, start.elapsed());
+    let deadline = Instant::now() + limits.time_limit;
+    let run = receding::run_receding(
+        scenario,
+        options,
+        &FamilySet::builtin(),
+        backend,
+        observer,
+        start,
+        deadline,
+    )?;
+    let (stopped, status) = (run.stopped, run.report.status);
+    tracker.record_receding(spec, run, offset_s);
+    let stopped = stopped || observer.stop_requested();
+    if stopped {
+        tracker.stop_reason = Some(StopReason::Interrupted);
+    }
+    Ok((stopped, status))
+}
+
+/// The MIP start `spec` gets: the best verified plan encoded in `formulation`, where the spec
+/// takes one and the plan encodes.
+fn phase_mip_start(
+    spec: &PhaseSpec,
+    formulation: &Formulation,
+    tracker: &Tracker,
+) -> Option<MipStart> {
+    match (spec.mip_start, tracker.best_plan()) {
+        (MipStartRule::BestPlan, Some(plan)) => formulation.encode(plan).ok().map(MipStart::Full),
+        _ => None,
+    }
 }
 
 /// Announces the phase of `spec` to `observer` and wraps it in the [`PhaseObserver`] that decodes
@@ -325,10 +366,7 @@ pub(super) fn run_queue_phase(
 ) -> Result<(PhaseRun, rccs_backends::queue::QueueReport), PipelineError> {
     let elapsed = start.elapsed();
     let limits = spec.budget.limits(options.time_limit, elapsed);
-    let mip_start = match (spec.mip_start, tracker.best_plan()) {
-        (MipStartRule::BestPlan, Some(plan)) => formulation.encode(plan).ok().map(MipStart::Full),
-        _ => None,
-    };
+    let mip_start = phase_mip_start(spec, formulation, tracker);
     let solve_options = SolveOptions {
         time_limit: Some(limits.time_limit),
         relative_gap: options.relative_gap,
@@ -370,24 +408,18 @@ pub(super) fn run_queue_phase(
         &mut phase_observer,
     )?;
     let seen = phase_observer.finish();
-    let sense = formulation.model.objective().sense;
+    // The item with the best objective (in the model's sense).
+    let sign = match formulation.model.objective().sense {
+        Sense::Minimize => 1.0,
+        Sense::Maximize => -1.0,
+    };
     let best = out
         .reports
         .iter()
         .flatten()
-        .filter(|r| r.objective.is_some())
-        .min_by(|a, b| {
-            let (x, y) = (
-                a.objective.unwrap_or(f64::NAN),
-                b.objective.unwrap_or(f64::NAN),
-            );
-            let (x, y) = if sense == Sense::Minimize {
-                (x, y)
-            } else {
-                (y, x)
-            };
-            x.total_cmp(&y)
-        });
+        .filter_map(|r| Some((r, sign * r.objective?)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(r, _)| r);
     let settled = out.reports.iter().all(|r| {
         r.as_ref()
             .is_some_and(|r| matches!(r.status, SolveStatus::Optimal | SolveStatus::Infeasible))

@@ -119,10 +119,7 @@ pub fn solve_queue(
                     (a, b) => a.or(b),
                 };
                 let known = *best.lock().unwrap_or_else(|e| e.into_inner());
-                let cutoff = match (options.objective_cutoff, known) {
-                    (Some(a), Some(b)) => Some(if better(sense, a, b) { a } else { b }),
-                    (a, b) => a.or(b),
-                };
+                let cutoff = best_of(sense, options.objective_cutoff, known);
                 if let Some(slot) = cutoffs
                     .lock()
                     .unwrap_or_else(|e| e.into_inner())
@@ -151,13 +148,9 @@ pub fn solve_queue(
                     stop,
                 };
                 let result = backend.solve(item.model, &item_options, &mut obs);
+                // Backends that hand no incumbents over report their plan only here.
                 if let Ok(r) = &result {
-                    if let Some(o) = r.objective {
-                        let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
-                        if b.is_none_or(|v| better(sense, o, v)) {
-                            *b = Some(o);
-                        }
-                    }
+                    offer(best, sense, r.objective);
                 }
                 let _ = tx.send(Message::Done(id, result));
             });
@@ -165,7 +158,6 @@ pub fn solve_queue(
         drop(tx);
         let mut best_incumbent: Option<f64> = None;
         let mut announced = false;
-        let mut offsets: Vec<f64> = vec![0.0; n];
         loop {
             match rx.recv_timeout(Duration::from_millis(20)) {
                 Ok(Message::Event(id, event, solution)) => {
@@ -177,9 +169,6 @@ pub fn solve_queue(
                         .copied()
                         .flatten()
                         .unwrap_or(0.0);
-                    if let Some(o) = offsets.get_mut(id) {
-                        *o = offset;
-                    }
                     match event {
                         SolveEvent::Started { .. } if !announced => {
                             announced = true;
@@ -191,11 +180,7 @@ pub fn solve_queue(
                             time_s, objective, ..
                         } if best_incumbent.is_none_or(|b| better(sense, objective, b)) => {
                             best_incumbent = Some(objective);
-                            let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
-                            if b.is_none_or(|v| better(sense, objective, v)) {
-                                *b = Some(objective);
-                            }
-                            drop(b);
+                            offer(&best, sense, Some(objective));
                             observer.observe(&SolveEvent::Incumbent {
                                 time_s: time_s + offset,
                                 objective,
@@ -240,6 +225,20 @@ pub fn solve_queue(
         cutoffs: cutoffs.into_inner().unwrap_or_else(|e| e.into_inner()),
         started_s: started.into_inner().unwrap_or_else(|e| e.into_inner()),
     })
+}
+
+/// The better of two optional objectives under `sense` (either when the other is `None`).
+fn best_of(sense: Sense, a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(if better(sense, x, y) { x } else { y }),
+        (x, y) => x.or(y),
+    }
+}
+
+/// Keeps `objective` in `best` when it is better (the cutoff of items not started yet).
+fn offer(best: &Mutex<Option<f64>>, sense: Sense, objective: Option<f64>) {
+    let mut b = best.lock().unwrap_or_else(|e| e.into_inner());
+    *b = best_of(sense, *b, objective);
 }
 
 #[cfg(all(test, feature = "highs"))]
