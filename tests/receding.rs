@@ -227,6 +227,8 @@ fn the_receding_plan_warm_starts_the_horizon_decomposition() {
         strategy: Strategy::RecedingFirst,
         probe_max_binaries: 0,
         receding: patient(),
+        // One worker: the receding phase alone, no race with the fixed-chain restriction.
+        workers: 1,
         ..PipelineOptions::default()
     };
     let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{e}"));
@@ -250,4 +252,41 @@ fn the_receding_plan_warm_starts_the_horizon_decomposition() {
         "{obj} vs {expected}"
     );
     assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
+}
+
+#[test]
+fn the_first_plan_race_ends_with_a_verified_plan_and_both_phases_recorded() {
+    // The paper mission: N̄ = N* = 8, so the receding planner cannot finish in time; on two
+    // workers the fixed-chain restriction races it. Whichever wins, its plan is verified, both
+    // phases are recorded (receding first), the loser ends when the winner has its plan, and the
+    // horizon decomposition that follows never reports a bound above the plan.
+    let s = scenario("paper_4x3.toml");
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(20),
+        strategy: Strategy::RecedingFirst,
+        workers: 2,
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(&names[..2], ["receding", "feasibility"], "{names:?}");
+    assert!(
+        out.phases[..2].iter().any(|p| p.verified == Some(true)),
+        "neither racer has a verified plan: {names:?}"
+    );
+    let summary = out.receding.as_ref().expect("a receding summary");
+    assert_ne!(summary.ended, "stopped", "the user stopped nothing");
+    assert!(out.stop_reason.is_none(), "{:?}", out.stop_reason);
+    assert!(
+        names[2..].iter().all(|n| n.starts_with("horizon-")),
+        "{names:?}"
+    );
+    let obj = out.objective.expect("a plan");
+    assert!(out.verification.as_ref().is_some_and(|v| v.is_valid()));
+    if let Some(bound) = out.bound {
+        assert!(bound <= obj + 1e-9, "bound {bound} above the plan {obj}");
+    }
+    // Never below the proven optimum.
+    assert!(obj >= expected_optimum("paper_4x3.toml") - 1e-6, "{obj}");
 }

@@ -40,6 +40,7 @@
 use super::observer::PipelineObserver;
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
+use super::race::{race_first_plan, side_spec};
 use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
@@ -674,12 +675,24 @@ pub(super) fn run_horizon_of(
 ) -> Result<PlanOutcome, PipelineError> {
     let statistics = full.statistics();
     let mut tracker = Tracker::new(full.model.objective().sense);
+    // The restriction of the staged strategies finds plans much sooner (its plans are plans of
+    // the mission; its bounds and infeasibility prove nothing about the mission).
+    let restricted = if options.formulation.chain == ChainMode::Free {
+        match formulate(scenario, &restricted_formulation(&options.formulation)) {
+            Ok(f) => Some(f),
+            Err(FormulationError::InitialDataRejected(_)) => None,
+            Err(e) => return Err(e.into()),
+        }
+    } else {
+        None
+    };
     if receding_first {
+        let end_share = 1.0 - options.full_reserve;
         let spec = PhaseSpec {
             kind: PhaseKind::Receding,
             formulation: options.formulation,
             budget: Budget::Shares {
-                end_share: 1.0 - options.full_reserve,
+                end_share,
                 soft_share: 0.0,
             },
             solver: PhaseSolver::Single,
@@ -688,15 +701,50 @@ pub(super) fn run_horizon_of(
             max_binaries: None,
             min_binaries: None,
         };
-        let (stopped, _) = run_receding_phase(
-            scenario,
+        // With a second core (and no node budget, which a race would share unpredictably) the
+        // fixed-chain restriction races the receding planner for the first plan.
+        let side = side_spec(
             options,
-            &spec,
-            backend,
-            observer,
-            &mut tracker,
-            start,
-        )?;
+            backend.zero_objective_speeds_feasibility(),
+            end_share,
+        );
+        let side_model = match &restricted {
+            Some(_) if options.workers < 2 || options.node_limit.is_some() => None,
+            Some(r) if restricted_formulation(&options.formulation) == side.formulation => {
+                Some(std::borrow::Cow::Borrowed(r))
+            }
+            Some(_) => match formulate(scenario, &side.formulation) {
+                Ok(f) => Some(std::borrow::Cow::Owned(f)),
+                Err(FormulationError::InitialDataRejected(_)) => None,
+                Err(e) => return Err(e.into()),
+            },
+            None => None,
+        };
+        let stopped = match &side_model {
+            Some(r) => race_first_plan(
+                scenario,
+                options,
+                &spec,
+                &side,
+                r,
+                backend,
+                observer,
+                &mut tracker,
+                start,
+            )?,
+            None => {
+                run_receding_phase(
+                    scenario,
+                    options,
+                    &spec,
+                    backend,
+                    observer,
+                    &mut tracker,
+                    start,
+                )?
+                .0
+            }
+        };
         if stopped {
             return Ok(tracker.finish(&statistics, backend.name(), start.elapsed().as_secs_f64()));
         }
@@ -713,17 +761,6 @@ pub(super) fn run_horizon_of(
                 .to_string(),
         ));
     }
-    // The restriction of the staged strategies finds plans much sooner (its plans are plans of
-    // the mission; its bounds and infeasibility prove nothing about the mission).
-    let restricted = if options.formulation.chain == ChainMode::Free {
-        match formulate(scenario, &restricted_formulation(&options.formulation)) {
-            Ok(f) => Some(f),
-            Err(FormulationError::InitialDataRejected(_)) => None,
-            Err(e) => return Err(e.into()),
-        }
-    } else {
-        None
-    };
     let var = &full.model.vars()[n_var.0];
     let (earliest, max_horizon) = (var.lower.round() as usize, var.upper.round() as usize);
     let slabs = Slabs {

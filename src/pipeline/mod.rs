@@ -93,6 +93,7 @@ pub mod observer;
 pub mod options;
 pub mod outcome;
 pub mod planner;
+mod race;
 pub mod receding;
 mod runner;
 

@@ -310,6 +310,58 @@ fn sigterm_stops_like_sigint() {
     assert_eq!(report["stop_reason"], "interrupted");
 }
 
+/// The default strategy on the paper mission races the receding planner against the fixed-chain
+/// restriction on two threads: SIGINT during the race stops both (a side thread left running
+/// would hold the run to its 600 s limit), and the run ends with what it has.
+#[cfg(feature = "highs")]
+#[test]
+fn sigint_during_the_first_plan_race_stops_both_racers() {
+    let dir = scratch("race");
+    let mut run = Running::spawn(
+        &[
+            "plan",
+            "scenarios/paper_4x3.toml",
+            "-b",
+            "highs",
+            "--workers",
+            "2",
+            "--time-limit",
+            "600",
+            "--progress-interval",
+            "1",
+            "--out",
+            s(&dir),
+        ],
+        &[],
+    );
+    run.wait_for_line("phase receding:", Duration::from_secs(300));
+    run.signal(libc::SIGINT);
+    let status = run.wait(Duration::from_secs(120));
+    let report = read_json(&dir.join("report.json"));
+    assert_eq!(report["stop_reason"], "interrupted");
+    let phases: Vec<&str> = report["phases"]
+        .as_array()
+        .expect("phases")
+        .iter()
+        .filter_map(|p| p["name"].as_str())
+        .collect();
+    // Stopped during the race: nothing after it ran.
+    assert_eq!(phases, ["receding", "feasibility"], "{phases:?}");
+    // A plan verified before the signal is kept (exit 0), else none (exit 130).
+    match status.code() {
+        Some(0) => {
+            assert_eq!(report["verified"], true);
+            let v = verify("scenarios/paper_4x3.toml", &dir.join("plan.json"));
+            assert_eq!(v.status.code(), Some(0));
+        }
+        Some(130) => {
+            assert_eq!(report["verified"], false);
+            assert!(!dir.join("plan.json").exists());
+        }
+        other => panic!("exit {other:?}; stderr:\n{}", run.stderr()),
+    }
+}
+
 /// CBC cannot stop a running solve: the first SIGINT says what it waits for, the second exits
 /// at once with 130.
 #[cfg(feature = "cbc")]

@@ -1,0 +1,253 @@
+//! The first-plan race of `receding_first` on large models: the receding-horizon planner and the
+//! fixed-chain restriction side by side on two cores, the first verified plan ending both.
+//!
+//! The receding planner needs no big model and finds good plans when the mission leaves it room,
+//! but it cannot find one when the scenario's N̄ is (nearly) the least horizon a plan needs: its
+//! windows see a few steps ahead, and a plan that must be optimal in its step count is what they
+//! cannot promise (on the paper mission, N̄ = N* = 8, every receding run ends without a plan).
+//! The fixed-chain restriction of the whole model with a zero objective
+//! ([`PhaseKind::Feasibility`], as in strategy `feasibility_first`; its plans are plans of the
+//! mission) finds a plan there in seconds. Neither is known to win in advance, so both run: the
+//! receding planner on the calling thread with the pipeline's backend, the restriction on a
+//! second thread with a backend of its own ([`PipelineOptions::backend`]). The first verified
+//! plan stops the other (a backend that honours stop requests ends at once), and both phases are
+//! recorded, in that order, with what they found.
+//!
+//! On a backend whose search gains nothing from a zero objective
+//! ([`rccs_backends::Backend::zero_objective_speeds_feasibility`] false: bnb) the restriction runs
+//! with its objective and ends at its first plan ([`PhaseKind::Restricted`] with a zero soft
+//! share).
+//!
+//! The restriction's events reach the pipeline's observer from the calling thread (its phase
+//! start and its verified plans, passed through a channel and handed on whenever the receding
+//! planner's solver polls for a stop); a user's stop request ends both.
+
+use super::observer::PipelineObserver;
+use super::outcome::StopReason;
+use super::planner::{Budget, PhaseKind, PhaseSolver, PhaseSpec};
+use super::receding;
+use super::runner::{run_phase, Tracker};
+use super::{PipelineError, PipelineOptions};
+use rccs_backends::{Backend, SolveEvent};
+use rccs_model::formulation::{DynamicsEncoding, FamilySet, Formulation, FormulationOptions};
+use rccs_model::ir::ModelStatistics;
+use rccs_model::scenario::Scenario;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+/// What the side thread tells the calling thread's observer.
+enum SideMessage {
+    PhaseStarted(&'static str, Box<ModelStatistics>),
+    PlanVerified(&'static str, f64, f64),
+}
+
+/// The side thread's observer: forwards what the user sees, notes a verified plan, stops when
+/// told to.
+struct SideObserver<'a> {
+    phase: &'static str,
+    found: &'a AtomicBool,
+    stop: &'a AtomicBool,
+    tx: mpsc::Sender<SideMessage>,
+}
+
+impl PipelineObserver for SideObserver<'_> {
+    fn phase_started(&mut self, _phase: &str, statistics: &ModelStatistics) {
+        let _ = self.tx.send(SideMessage::PhaseStarted(
+            self.phase,
+            Box::new(statistics.clone()),
+        ));
+    }
+
+    fn plan_verified(&mut self, _phase: &str, time_s: f64, objective: f64) {
+        self.found.store(true, Ordering::Relaxed);
+        let _ = self
+            .tx
+            .send(SideMessage::PlanVerified(self.phase, time_s, objective));
+    }
+
+    fn stop_requested(&mut self) -> bool {
+        self.stop.load(Ordering::Relaxed)
+    }
+}
+
+/// The calling thread's observer during the race: the pipeline's, with the side thread's
+/// messages handed on, and a stop once the side has a verified plan.
+struct RaceObserver<'a> {
+    inner: &'a mut dyn PipelineObserver,
+    found: &'a AtomicBool,
+    rx: mpsc::Receiver<SideMessage>,
+    /// The user asked to stop (through `inner`).
+    user_stop: bool,
+}
+
+impl RaceObserver<'_> {
+    /// Hands the side thread's messages so far to the pipeline's observer.
+    fn drain(&mut self) {
+        while let Ok(message) = self.rx.try_recv() {
+            match message {
+                SideMessage::PhaseStarted(phase, statistics) => {
+                    self.inner.phase_started(phase, &statistics)
+                }
+                SideMessage::PlanVerified(phase, time_s, objective) => {
+                    self.inner.plan_verified(phase, time_s, objective)
+                }
+            }
+        }
+    }
+
+    /// Polls the user's stop request.
+    fn user_stopped(&mut self) -> bool {
+        self.user_stop = self.user_stop || self.inner.stop_requested();
+        self.user_stop
+    }
+}
+
+impl PipelineObserver for RaceObserver<'_> {
+    fn phase_started(&mut self, phase: &str, statistics: &ModelStatistics) {
+        self.drain();
+        self.inner.phase_started(phase, statistics);
+    }
+
+    fn event(&mut self, phase: &str, offset_s: f64, event: &SolveEvent<'_>) {
+        self.drain();
+        self.inner.event(phase, offset_s, event);
+    }
+
+    fn plan_verified(&mut self, phase: &str, time_s: f64, objective: f64) {
+        self.drain();
+        self.inner.plan_verified(phase, time_s, objective);
+    }
+
+    fn stop_requested(&mut self) -> bool {
+        self.drain();
+        self.user_stopped() || self.found.load(Ordering::Relaxed)
+    }
+}
+
+/// The side phase of the race: the restriction with a zero objective where that speeds the
+/// backend's first plan, else with its objective, ending at its first plan; either until
+/// `end_share` of the limit. Its dynamics are the indicator rows whatever the requested encoding:
+/// the hull's extra columns find the first plan later (4.8 s against 1.4–1.8 s on the paper
+/// mission's restriction, `docs/formulations.md`), and the plan, a plan of the mission, is a MIP
+/// start of any encoding.
+pub(super) fn side_spec(
+    options: &PipelineOptions,
+    zero_objective: bool,
+    end_share: f64,
+) -> PhaseSpec {
+    let kind = if zero_objective {
+        PhaseKind::Feasibility
+    } else {
+        PhaseKind::Restricted
+    };
+    PhaseSpec {
+        kind,
+        formulation: FormulationOptions {
+            dynamics: DynamicsEncoding::BigM,
+            ..super::planner::restricted_formulation(&options.formulation)
+        },
+        budget: Budget::Shares {
+            end_share,
+            soft_share: 0.0,
+        },
+        solver: PhaseSolver::Single,
+        seed: options.seed,
+        mip_start: kind.mip_start(),
+        max_binaries: None,
+        min_binaries: None,
+    }
+}
+
+/// Runs the receding phase `receding_spec` and the restriction's phase `side_spec` (on
+/// `restricted`, its formulation) side by side, until the first verified plan or the receding
+/// phase's end (see the module docs), and records both in `tracker`. Returns whether the user
+/// stopped the run (the stop reason is then set).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn race_first_plan(
+    scenario: &Scenario,
+    options: &PipelineOptions,
+    receding_spec: &PhaseSpec,
+    side_spec: &PhaseSpec,
+    restricted: &Formulation,
+    backend: &dyn Backend,
+    observer: &mut dyn PipelineObserver,
+    tracker: &mut Tracker,
+    start: Instant,
+) -> Result<bool, PipelineError> {
+    let found = AtomicBool::new(false);
+    let stop_side = AtomicBool::new(false);
+    let (tx, rx) = mpsc::channel();
+    let offset_s = start.elapsed().as_secs_f64();
+    let limits = receding_spec
+        .budget
+        .limits(options.time_limit, start.elapsed());
+    let deadline = Instant::now() + limits.time_limit;
+    let sense = restricted.model.objective().sense;
+    let mut race_observer = RaceObserver {
+        inner: observer,
+        found: &found,
+        rx,
+        user_stop: false,
+    };
+    let (receding_run, side_run) = std::thread::scope(|scope| {
+        let side = scope.spawn(|| {
+            let side_backend = options.backend.backend();
+            let mut side_observer = SideObserver {
+                phase: side_spec.name(),
+                found: &found,
+                stop: &stop_side,
+                tx,
+            };
+            // The side phase is the first of the run: no plan to start from.
+            let empty = Tracker::new(sense);
+            run_phase(
+                scenario,
+                options,
+                side_spec,
+                restricted,
+                side_backend.as_ref(),
+                &mut side_observer,
+                &empty,
+                start,
+            )
+        });
+        let receding_run = receding::run_receding(
+            scenario,
+            options,
+            &FamilySet::builtin(),
+            backend,
+            &mut race_observer,
+            start,
+            deadline,
+        );
+        // The receding phase is over (a plan, none, or a stop): the side ends too.
+        stop_side.store(true, Ordering::Relaxed);
+        while !side.is_finished() {
+            race_observer.drain();
+            race_observer.user_stopped();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        let side_run = side.join();
+        race_observer.drain();
+        (receding_run, side_run)
+    });
+    let mut receding_run = receding_run?;
+    let side_run = match side_run {
+        Ok(run) => run?,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
+    let user_stop = race_observer.user_stopped();
+    if receding_run.stopped && !user_stop {
+        // Stopped by the side's plan, not by the user.
+        receding_run.stopped = false;
+        receding_run.summary.ended =
+            format!("stopped: phase {} found a plan first", side_spec.name());
+    }
+    tracker.record_receding(receding_spec, receding_run, offset_s);
+    tracker.record(scenario, options, side_spec, restricted, side_run);
+    if user_stop {
+        tracker.stop_reason = Some(StopReason::Interrupted);
+    }
+    Ok(user_stop)
+}
