@@ -210,22 +210,17 @@ fn horizon_with_schedules_matches_plain_on_generated_missions() {
     }
 }
 
-/// The default strategy with the flow + hull encodings (the quick start's command) proves the
-/// paper mission's optimum (scenarios/expected.toml) within a 180 s limit on a 2-core machine:
-/// the receding plan, N = 3..7 infeasible, N = 8 split by visit schedule on both cores.
+/// The default pipeline, no option changed (the quick start's command), proves the paper
+/// mission's optimum (scenarios/expected.toml) within a 180 s limit on a 2-core machine: the
+/// first-plan race, N = 3..7 infeasible, N = 8 split by visit schedule on both cores with the
+/// tight decomposition encodings.
 #[test]
-#[ignore = "about 3 minutes of both cores (measured 144-171 s); run with --ignored on an idle machine"]
+#[ignore = "about 2 minutes of both cores (measured 124-126 s); run with --ignored on an idle machine"]
 fn the_quick_start_proves_the_paper_optimum() {
-    use rccs::formulation::{DynamicsEncoding, HeadingEncoding};
     let s = scenario("paper_4x3.toml");
     let options = PipelineOptions {
         backend: BackendKind::Highs,
         time_limit: Duration::from_secs(180),
-        formulation: FormulationOptions {
-            heading: HeadingEncoding::Flow,
-            dynamics: DynamicsEncoding::Hull,
-            ..FormulationOptions::default()
-        },
         ..PipelineOptions::default()
     };
     let out = run_pipeline(&s, &options, &mut ()).expect("runs");

@@ -26,6 +26,12 @@
 //! 3. **Longer horizons** (phase `horizon-rest`): the group [N* + 1, N̄] is solved only while its
 //!    trivial bound N* + 1 + e_lo is below the incumbent; otherwise it is closed by that bound.
 //!
+//! Every model of the decomposition (the mission's slabs and schedules, and the restriction's) is
+//! built with [`PipelineOptions::decomposition`]'s encodings: by default the tight ones (heading
+//! flow, hull dynamics), whatever the receding windows and the first-plan race
+//! (`race.rs`) use. Plans are physical, so a plan found under one encoding is a MIP start
+//! and a cutoff under another; the optima agree because both encode the same plans.
+//!
 //! If step 1 runs out of time before a plan, the group [h, N̄] of the horizons not proven infeasible
 //! is solved with its objective for the rest of the time.
 //!
@@ -655,7 +661,7 @@ pub(super) fn run_horizon(
     observer: &mut dyn PipelineObserver,
     start: Instant,
 ) -> Result<PlanOutcome, PipelineError> {
-    let full = formulate(scenario, &options.formulation)?;
+    let full = formulate(scenario, &options.decomposition.apply(&options.formulation))?;
     run_horizon_of(scenario, options, backend, observer, start, full, false)
 }
 
@@ -677,8 +683,8 @@ pub(super) fn run_horizon_of(
     let mut tracker = Tracker::new(full.model.objective().sense);
     // The restriction of the staged strategies finds plans much sooner (its plans are plans of
     // the mission; its bounds and infeasibility prove nothing about the mission).
-    let restricted = if options.formulation.chain == ChainMode::Free {
-        match formulate(scenario, &restricted_formulation(&options.formulation)) {
+    let restricted = if full.options.chain == ChainMode::Free {
+        match formulate(scenario, &restricted_formulation(&full.options)) {
             Ok(f) => Some(f),
             Err(FormulationError::InitialDataRejected(_)) => None,
             Err(e) => return Err(e.into()),
@@ -710,9 +716,7 @@ pub(super) fn run_horizon_of(
         );
         let side_model = match &restricted {
             Some(_) if options.workers < 2 || options.node_limit.is_some() => None,
-            Some(r) if restricted_formulation(&options.formulation) == side.formulation => {
-                Some(std::borrow::Cow::Borrowed(r))
-            }
+            Some(r) if r.options == side.formulation => Some(std::borrow::Cow::Borrowed(r)),
             Some(_) => match formulate(scenario, &side.formulation) {
                 Ok(f) => Some(std::borrow::Cow::Owned(f)),
                 Err(FormulationError::InitialDataRejected(_)) => None,

@@ -71,6 +71,8 @@
 //!   `rccs-bench` embed;
 //! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it;
 //! - [`horizon`]: strategy `horizon`, the decomposition by the mission horizon N and its proof.
+//! - `race`: the first-plan race of `receding_first` on large models (the receding planner and
+//!   the fixed-chain restriction side by side, the first verified plan stopping the other).
 //!
 //! A new strategy that is a sequence of phases over the scenario is a [`Strategy`] variant and a
 //! branch of [`planner::PhasePlan::new`]. One that changes the problem it solves (a receding
@@ -98,7 +100,9 @@ pub mod receding;
 mod runner;
 
 pub use observer::PipelineObserver;
-pub use options::{check_share, PipelineError, PipelineOptions, ShareError, Strategy};
+pub use options::{
+    check_share, DecompositionEncodings, PipelineError, PipelineOptions, ShareError, Strategy,
+};
 pub use outcome::{
     IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint, PlanOutcome, PlanSettings,
     StopReason, ViolationRecord,
@@ -141,6 +145,16 @@ pub fn run_pipeline(
         if full.statistics().total.binary > options.probe_max_binaries
             && full.vars.horizon.is_some()
         {
+            let decomposition = options.decomposition.apply(&options.formulation);
+            let full = if decomposition == options.formulation {
+                full
+            } else {
+                rccs_model::formulation::formulate_within(
+                    scenario,
+                    &decomposition,
+                    &options.model_limit,
+                )?
+            };
             return horizon::run_horizon_of(
                 scenario,
                 options,

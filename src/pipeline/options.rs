@@ -3,7 +3,9 @@
 
 use super::receding::RecedingOptions;
 use rccs_backends::{BackendError, BackendKind, Verbosity};
-use rccs_model::formulation::{FormulationError, FormulationOptions, ModelSizeLimit};
+use rccs_model::formulation::{
+    DynamicsEncoding, FormulationError, FormulationOptions, HeadingEncoding, ModelSizeLimit,
+};
 use rccs_model::verify::VerifyOptions;
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -119,6 +121,78 @@ impl std::str::FromStr for Strategy {
     }
 }
 
+/// The encodings of the horizon decomposition's models (strategy `horizon`, and the decomposition
+/// `receding_first` runs on large models): [`PipelineOptions::decomposition`].
+///
+/// The decomposition is where a run proves its bound, and there the tight encodings pay: on the
+/// paper mission they prove the optimum in about two minutes where the indicator rows end at a
+/// 9 % gap in three (`docs/formulations.md`). Elsewhere (the receding windows, the first-plan
+/// race, one-shot solves of small models) the requested encodings stay: there the tight ones'
+/// extra columns cost more than their bound gains (fewer first plans at 10 s on the generated
+/// missions of `benches/experiments/scaling-small.toml`).
+///
+/// ```
+/// use rccs::formulation::{DynamicsEncoding, FormulationOptions, HeadingEncoding};
+/// use rccs::pipeline::DecompositionEncodings;
+/// let requested = FormulationOptions::default();
+/// let tight = DecompositionEncodings::Tight.apply(&requested);
+/// assert_eq!((tight.heading, tight.dynamics), (HeadingEncoding::Flow, DynamicsEncoding::Hull));
+/// assert_eq!(tight.chain, requested.chain);
+/// assert_eq!(DecompositionEncodings::Requested.apply(&requested), requested);
+/// assert_eq!("requested".parse(), Ok(DecompositionEncodings::Requested));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DecompositionEncodings {
+    /// The requested formulation with the heading sequence as a flow and the hull dynamics (their
+    /// ideal formulations; every other choice as requested). Default.
+    #[default]
+    Tight,
+    /// The requested formulation as it is.
+    Requested,
+}
+
+impl DecompositionEncodings {
+    /// The formulation the decomposition builds when `requested` is asked for.
+    pub fn apply(self, requested: &FormulationOptions) -> FormulationOptions {
+        match self {
+            DecompositionEncodings::Tight => FormulationOptions {
+                heading: HeadingEncoding::Flow,
+                dynamics: DynamicsEncoding::Hull,
+                ..*requested
+            },
+            DecompositionEncodings::Requested => *requested,
+        }
+    }
+
+    /// The name `FromStr`, `Display` and serde use (`tight`, `requested`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DecompositionEncodings::Tight => "tight",
+            DecompositionEncodings::Requested => "requested",
+        }
+    }
+}
+
+impl std::fmt::Display for DecompositionEncodings {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::str::FromStr for DecompositionEncodings {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "tight" => Ok(DecompositionEncodings::Tight),
+            "requested" => Ok(DecompositionEncodings::Requested),
+            other => Err(format!(
+                "unknown decomposition encodings '{other}' (expected tight or requested)"
+            )),
+        }
+    }
+}
+
 /// Options of [`run_pipeline`](super::run_pipeline).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PipelineOptions {
@@ -134,6 +208,11 @@ pub struct PipelineOptions {
     pub seed: u64,
     /// The formulation of the final (full) model.
     pub formulation: FormulationOptions,
+    /// The encodings of the horizon decomposition's models ([`DecompositionEncodings`]; default
+    /// tight). A caller that asked for particular heading or dynamics encodings (`rccs plan
+    /// --heading`, `--dynamics`, a scenario's `[formulation]`) gets them there too: the CLI sets
+    /// `Requested` then.
+    pub decomposition: DecompositionEncodings,
     /// Plain, staged, feasibility_first, probe_first, receding, receding_first (default) or
     /// horizon.
     pub strategy: Strategy,
@@ -183,9 +262,9 @@ pub struct PipelineOptions {
     /// `--memory-limit`; bnb only, others refuse it). `None` (default): no bound.
     pub memory_limit: Option<u64>,
     /// The largest model the run may build (`--model-limit`): a scenario whose full model would
-    /// be larger is refused before it is built ([`FamilySet::formulate_within`]
-    /// (rccs_model::formulation::FamilySet::formulate_within),
-    /// [`FormulationError::TooLarge`](rccs_model::formulation::FormulationError::TooLarge)).
+    /// be larger is refused before it is built
+    /// ([`formulate_within`](rccs_model::formulation::FamilySet::formulate_within),
+    /// [`FormulationError::TooLarge`]).
     pub model_limit: ModelSizeLimit,
 }
 
@@ -203,6 +282,7 @@ impl Default for PipelineOptions {
             threads: 1,
             seed: 0,
             formulation: FormulationOptions::default(),
+            decomposition: DecompositionEncodings::default(),
             strategy: Strategy::RecedingFirst,
             receding: RecedingOptions::default(),
             probe_max_binaries: 1000,

@@ -10,7 +10,7 @@
 //! by serde; [`PlanOutcome::take_plan`] moves them out of an outcome that is kept as a record.
 
 use super::receding::RecedingSummary;
-use super::{PipelineOptions, Strategy};
+use super::{DecompositionEncodings, PipelineOptions, Strategy};
 use rccs_backends::{SolveReport, SolveStatus};
 use rccs_model::formulation::FormulationOptions;
 use rccs_model::ir::{FamilyStatistics, ModelStatistics};
@@ -60,6 +60,10 @@ pub struct PlanSettings {
     /// Visit-schedule solves side by side (strategy `horizon`; 0 in reports written before it).
     #[serde(default)]
     pub workers: usize,
+    /// The encodings of the horizon decomposition's models (`None` in reports written before the
+    /// choice existed: their decomposition used the requested formulation).
+    #[serde(default)]
+    pub decomposition: Option<DecompositionEncodings>,
     /// Branch-and-bound nodes the run could use (`None`: no limit).
     #[serde(default)]
     pub node_limit: Option<u64>,
@@ -87,6 +91,7 @@ impl PlanSettings {
             full_reserve: options.full_reserve,
             restricted_portfolio: options.restricted_portfolio,
             workers: options.workers,
+            decomposition: Some(options.decomposition),
             node_limit: options.node_limit,
             memory_limit: options.memory_limit,
         }
@@ -221,8 +226,9 @@ impl ViolationRecord {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StopReason {
-    /// A stop request of the observer ([`PipelineObserver::stop_requested`]
-    /// (super::PipelineObserver::stop_requested)): in `rccs plan` and `rccs-bench run`, the first
+    /// A stop request of the observer
+    /// ([`stop_requested`](super::PipelineObserver::stop_requested)): in `rccs plan` and
+    /// `rccs-bench run`, the first
     /// SIGINT (Ctrl-C) or SIGTERM.
     Interrupted,
     /// The node budget ([`PipelineOptions::node_limit`]) was used up.

@@ -257,6 +257,7 @@ fn pipeline_options(
         threads: e.threads,
         seed: spec.seed,
         formulation: spec.formulation_options,
+        decomposition: e.decomposition,
         strategy: spec.variant,
         restricted_share: e.restricted_share,
         feasibility_share: e.feasibility_share,

@@ -17,6 +17,7 @@
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
+//! decomposition = "tight"    # horizon decomposition's encodings: "tight" (default) or "requested"
 //!
 //! [formulations]             # named formulation options; `default` is always defined
 //! paper_facing = { no_facing = "paper" }
@@ -57,7 +58,7 @@
 use rccs::backends::{registry, BackendKind};
 use rccs::formulation::FormulationOptions;
 use rccs::model::toml_error::locate;
-use rccs::pipeline::{check_share, PipelineOptions, Strategy};
+use rccs::pipeline::{check_share, DecompositionEncodings, PipelineOptions, Strategy};
 use rccs::scenario::generate::{generate, GenerateSpec, RegionSize};
 use rccs::scenario::{Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -145,6 +146,11 @@ pub struct Experiment {
     /// [0, 1 − restricted_share]. Default: the pipeline's (0.1).
     #[serde(default = "default_reserve")]
     pub full_reserve: f64,
+    /// The encodings of the horizon decomposition's models (strategies `horizon` and
+    /// `receding_first`): `tight` (default, the pipeline's) or `requested` (each run's named
+    /// formulation as it is).
+    #[serde(default)]
+    pub decomposition: DecompositionEncodings,
     /// What to do with a backend the experiment names that is not compiled in: `error` (default)
     /// or `skip` (the summary lists the skipped backends).
     #[serde(default)]

@@ -245,3 +245,25 @@ fn duplicate_cells_across_groups_are_refused() {
     assert_eq!(err.field(), Some("runs[1]"), "{err}");
     assert!(err.to_string().contains("runs[0]"), "{err}");
 }
+
+#[test]
+fn the_decomposition_encodings_parse_and_a_bad_one_is_named() {
+    use rccs::pipeline::DecompositionEncodings;
+    let e = Experiment::from_toml_str(GOOD, "exp.toml").unwrap();
+    assert_eq!(e.decomposition, DecompositionEncodings::Tight);
+    let text = GOOD.replace(
+        "repetitions = 2",
+        "repetitions = 2\ndecomposition = \"requested\"",
+    );
+    let e = Experiment::from_toml_str(&text, "exp.toml").unwrap();
+    assert_eq!(e.decomposition, DecompositionEncodings::Requested);
+    let text = GOOD.replace(
+        "repetitions = 2",
+        "repetitions = 2\ndecomposition = \"ideal\"",
+    );
+    let msg = error_of(&text).to_string();
+    assert!(
+        msg.contains("exp.toml") && msg.contains("decomposition") && msg.contains("ideal"),
+        "{msg}"
+    );
+}

@@ -228,6 +228,15 @@ impl FormulationArgs {
     }
 }
 
+impl FormulationArgs {
+    /// Whether the heading or dynamics encodings were chosen (by `--heading`, `--dynamics` or a
+    /// `[formulation]` table in the scenario), so that the horizon decomposition must use them
+    /// rather than its tight default (`rccs plan --decomposition`).
+    pub fn chooses_encodings(&self, scenario: &Scenario) -> bool {
+        self.heading.is_some() || self.dynamics.is_some() || scenario.formulation.is_some()
+    }
+}
+
 /// A short human description of formulation options (`los separating_lines, chain free, ...`):
 /// their `Display`.
 pub fn describe_formulation(o: &FormulationOptions) -> String {
@@ -309,6 +318,18 @@ mod tests {
         let none = Cli::try_parse_from(["rccs"]).expect("no flags");
         assert_eq!(none.f.options(&carrying), carrying.formulation.unwrap());
         assert_eq!(none.f.options(&paper), FormulationOptions::default());
+        // Heading or dynamics chosen by a flag or by the file's table: the decomposition keeps
+        // them; other flags leave it its tight default.
+        assert!(!none.f.chooses_encodings(&paper));
+        assert!(none.f.chooses_encodings(&carrying));
+        assert!(!cli.f.chooses_encodings(&paper), "--los only");
+        for flags in [
+            ["rccs", "--heading", "wrap"],
+            ["rccs", "--dynamics", "hull"],
+        ] {
+            let chosen = Cli::try_parse_from(flags).expect("valid flags");
+            assert!(chosen.f.chooses_encodings(&paper), "{flags:?}");
+        }
         for (flag, value, message) in [
             ("--los", "sampled:0", "sampled needs at least 1 point"),
             (

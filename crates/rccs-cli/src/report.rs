@@ -279,10 +279,22 @@ pub fn plan_markdown(
         "| formulation | {} |",
         describe_formulation(&settings.formulation)
     );
+    // Only runs that decomposed by horizon built models with these encodings.
+    if let Some(d) = settings
+        .decomposition
+        .filter(|_| outcome.horizon_proof.is_some())
+    {
+        let _ = writeln!(
+            s,
+            "| decomposition encodings | {} ({}) |",
+            d,
+            describe_formulation(&d.apply(&settings.formulation))
+        );
+    }
     let _ = writeln!(
         s,
-        "| threads, seed | {}, {} |",
-        settings.threads, settings.seed
+        "| threads, seed, workers | {}, {}, {} |",
+        settings.threads, settings.seed, settings.workers
     );
 
     s.push_str("\n## Solve trace\n\n");

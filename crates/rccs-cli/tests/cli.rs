@@ -159,6 +159,13 @@ fn usage_errors_exit_2() {
     let o = rccs(&["plan", wall, "--restricted-share", "0"]);
     expect_code(&o, 2, "rccs plan --restricted-share 0");
     assert!(stderr(&o).contains("--restricted-share must lie in (0, 1)"));
+    let o = rccs(&["plan", wall, "--decomposition", "loose"]);
+    expect_code(&o, 2, "rccs plan --decomposition loose");
+    let err = stderr(&o);
+    assert!(
+        err.contains("--decomposition") && err.contains("expected tight or requested"),
+        "{err}"
+    );
     let o = rccs(&["plan", wall, "--backend", "gurobi"]);
     let err = stderr(&o);
     assert!(

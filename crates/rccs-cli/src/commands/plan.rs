@@ -13,8 +13,8 @@ use rccs::files::{remove_stale_temporaries, write_atomic};
 use rccs::model::fmt::{num, opt_num, opt_pct};
 use rccs::pipeline::receding::RecedingOptions;
 use rccs::pipeline::{
-    check_share, run_pipeline, PipelineOptions, PlanOutcome, PlanSettings, Strategy,
-    ViolationRecord,
+    check_share, run_pipeline, DecompositionEncodings, PipelineOptions, PlanOutcome, PlanSettings,
+    Strategy, ViolationRecord,
 };
 use rccs::plan::Plan;
 use rccs::render::{headings_svg, snapshots_svg, trace_svg, trajectories_svg, RenderError};
@@ -80,6 +80,12 @@ pub struct PlanArgs {
     /// schedule (each single-threaded). Default: the machine's cores.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=256))]
     pub workers: Option<u32>,
+    /// Encodings of the horizon decomposition's models (strategy horizon, and receding_first on
+    /// models of more than 1000 binaries): tight (heading flow, dynamics hull; where the bound is
+    /// proven they pay) or requested (the formulation as given). Default: requested when
+    /// --heading, --dynamics or the scenario's `[formulation]` chose encodings, else tight.
+    #[arg(long, value_name = "ENC")]
+    pub decomposition: Option<DecompositionEncodings>,
     /// Staged strategies: the share of the time limit after which the fixed-chain phase hands its
     /// plan to the full model (once it has one); the rest goes to the full model, whose bound is
     /// the one reported. In (0, 1).
@@ -185,6 +191,13 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         strategy: args.strategy,
         restricted_portfolio: args.portfolio as usize,
         workers: args.workers.map_or(defaults.workers, |w| w as usize),
+        decomposition: args.decomposition.unwrap_or(
+            if args.formulation.chooses_encodings(&scenario) {
+                DecompositionEncodings::Requested
+            } else {
+                DecompositionEncodings::Tight
+            },
+        ),
         restricted_share: args.restricted_share,
         probe_share: args.probe_share,
         verbosity: args.solver.solver_log,
@@ -215,7 +228,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     let mode = ProgressMode::detect(args.quiet);
     if mode != ProgressMode::Quiet {
         println!(
-            "planning {} ({}): {} agents, {} obstacles, {} targets, N̄ = {}; backend {}, time limit {} s, strategy {}, {}",
+            "planning {} ({}): {} agents, {} obstacles, {} targets, N̄ = {}; backend {}, time limit {} s, strategy {}, {}{}",
             scenario.name,
             args.scenario.display(),
             scenario.n_agents(),
@@ -230,6 +243,11 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
                 (s, _) => s.to_string(),
             },
             describe_formulation(&formulation),
+            if matches!(args.strategy, Strategy::Horizon | Strategy::RecedingFirst) {
+                format!("; decomposition {}", options.decomposition)
+            } else {
+                String::new()
+            },
         );
     }
     let interval = Duration::try_from_secs_f64(args.progress_interval.max(0.05))
