@@ -23,8 +23,13 @@
 //! 2. **Effort at N***: the restriction's slab [N*, N*] with its objective (phase
 //!    `horizon-fixed-chain`, as in strategy `staged`), then the mission's (phase
 //!    `horizon-effort`), each warm-started with the best plan.
-//! 3. **Longer horizons** (phase `horizon-rest`): the group [N* + 1, N̄] is solved only while its
-//!    trivial bound N* + 1 + e_lo is below the incumbent; otherwise it is closed by that bound.
+//! 3. **Longer horizons**, one at a time: N = N* + 1, N* + 2, … is solved only while its trivial
+//!    bound N + e_lo is below the incumbent, split by visit schedule like N* (or as its slab,
+//!    phase `horizon-rest`, when it has too many schedules), each with half of the time left while
+//!    a longer horizon is still open (all of it for the last); the horizons past the last such one
+//!    are closed by that bound as one group. Time left at the end (a better plan closed horizons
+//!    that had time kept for them) goes back to the horizons still open, the lowest bound first. (One slab [N* + 1, N̄] for all of them bounded little above N* + 1 on
+//!    generated missions whose plans had N = N* + 3: `docs/formulations.md`.)
 //!
 //! Every model of the decomposition (the mission's slabs and schedules, and the restriction's) is
 //! built with [`PipelineOptions::decomposition`]'s encodings: by default the tight ones (heading
@@ -162,8 +167,9 @@ pub struct HorizonProof {
     pub groups: Vec<HorizonGroup>,
     /// The combined bound (`None` when +∞: every horizon proven infeasible).
     pub bound: Option<f64>,
-    /// The visit schedules the least feasible horizon was split into (empty when it was solved as
-    /// one model): the group of that horizon is bounded by the least of their bounds.
+    /// The visit schedules the horizons were split into (the least feasible horizon's, then the
+    /// longer ones', each schedule's last visit its horizon; empty when every horizon was solved
+    /// as one model): each horizon's group is bounded by the least of its schedules' bounds.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub schedules: Vec<ScheduleRecord>,
 }
@@ -310,6 +316,40 @@ pub fn schedule_slab(full: &Formulation, n: usize, visits: &[usize]) -> Option<M
         }
     }
     full.model.with_tightened_bounds(&changes).ok()
+}
+
+/// The tighter of two valid bounds of the same plans: infeasible over any value, the larger
+/// value over the smaller, either over none.
+///
+/// ```
+/// use rccs::pipeline::horizon::{tighter_group_bound, GroupBound};
+/// use GroupBound::*;
+/// assert_eq!(tighter_group_bound(Solved(8.6), Solved(8.4)), Solved(8.6));
+/// assert_eq!(tighter_group_bound(Unsolved, Solved(8.4)), Solved(8.4));
+/// assert_eq!(tighter_group_bound(Solved(9.0), Infeasible), Infeasible);
+/// ```
+pub fn tighter_group_bound(a: GroupBound, b: GroupBound) -> GroupBound {
+    match (a, b) {
+        (GroupBound::Infeasible, _) | (_, GroupBound::Infeasible) => GroupBound::Infeasible,
+        (GroupBound::Solved(x), GroupBound::Solved(y)) => GroupBound::Solved(x.max(y)),
+        (GroupBound::Solved(x), GroupBound::Unsolved)
+        | (GroupBound::Unsolved, GroupBound::Solved(x)) => GroupBound::Solved(x),
+        (GroupBound::Unsolved, GroupBound::Unsolved) => GroupBound::Unsolved,
+    }
+}
+
+/// The records of `list`'s schedules before any solve: every one open.
+pub fn schedule_records(list: Vec<Vec<usize>>) -> Vec<ScheduleRecord> {
+    list.into_iter()
+        .map(|visits| ScheduleRecord {
+            visits,
+            bound: GroupBound::Unsolved,
+            cutoff: None,
+            status: None,
+            objective: None,
+            nodes: None,
+        })
+        .collect()
 }
 
 /// What one schedule's solve proves about the plans with that schedule: `Infeasible` when it
@@ -503,42 +543,71 @@ impl Slabs<'_> {
         }
     }
 
-    /// Step 2 by visit schedule, in two rounds of a work queue on [`PipelineOptions::workers`]
-    /// threads, each solve with the best objective so far as its cutoff: a triage round gives
-    /// every schedule at most [`TRIAGE_SHARE`] of the limit (presolve settles most of them at
-    /// once), then the schedules it left open get the rest of the time (the best plan's schedule
-    /// first, with the plan as MIP start). Returns the group [n, n] bounded by the least schedule
-    /// bound, the schedules' records and whether the user stopped the run.
+    /// Solves one horizon of steps 2–4 until `end_share` of the limit: its open visit schedules
+    /// ([`Slabs::solve_schedules`]) or its slab with the objective (phase `horizon-effort` at
+    /// N* = `n_star`, `horizon-rest` above). Returns its group and whether the user stopped the
+    /// run.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_horizon(
+        &self,
+        tracker: &mut Tracker,
+        observer: &mut dyn PipelineObserver,
+        full: &Formulation,
+        work: &mut HorizonWork,
+        n_star: usize,
+        effort_lower: f64,
+        end_share: f64,
+    ) -> Result<(HorizonGroup, bool), PipelineError> {
+        let m = work.horizon;
+        if let Some(records) = work.schedules.as_mut() {
+            return self.solve_schedules(
+                tracker,
+                observer,
+                full,
+                m,
+                records,
+                effort_lower,
+                end_share,
+            );
+        }
+        let kind = if m == n_star {
+            PhaseKind::HorizonEffort
+        } else {
+            PhaseKind::HorizonRest
+        };
+        let budget = if end_share >= 1.0 {
+            Budget::Remaining
+        } else {
+            Budget::Shares {
+                end_share,
+                soft_share: end_share,
+            }
+        };
+        let run = self.solve(tracker, observer, full, (m, m), kind, budget)?;
+        let stopped = run.as_ref().is_some_and(|r| r.stopped);
+        Ok((self.group((m, m), kind, run.as_ref()), stopped))
+    }
+
+    /// One horizon by visit schedule, in rounds of a work queue on [`PipelineOptions::workers`]
+    /// threads until `end_share` of the limit, each solve with the best objective so far as its
+    /// cutoff: a triage round gives every schedule never solved at most [`TRIAGE_SHARE`] of the
+    /// limit (presolve settles most of them at once), then the schedules still open get the rest
+    /// of the time (the best plan's schedule first, with the plan as MIP start, then the lowest
+    /// bounds). `records` (from
+    /// [`schedule_records`]) are updated in place, so that a later call resumes the schedules
+    /// still open. Returns the group [n, n] bounded by the least schedule bound and whether the
+    /// user stopped the run.
+    #[allow(clippy::too_many_arguments)]
     fn solve_schedules(
         &self,
         tracker: &mut Tracker,
         observer: &mut dyn PipelineObserver,
         full: &Formulation,
         n: usize,
-        list: Vec<Vec<usize>>,
+        records: &mut [ScheduleRecord],
         effort_lower: f64,
-    ) -> Result<(HorizonGroup, Vec<ScheduleRecord>, bool), PipelineError> {
-        let mut records: Vec<ScheduleRecord> = Vec::with_capacity(list.len());
-        let mut models: Vec<Option<MilpModel>> = Vec::with_capacity(list.len());
-        for visits in list {
-            let model = schedule_slab(full, n, &visits);
-            // A schedule empty by its column bounds is infeasible without a solve; the others
-            // are open until one settles them.
-            let empty = model.is_none();
-            records.push(ScheduleRecord {
-                visits,
-                bound: if empty {
-                    GroupBound::Infeasible
-                } else {
-                    GroupBound::Unsolved
-                },
-                cutoff: None,
-                status: empty.then_some(SolveStatus::Infeasible),
-                objective: None,
-                nodes: empty.then_some(0),
-            });
-            models.push(model);
-        }
+        end_share: f64,
+    ) -> Result<(HorizonGroup, bool), PipelineError> {
         let kind = PhaseKind::HorizonSchedules;
         let triage = self
             .options
@@ -548,27 +617,45 @@ impl Slabs<'_> {
         let mut stopped = false;
         let mut last_status = SolveStatus::NoSolution;
         let mut nodes_total: Option<u64> = Some(0);
+        let end = self.options.time_limit.mul_f64(end_share.min(1.0));
+        let budget = if end_share >= 1.0 {
+            Budget::Remaining
+        } else {
+            Budget::Shares {
+                end_share,
+                soft_share: end_share,
+            }
+        };
         for round in 0..2 {
-            let left = self.options.time_limit.saturating_sub(self.start.elapsed());
+            let left = end.saturating_sub(self.start.elapsed());
             if stopped || left.is_zero() {
                 break;
             }
-            // The open schedules of this round, the best plan's first.
+            // The open schedules of this round: the best plan's first, then the lowest bounds
+            // (the group's bound is the least of them).
             let incumbent = tracker.best_plan().map(|p| p.target_visits.clone());
-            // Open: a schedule with a model that no solve has settled yet (never run, or
-            // stopped at the triage round's limit).
+            // Open: a schedule that no solve has settled yet (never run, or stopped at a limit);
+            // the triage round takes the ones never run only.
             let mut open: Vec<usize> = (0..records.len())
-                .filter(|&i| {
-                    models[i].is_some()
-                        && !matches!(
-                            records[i].status,
-                            Some(SolveStatus::Optimal | SolveStatus::Infeasible)
-                        )
+                .filter(|&i| match records[i].status {
+                    None => true,
+                    Some(SolveStatus::Optimal | SolveStatus::Infeasible) => false,
+                    Some(_) => round > 0,
                 })
                 .collect();
             if open.is_empty() {
+                if round == 0 {
+                    continue;
+                }
                 break;
             }
+            let trivial = n as f64 + effort_lower;
+            let key = |r: &ScheduleRecord| match r.bound {
+                GroupBound::Solved(b) => b.max(trivial),
+                GroupBound::Unsolved => trivial,
+                GroupBound::Infeasible => f64::INFINITY,
+            };
+            open.sort_by(|&a, &b| key(&records[a]).total_cmp(&key(&records[b])));
             if let Some(pos) = open
                 .iter()
                 .position(|&i| Some(&records[i].visits) == incumbent.as_ref())
@@ -576,18 +663,34 @@ impl Slabs<'_> {
                 let first = open.remove(pos);
                 open.insert(0, first);
             }
-            let items: Vec<QueueModel> = open
-                .iter()
-                .filter_map(|&i| {
-                    let model = models[i].clone()?;
-                    Some(QueueModel {
+            // Past the triage round every open schedule may run to the end (equal slices of the
+            // time left, tried on generated missions, restarted the solves too often to pay:
+            // docs/formulations.md).
+            let slice = (round == 0).then_some(triage);
+            // The models, built for this round only (a horizon's schedules together would hold
+            // hundreds of copies of the mission's model). A schedule empty by its column bounds
+            // is infeasible without a solve.
+            let mut items: Vec<QueueModel> = Vec::with_capacity(open.len());
+            open.retain(|&i| match schedule_slab(full, n, &records[i].visits) {
+                Some(model) => {
+                    items.push(QueueModel {
                         model,
                         takes_start: Some(&records[i].visits) == incumbent.as_ref(),
-                        time_limit: (round == 0).then_some(triage),
-                    })
-                })
-                .collect();
-            let spec = self.spec(kind, full, Budget::Remaining);
+                        time_limit: slice,
+                    });
+                    true
+                }
+                None => {
+                    records[i].status = Some(SolveStatus::Infeasible);
+                    records[i].bound = GroupBound::Infeasible;
+                    records[i].nodes = Some(0);
+                    false
+                }
+            });
+            if items.is_empty() {
+                continue;
+            }
+            let spec = self.spec(kind, full, budget);
             let (run, queue) = run_queue_phase(
                 self.scenario,
                 self.options,
@@ -612,13 +715,19 @@ impl Slabs<'_> {
                 };
                 r.cutoff = *cutoff;
                 r.status = Some(report.status);
-                r.objective = report.objective;
                 // A solve stopped without a plan reports no bound; the last one of its trace
                 // (the solver's dual bound then) still holds.
                 let bound = report
                     .bound
                     .or_else(|| report.trace.iter().rev().find_map(|p| p.bound));
-                r.bound = schedule_bound(r.status, r.objective, bound, *cutoff);
+                let now = schedule_bound(r.status, report.objective, bound, *cutoff);
+                // A schedule solved again (a later round or call) keeps the tighter of its two
+                // bounds (both hold) and its best plan.
+                r.bound = tighter_group_bound(r.bound, now);
+                r.objective = match (r.objective, report.objective) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                };
             }
             last_status = run.report.status;
             nodes_total = match (nodes_total, run.report.nodes) {
@@ -627,6 +736,9 @@ impl Slabs<'_> {
             };
             stopped = run.stopped;
             tracker.record(self.scenario, self.options, &spec, full, run);
+            if round > 0 && slice.is_none() {
+                break;
+            }
         }
         let bounds: Vec<GroupBound> = records.iter().map(|r| r.bound).collect();
         let b = schedules_bound(&bounds, n as f64 + effort_lower);
@@ -643,7 +755,7 @@ impl Slabs<'_> {
             time_s: self.start.elapsed().as_secs_f64(),
             nodes: nodes_total,
         };
-        Ok((group, records, stopped))
+        Ok((group, stopped))
     }
 
     /// The end of a phase that may run `share` of the limit from now, capped at `cap`.
@@ -840,86 +952,122 @@ pub(super) fn run_horizon_of(
                     &[groups.as_slice(), &[trivial_group(n, max_horizon, start)]].concat(),
                     "horizon-feasibility",
                 );
-                // 2. The effort at N*: split by visit schedule when there are few schedules
-                //    (each far smaller and tighter than the slab; they find their own plans);
-                //    otherwise the restriction's slab first (as in `staged`), then the mission's,
-                //    each warm-started with the best plan.
-                let split =
-                    visit_schedules(scenario, &full, n, MAX_SCHEDULES).filter(|s| !s.is_empty());
-                if let (Some(r), None) = (&restricted, &split) {
-                    let budget = Budget::Shares {
-                        end_share: 1.0 - options.full_reserve,
-                        soft_share: slabs.share_from_now(options.restricted_share, 1.0),
-                    };
-                    let kind = PhaseKind::HorizonRestricted;
-                    let run = slabs.solve(&mut tracker, observer, r, (n, n), kind, budget)?;
-                    stopped = run.as_ref().is_some_and(|r| r.stopped);
-                }
-                if let Some(list) = split {
-                    let (group, records, was_stopped) = slabs.solve_schedules(
-                        &mut tracker,
-                        observer,
-                        &full,
-                        n,
-                        list,
-                        effort_lower,
-                    )?;
-                    stopped = was_stopped;
-                    groups.push(group);
-                    schedules = records;
-                }
-                let kind = PhaseKind::HorizonEffort;
-                let run = if stopped || !schedules.is_empty() {
-                    None
-                } else {
-                    slabs.solve(
-                        &mut tracker,
-                        observer,
-                        &full,
-                        (n, n),
-                        kind,
-                        Budget::Remaining,
-                    )?
-                };
-                match &run {
-                    Some(r) => {
-                        stopped = r.stopped;
-                        groups.push(slabs.group((n, n), kind, Some(r)));
-                    }
-                    None if schedules.is_empty() => groups.push(trivial_group(n, n, start)),
-                    None => {}
-                }
-                // 3. Longer horizons, only while they could hold a better plan.
-                if n < max_horizon {
-                    let trivial = (n + 1) as f64 + effort_lower;
+                // 2. and 3. The effort at N*, then the longer horizons one at a time while their
+                //    trivial bound is below the incumbent, each with half of the time left (all of
+                //    it for the last one open). A horizon with few visit schedules is
+                //    split by them (each far smaller and tighter than the slab; they find their
+                //    own plans); otherwise its slab is solved (at N*, the restriction's slab first,
+                //    as in `staged`), warm-started with the best plan.
+                let mut open_work: Vec<HorizonWork> = Vec::new();
+                let mut m = n;
+                while m <= max_horizon {
                     let incumbent = tracker.best_objective().unwrap_or(f64::INFINITY);
                     let tol = options.relative_gap * incumbent.abs().max(1.0);
                     let left = options.time_limit.saturating_sub(start.elapsed());
-                    if !stopped && trivial < incumbent - tol && !left.is_zero() {
+                    let last = last_open_horizon(m, max_horizon, effort_lower, incumbent - tol);
+                    let Some(last) = last.filter(|_| !stopped && !left.is_zero()) else {
+                        break;
+                    };
+                    if m > n {
                         push_trace(
                             &mut tracker,
-                            &[
-                                groups.as_slice(),
-                                &[trivial_group(n + 1, max_horizon, start)],
-                            ]
-                            .concat(),
+                            &[groups.as_slice(), &[trivial_group(m, max_horizon, start)]].concat(),
                             "horizon-effort",
                         );
-                        let kind = PhaseKind::HorizonRest;
-                        let range = (n + 1, max_horizon);
-                        let run = slabs.solve(
+                    }
+                    // Half of what is left while longer horizons are open, else all of it: a plan
+                    // at a shorter horizon is the better one, and it closes every horizon it beats.
+                    let end_share = if last == m {
+                        1.0
+                    } else {
+                        slabs.share_from_now(
+                            0.5 * left.as_secs_f64() / options.time_limit.as_secs_f64(),
+                            1.0,
+                        )
+                    };
+                    let split = visit_schedules(scenario, &full, m, MAX_SCHEDULES)
+                        .filter(|s| !s.is_empty());
+                    let mut work = HorizonWork {
+                        horizon: m,
+                        schedules: split.map(schedule_records),
+                        group: groups.len(),
+                    };
+                    if let (Some(r), None, true) = (&restricted, &work.schedules, m == n) {
+                        let budget = Budget::Shares {
+                            end_share: (1.0 - options.full_reserve).min(end_share),
+                            soft_share: slabs.share_from_now(options.restricted_share, end_share),
+                        };
+                        let kind = PhaseKind::HorizonRestricted;
+                        let run = slabs.solve(&mut tracker, observer, r, (m, m), kind, budget)?;
+                        stopped = run.as_ref().is_some_and(|r| r.stopped);
+                    }
+                    let (group, was_stopped) = if stopped {
+                        (trivial_group(m, m, start), true)
+                    } else {
+                        slabs.solve_horizon(
                             &mut tracker,
                             observer,
                             &full,
-                            range,
-                            kind,
-                            Budget::Remaining,
-                        )?;
-                        groups.push(slabs.group(range, kind, run.as_ref()));
-                    } else {
-                        groups.push(trivial_group(n + 1, max_horizon, start));
+                            &mut work,
+                            n,
+                            effort_lower,
+                            end_share,
+                        )?
+                    };
+                    stopped = was_stopped;
+                    groups.push(group);
+                    open_work.push(work);
+                    m += 1;
+                }
+                if m <= max_horizon {
+                    groups.push(trivial_group(m, max_horizon, start));
+                }
+                // 4. Time left (a better plan closed the horizons the shares were kept for):
+                //    the horizons still open again, the lowest bound first, each with an equal
+                //    share of what is left.
+                let mut again: Vec<&mut HorizonWork> = open_work.iter_mut().collect();
+                again.sort_by(|a, b| {
+                    let key = |w: &HorizonWork| groups[w.group].lower_bound(effort_lower);
+                    key(a).total_cmp(&key(b))
+                });
+                let count = again.len();
+                for (done, work) in again.into_iter().enumerate() {
+                    let incumbent = tracker.best_objective().unwrap_or(f64::INFINITY);
+                    let tol = options.relative_gap * incumbent.abs().max(1.0);
+                    let left = options.time_limit.saturating_sub(start.elapsed());
+                    let bound = groups[work.group].lower_bound(effort_lower);
+                    if stopped || left.is_zero() {
+                        break;
+                    }
+                    if bound >= incumbent - tol {
+                        continue;
+                    }
+                    let share = left.as_secs_f64()
+                        / options.time_limit.as_secs_f64()
+                        / (count - done) as f64;
+                    let end_share = slabs.share_from_now(share, 1.0);
+                    let (group, was_stopped) = slabs.solve_horizon(
+                        &mut tracker,
+                        observer,
+                        &full,
+                        work,
+                        n,
+                        effort_lower,
+                        end_share,
+                    )?;
+                    stopped = was_stopped;
+                    // A second solve of the same models: its bound holds as the first's does,
+                    // so the group keeps the tighter one.
+                    let earlier = &groups[work.group];
+                    if group.lower_bound(effort_lower) >= earlier.lower_bound(effort_lower) {
+                        groups[work.group] = group;
                     }
                 }
+                schedules = open_work
+                    .into_iter()
+                    .filter_map(|w| w.schedules)
+                    .flatten()
+                    .collect();
             }
             None => {
                 // Step 1 ran out of time at h: the open horizons together, with the objective.
@@ -972,6 +1120,32 @@ pub(super) fn run_horizon_of(
     Ok(outcome)
 }
 
+/// The last horizon of `m..=max_horizon` whose trivial bound N + `effort_lower` lies below
+/// `below` (the incumbent less the gap's tolerance): horizons past it cannot hold a better plan.
+/// `None` when not even `m` can.
+///
+/// Horizons are integers, so the last is the largest N with N + e_lo < below.
+fn last_open_horizon(m: usize, max_horizon: usize, effort_lower: f64, below: f64) -> Option<usize> {
+    if !(m as f64 + effort_lower < below) {
+        return None;
+    }
+    if !below.is_finite() {
+        return Some(max_horizon);
+    }
+    // The largest integer strictly below `below − e_lo`.
+    let x = below - effort_lower;
+    let last = if x.fract() == 0.0 { x - 1.0 } else { x.floor() };
+    Some((last as usize).clamp(m, max_horizon))
+}
+
+/// One horizon of steps 2–4: its visit schedules' records (`None`: solved as its slab) and the
+/// index of its group.
+struct HorizonWork {
+    horizon: usize,
+    schedules: Option<Vec<ScheduleRecord>>,
+    group: usize,
+}
+
 /// A group closed (or left open) by its trivial bound only.
 fn trivial_group(from: usize, to: usize, start: Instant) -> HorizonGroup {
     HorizonGroup {
@@ -1000,6 +1174,21 @@ mod tests {
             time_s: 0.0,
             nodes: None,
         }
+    }
+
+    #[test]
+    fn longer_horizons_stay_open_while_their_trivial_bound_is_below_the_incumbent() {
+        // Incumbent 8.64, no effort below 0: N = 6, 7, 8 could hold a better plan, 9 cannot.
+        assert_eq!(last_open_horizon(6, 12, 0.0, 8.64), Some(8));
+        // An integer incumbent: N = 8 with zero effort would only tie it.
+        assert_eq!(last_open_horizon(6, 12, 0.0, 8.0), Some(7));
+        assert_eq!(last_open_horizon(9, 12, 0.0, 8.64), None);
+        assert_eq!(last_open_horizon(8, 12, 0.0, 8.0), None);
+        // Capped by N̄, and no incumbent leaves every horizon open.
+        assert_eq!(last_open_horizon(6, 7, 0.0, 8.64), Some(7));
+        assert_eq!(last_open_horizon(6, 12, 0.0, f64::INFINITY), Some(12));
+        // A positive effort bound closes horizons sooner.
+        assert_eq!(last_open_horizon(6, 12, 0.7, 8.64), Some(7));
     }
 
     #[test]

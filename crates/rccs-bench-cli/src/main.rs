@@ -158,6 +158,15 @@ impl Observe for StopOnSignal {
 const INTERRUPTED: u8 = interrupt::INTERRUPTED_EXIT;
 
 fn main() -> ExitCode {
+    // `rccs-bench list … | head`: a print to the closed stdout exits quietly with 141, as a
+    // command killed by SIGPIPE; every other panic keeps std's report.
+    let report = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if rccs_cli_support::is_broken_pipe(&rccs_cli_support::panic_message(info)) {
+            std::process::exit(rccs_cli_support::BROKEN_PIPE_EXIT);
+        }
+        report(info)
+    }));
     match run() {
         Ok(code) => code,
         Err(e) => {

@@ -272,3 +272,21 @@ fn resume_needs_results_to_continue() {
         text(&o.stderr)
     );
 }
+
+/// Output into a pipe whose reader has gone (`rccs-bench list … | head`) stops the command quietly
+/// with SIGPIPE's status 141, not with a panic report.
+#[test]
+fn a_closed_stdout_stops_quietly() {
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader);
+    let experiment = root().join("benches/experiments/scaling.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_rccs-bench"))
+        .args(["list", s(&experiment)])
+        .stdout(writer)
+        .stderr(std::process::Stdio::piped())
+        .output()
+        .expect("the rccs-bench binary runs");
+    let err = text(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(141), "{err}");
+}

@@ -118,24 +118,16 @@ enum Command {
     Backends(commands::backends::BackendsArgs),
 }
 
-/// Turns a panic into an `error:` line and exit code 3 (a panic is always a bug of rccs).
-/// Exit status when stdout's reader has gone away: that of a command killed by SIGPIPE.
-const BROKEN_PIPE_EXIT: i32 = 128 + 13;
-
+/// Turns a panic into an `error:` line and exit code 3 (a panic is always a bug of rccs), except a
+/// print to a closed stdout, which exits quietly with 141.
 fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
-        let what = info
-            .payload()
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| info.payload().downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "unknown failure".to_string());
+        let what = rccs_cli_support::panic_message(info);
         // The reader of stdout went away (`rccs inspect … | head`): std's print macros panic on
-        // the broken pipe (EPIPE, os error 32). Not a bug: stop quietly with the status of a
-        // command killed by SIGPIPE, 128 + 13, since the work may be unfinished (`plan` prints
-        // its header before it solves).
-        if what.starts_with("failed printing to std") && what.contains("os error 32") {
-            std::process::exit(BROKEN_PIPE_EXIT);
+        // the broken pipe. Not a bug: stop quietly with the status of a command killed by
+        // SIGPIPE, since the work may be unfinished (`plan` prints its header before it solves).
+        if rccs_cli_support::is_broken_pipe(&what) {
+            std::process::exit(rccs_cli_support::BROKEN_PIPE_EXIT);
         }
         let at = info
             .location()
