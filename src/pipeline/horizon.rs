@@ -1025,7 +1025,12 @@ pub(super) fn run_horizon_of(
                 // 4. Time left (a better plan closed the horizons the shares were kept for):
                 //    the horizons still open again, the lowest bound first, each with an equal
                 //    share of what is left.
-                let mut again: Vec<&mut HorizonWork> = open_work.iter_mut().collect();
+                let incumbent = tracker.best_objective().unwrap_or(f64::INFINITY);
+                let tol = options.relative_gap * incumbent.abs().max(1.0);
+                let mut again: Vec<&mut HorizonWork> = open_work
+                    .iter_mut()
+                    .filter(|w| groups[w.group].lower_bound(effort_lower) < incumbent - tol)
+                    .collect();
                 again.sort_by(|a, b| {
                     let key = |w: &HorizonWork| groups[w.group].lower_bound(effort_lower);
                     key(a).total_cmp(&key(b))

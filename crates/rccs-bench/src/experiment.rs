@@ -671,7 +671,7 @@ struct Resolver<'e> {
     skipped: Vec<String>,
     refused: Vec<String>,
     /// Each (scenario, backend, variant, formulation) and the group that has it.
-    seen: HashMap<(usize, &'static str, &'static str, String), usize>,
+    seen: HashMap<(usize, &'static str, &'static str, String, u64), usize>,
 }
 
 impl<'e> Resolver<'e> {
@@ -976,23 +976,26 @@ impl<'e> Resolver<'e> {
         Ok(index)
     }
 
-    /// Adds a cell, unless an earlier group has the same combination.
+    /// Adds a cell, unless an earlier group has the same combination (the same time limit
+    /// included: one combination may be run at several limits, in several groups).
     fn add_cell(&mut self, cell: Cell) -> Result<(), ExperimentError> {
         let key = (
             cell.scenario,
             cell.backend.as_str(),
             strategy_name(cell.variant),
             cell.formulation.clone(),
+            cell.time_limit_s.to_bits(),
         );
         if let Some(&other) = self.seen.get(&key) {
             return Err(self.fail.invalid(
                 &format!("runs[{}]", cell.group),
                 format!(
-                    "scenario '{}' × backend {} × variant {} × formulation {} is already in runs[{other}]; each combination may appear once",
+                    "scenario '{}' × backend {} × variant {} × formulation {} at {} s is already in runs[{other}]; each combination may appear once per time limit",
                     self.scenarios[cell.scenario].scenario.name,
                     cell.backend.as_str(),
                     strategy_name(cell.variant),
-                    cell.formulation
+                    cell.formulation,
+                    cell.time_limit_s
                 ),
             ));
         }

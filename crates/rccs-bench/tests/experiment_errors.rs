@@ -1,6 +1,7 @@
 //! Experiment files with mistakes: every error names the offending field (and the file).
 
 use rccs::backends::BackendKind;
+use rccs::pipeline::Strategy;
 use rccs_bench::{Experiment, ExperimentError};
 use std::path::PathBuf;
 
@@ -237,13 +238,27 @@ fn scenario_errors_name_the_entry() {
 
 #[test]
 fn duplicate_cells_across_groups_are_refused() {
-    let text = format!(
-        "{GOOD}\n[[runs]]\nscenarios = [\"no_relay.toml\"]\nbackends = [\"{}\"]\nvariants = [\"plain\"]\ntime_limit_s = 7\n",
-        BackendKind::ALL[0].as_str()
-    );
-    let err = error_of(&text);
+    let group = |limit: u32| {
+        format!(
+            "{GOOD}\n[[runs]]\nscenarios = [\"no_relay.toml\"]\nbackends = [\"{}\"]\nvariants = [\"plain\"]\ntime_limit_s = {limit}\n",
+            BackendKind::ALL[0].as_str()
+        )
+    };
+    // The same combination at the same limit as runs[0]: refused, naming both groups.
+    let err = error_of(&group(5));
     assert_eq!(err.field(), Some("runs[1]"), "{err}");
     assert!(err.to_string().contains("runs[0]"), "{err}");
+    // At another limit it is a cell of its own (a budget sweep), run at both limits.
+    let e = Experiment::from_toml_str(&group(7), "exp.toml").expect("parses");
+    let plan = e.resolve(&scenarios_dir(), "exp.toml").expect("resolves");
+    let limits: Vec<f64> = plan
+        .runs
+        .iter()
+        .filter(|r| r.backend == BackendKind::ALL[0].as_str() && r.variant == Strategy::Plain)
+        .filter(|r| r.formulation == "default")
+        .map(|r| r.time_limit_s)
+        .collect();
+    assert!(limits.contains(&5.0) && limits.contains(&7.0), "{limits:?}");
 }
 
 #[test]

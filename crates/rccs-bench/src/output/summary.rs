@@ -133,22 +133,37 @@ fn paired_ratio(
 }
 
 /// The cells of a scenario: (formulation, variant, backend) in experiment order.
-fn cells_of<'a>(results: &'a Results, scenario: &str) -> Vec<(&'a str, Strategy, &'a str)> {
-    let mut cells: Vec<(&str, Strategy, &str)> = Vec::new();
+/// The cells of `scenario`'s runs: formulation, variant, backend and time limit (one
+/// combination may run at several limits).
+fn cells_of<'a>(results: &'a Results, scenario: &str) -> Vec<(&'a str, Strategy, &'a str, f64)> {
+    let mut cells: Vec<(&str, Strategy, &str, f64)> = Vec::new();
     for r in results.runs.iter().filter(|r| r.scenario() == scenario) {
-        let c = (r.formulation.as_str(), r.variant(), r.backend());
+        let c = (
+            r.formulation.as_str(),
+            r.variant(),
+            r.backend(),
+            r.time_limit_s(),
+        );
         if !cells.contains(&c) {
             cells.push(c);
         }
     }
-    // Group by formulation, then variant (in `Strategy::ALL` order); keep the backend order.
+    // Group by formulation, then variant (in `Strategy::ALL` order), then limit; keep the
+    // backend order.
     let backends = results.backends();
-    cells.sort_by_key(|(f, v, b)| {
-        (
-            f.to_string(),
-            Strategy::ALL.iter().position(|s| s == v),
-            backends.iter().position(|x| x == b).unwrap_or(usize::MAX),
-        )
+    cells.sort_by(|(f, v, b, t), (g, w, c, u)| {
+        let key = |f: &str, v: &Strategy, b: &str| {
+            (
+                f.to_string(),
+                Strategy::ALL.iter().position(|s| s == v),
+                backends.iter().position(|x| *x == b).unwrap_or(usize::MAX),
+            )
+        };
+        let (k1, k2) = (key(f, v, b), key(g, w, c));
+        (k1.0, k1.1)
+            .cmp(&(k2.0, k2.1))
+            .then(t.total_cmp(u))
+            .then(k1.2.cmp(&k2.2))
     });
     cells
 }
@@ -298,17 +313,25 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
             md,
             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|"
         );
-        for (f, v, b) in cells_of(results, scenario) {
+        for (f, v, b, t) in cells_of(results, scenario) {
             let runs: Vec<&RunRecord> = runs_of
                 .iter()
                 .copied()
-                .filter(|r| r.formulation == f && r.variant() == v && r.backend() == b)
+                .filter(|r| {
+                    r.formulation == f
+                        && r.variant() == v
+                        && r.backend() == b
+                        && r.time_limit_s() == t
+                })
                 .collect();
             let reference: Vec<&RunRecord> = runs_of
                 .iter()
                 .copied()
                 .filter(|r| {
-                    r.formulation == f && r.variant() == v && r.backend() == REFERENCE_BACKEND
+                    r.formulation == f
+                        && r.variant() == v
+                        && r.backend() == REFERENCE_BACKEND
+                        && r.time_limit_s() == t
                 })
                 .collect();
             let limits: Vec<f64> = runs.iter().map(|r| r.time_limit_s()).collect();
