@@ -575,15 +575,14 @@ impl Slabs<'_> {
         } else {
             PhaseKind::HorizonRest
         };
-        let budget = if end_share >= 1.0 {
-            Budget::Remaining
-        } else {
-            Budget::Shares {
-                end_share,
-                soft_share: end_share,
-            }
-        };
-        let run = self.solve(tracker, observer, full, (m, m), kind, budget)?;
+        let run = self.solve(
+            tracker,
+            observer,
+            full,
+            (m, m),
+            kind,
+            Budget::until(end_share),
+        )?;
         let stopped = run.as_ref().is_some_and(|r| r.stopped);
         Ok((self.group((m, m), kind, run.as_ref()), stopped))
     }
@@ -593,9 +592,8 @@ impl Slabs<'_> {
     /// cutoff: a triage round gives every schedule never solved at most [`TRIAGE_SHARE`] of the
     /// limit (presolve settles most of them at once), then the schedules still open get the rest
     /// of the time (the best plan's schedule first, with the plan as MIP start, then the lowest
-    /// bounds). `records` (from
-    /// [`schedule_records`]) are updated in place, so that a later call resumes the schedules
-    /// still open. Returns the group [n, n] bounded by the least schedule bound and whether the
+    /// bounds). `records` (from [`schedule_records`]) are updated in place, so that a later call
+    /// resumes the schedules still open. Returns the group [n, n] bounded by the least schedule bound and whether the
     /// user stopped the run.
     #[allow(clippy::too_many_arguments)]
     fn solve_schedules(
@@ -618,14 +616,7 @@ impl Slabs<'_> {
         let mut last_status = SolveStatus::NoSolution;
         let mut nodes_total: Option<u64> = Some(0);
         let end = self.options.time_limit.mul_f64(end_share.min(1.0));
-        let budget = if end_share >= 1.0 {
-            Budget::Remaining
-        } else {
-            Budget::Shares {
-                end_share,
-                soft_share: end_share,
-            }
-        };
+        let budget = Budget::until(end_share);
         for round in 0..2 {
             let left = end.saturating_sub(self.start.elapsed());
             if stopped || left.is_zero() {
@@ -1131,7 +1122,8 @@ pub(super) fn run_horizon_of(
 ///
 /// Horizons are integers, so the last is the largest N with N + e_lo < below.
 fn last_open_horizon(m: usize, max_horizon: usize, effort_lower: f64, below: f64) -> Option<usize> {
-    if !(m as f64 + effort_lower < below) {
+    // Not below (or not comparable, a NaN): no horizon from m on can beat it.
+    if (m as f64 + effort_lower).partial_cmp(&below) != Some(std::cmp::Ordering::Less) {
         return None;
     }
     if !below.is_finite() {

@@ -199,6 +199,27 @@ pub enum Budget {
     },
 }
 
+impl Budget {
+    /// Until `end_share` of the limit, with no earlier soft end ([`Budget::Remaining`] for a share
+    /// of 1 or more).
+    ///
+    /// ```
+    /// use rccs::pipeline::planner::Budget;
+    /// assert_eq!(Budget::until(1.0), Budget::Remaining);
+    /// assert_eq!(Budget::until(0.5), Budget::Shares { end_share: 0.5, soft_share: 0.5 });
+    /// ```
+    pub fn until(end_share: f64) -> Budget {
+        if end_share >= 1.0 {
+            Budget::Remaining
+        } else {
+            Budget::Shares {
+                end_share,
+                soft_share: end_share,
+            }
+        }
+    }
+}
+
 /// The limits of one phase, in the terms its observer and solver use.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhaseLimits {
