@@ -48,7 +48,7 @@
 //! gap, and proven infeasible when every group is. The outcome's [`HorizonProof`] lists the
 //! groups, which horizons were proven infeasible and by which solve.
 
-use super::observer::PipelineObserver;
+use super::observer::{MissionBound, PipelineObserver};
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
 use super::race::{race_first_plan, side_spec};
@@ -557,6 +557,7 @@ impl Slabs<'_> {
         n_star: usize,
         effort_lower: f64,
         end_share: f64,
+        outer: f64,
     ) -> Result<(HorizonGroup, bool), PipelineError> {
         let m = work.horizon;
         if let Some(records) = work.schedules.as_mut() {
@@ -568,6 +569,7 @@ impl Slabs<'_> {
                 records,
                 effort_lower,
                 end_share,
+                outer,
             );
         }
         let kind = if m == n_star {
@@ -593,8 +595,13 @@ impl Slabs<'_> {
     /// limit (presolve settles most of them at once), then the schedules still open get the rest
     /// of the time (the best plan's schedule first, with the plan as MIP start, then the lowest
     /// bounds). `records` (from [`schedule_records`]) are updated in place, so that a later call
-    /// resumes the schedules still open. Returns the group [n, n] bounded by the least schedule bound and whether the
-    /// user stopped the run.
+    /// resumes the schedules still open. Returns the group [n, n] bounded by the least schedule
+    /// bound and whether the user stopped the run.
+    ///
+    /// `outer` is the least bound of the plans of the other horizons (+∞ without any): while a
+    /// round runs, the queue's bound of its schedules, with the bounds of the schedules outside the
+    /// round and `outer`, is the mission's bound, passed on live and kept in the trace
+    /// ([`MissionBound`]).
     #[allow(clippy::too_many_arguments)]
     fn solve_schedules(
         &self,
@@ -605,6 +612,7 @@ impl Slabs<'_> {
         records: &mut [ScheduleRecord],
         effort_lower: f64,
         end_share: f64,
+        outer: f64,
     ) -> Result<(HorizonGroup, bool), PipelineError> {
         let kind = PhaseKind::HorizonSchedules;
         let triage = self
@@ -681,6 +689,24 @@ impl Slabs<'_> {
             if items.is_empty() {
                 continue;
             }
+            // The plans outside this round: the other horizons', and those of the schedules it
+            // does not solve (each at least the horizon's trivial bound). A round's bound b of
+            // its schedules then gives the mission min(others, max(b, floor)).
+            let others = (0..records.len())
+                .filter(|i| !open.contains(i))
+                .map(|i| key(&records[i]))
+                .fold(outer, f64::min);
+            // Every schedule of the round keeps what an earlier solve proved (at least the
+            // trivial bound), so the least of those is a floor of the round's bound.
+            let floor = open
+                .iter()
+                .map(|&i| key(&records[i]))
+                .fold(f64::INFINITY, f64::min)
+                .max(trivial);
+            let mission_bound = MissionBound {
+                outer: others,
+                floor,
+            };
             let spec = self.spec(kind, full, budget);
             let (run, queue) = run_queue_phase(
                 self.scenario,
@@ -689,6 +715,7 @@ impl Slabs<'_> {
                 full,
                 &items,
                 self.options.workers,
+                mission_bound,
                 observer,
                 tracker,
                 self.start,
@@ -995,6 +1022,15 @@ pub(super) fn run_horizon_of(
                     let (group, was_stopped) = if stopped {
                         (trivial_group(m, m, start), true)
                     } else {
+                        // The other horizons: those settled so far, and the longer ones (not
+                        // solved yet: their trivial bound).
+                        let longer = if m < max_horizon {
+                            vec![trivial_group(m + 1, max_horizon, start)]
+                        } else {
+                            Vec::new()
+                        };
+                        let outer =
+                            combined_bound(&[groups.as_slice(), &longer].concat(), effort_lower);
                         slabs.solve_horizon(
                             &mut tracker,
                             observer,
@@ -1003,6 +1039,7 @@ pub(super) fn run_horizon_of(
                             n,
                             effort_lower,
                             end_share,
+                            outer,
                         )?
                     };
                     stopped = was_stopped;
@@ -1042,6 +1079,12 @@ pub(super) fn run_horizon_of(
                         / options.time_limit.as_secs_f64()
                         / (count - done) as f64;
                     let end_share = slabs.share_from_now(share, 1.0);
+                    let outer = groups
+                        .iter()
+                        .enumerate()
+                        .filter(|&(g, _)| g != work.group)
+                        .map(|(_, g)| g.lower_bound(effort_lower))
+                        .fold(f64::INFINITY, f64::min);
                     let (group, was_stopped) = slabs.solve_horizon(
                         &mut tracker,
                         observer,
@@ -1050,6 +1093,7 @@ pub(super) fn run_horizon_of(
                         n,
                         effort_lower,
                         end_share,
+                        outer,
                     )?;
                     stopped = was_stopped;
                     // A second solve of the same models: its bound holds as the first's does,

@@ -2,7 +2,7 @@
 //! events into pipeline events, records the phase's incumbents, verifies the ones the backend hands
 //! over, and ends the phase at its soft limit or when the probe gives up.
 
-use super::outcome::{improves, IncumbentRecord};
+use super::outcome::{improves, IncumbentRecord, PipelineTracePoint};
 use super::planner::PhaseLimits;
 use rccs_backends::{SolveEvent, SolveObserver, SolveReport};
 use rccs_model::formulation::Formulation;
@@ -87,6 +87,30 @@ pub(super) struct PhaseObserver<'a> {
     no_plan_limit_s: Option<f64>,
     /// The phase ended by `no_plan_limit_s`.
     gave_up: bool,
+    /// How the solver's bounds become the mission's (`None`: passed on as they come).
+    mission_bound: Option<MissionBound>,
+    /// The mission bounds passed on so far, as trace points (with `mission_bound` only).
+    bounds: Vec<PipelineTracePoint>,
+}
+
+/// How the bound of a phase that solves part of the mission (a minimisation) becomes a bound of
+/// the whole mission: every plan of the part costs at least `floor` (its trivial bound, or what
+/// earlier solves of it proved), every other plan at least `outer` (what the rest of the
+/// decomposition proved), so a solver bound b of the part gives the mission
+/// min(outer, max(b, floor)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct MissionBound {
+    /// The least bound of the plans outside the part (+∞ when there are none).
+    pub outer: f64,
+    /// The trivial bound of the part's plans.
+    pub floor: f64,
+}
+
+impl MissionBound {
+    /// The mission's bound given the part's solver bound `bound`.
+    pub(super) fn of(&self, bound: f64) -> f64 {
+        self.outer.min(bound.max(self.floor))
+    }
 }
 
 /// Where a phase observer reads its phase: the phase, the model it solves and what it must beat.
@@ -107,6 +131,8 @@ pub(super) struct PhaseContext<'a> {
     pub feasibility: bool,
     /// Its soft and give-up limits.
     pub limits: PhaseLimits,
+    /// How its solver's bounds become the mission's (`None`: passed on as they come).
+    pub mission_bound: Option<MissionBound>,
 }
 
 /// What a phase observer saw, once the solve returned.
@@ -121,6 +147,8 @@ pub(super) struct PhaseObservation {
     pub stopped: bool,
     /// The phase was given up for having no incumbent by its give-up time.
     pub gave_up: bool,
+    /// The mission bounds passed on (phases with a [`MissionBound`] only), as trace points.
+    pub bounds: Vec<PipelineTracePoint>,
 }
 
 impl<'a> PhaseObserver<'a> {
@@ -147,6 +175,8 @@ impl<'a> PhaseObserver<'a> {
             soft_stopped: false,
             no_plan_limit_s: context.limits.no_plan_limit_s,
             gave_up: false,
+            mission_bound: context.mission_bound,
+            bounds: Vec::new(),
         }
     }
 
@@ -158,6 +188,18 @@ impl<'a> PhaseObserver<'a> {
             first_verified_s: self.first_verified_s,
             stopped: self.stopped,
             gave_up: self.gave_up,
+            bounds: self.bounds,
+        }
+    }
+
+    /// The best objective known now: the earlier phases' and the plans verified in this one.
+    fn best_known(&self) -> Option<f64> {
+        match (
+            self.in_flight.as_ref().map(|(p, _)| p.objective),
+            self.prior_best,
+        ) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         }
     }
 }
@@ -197,6 +239,45 @@ impl SolveObserver for PhaseObserver<'_> {
                 }
             }
             SolveEvent::Bound { .. } if self.feasibility => return,
+            SolveEvent::Bound { time_s, bound } if self.mission_bound.is_some() => {
+                let Some(m) = self.mission_bound else { return };
+                let mission = m.of(bound);
+                let last = self.bounds.last().and_then(|p| p.bound);
+                // Passed on when it improves by a relative 1e-6 (solvers report many tiny
+                // steps; the trace keeps the ones that show).
+                let improves = |l: f64| mission > l + 1e-6 * l.abs().max(1.0);
+                if mission.is_finite() && last.is_none_or(improves) {
+                    self.bounds.push(PipelineTracePoint {
+                        time_s: self.offset_s + time_s,
+                        incumbent: self.best_known(),
+                        bound: Some(mission),
+                        phase: self.phase.to_string(),
+                    });
+                    let event = SolveEvent::Bound {
+                        time_s,
+                        bound: mission,
+                    };
+                    self.inner.event(self.phase, self.offset_s, &event);
+                }
+                return;
+            }
+            SolveEvent::Tick {
+                time_s,
+                incumbent,
+                nodes,
+                ..
+            } if self.mission_bound.is_some() => {
+                let bound = self.bounds.last().and_then(|p| p.bound);
+                let event = SolveEvent::Tick {
+                    time_s,
+                    incumbent,
+                    bound,
+                    gap: rccs_backends::relative_gap(incumbent, bound),
+                    nodes,
+                };
+                self.inner.event(self.phase, self.offset_s, &event);
+                return;
+            }
             SolveEvent::Tick { time_s, nodes, .. } if self.feasibility => {
                 let event = SolveEvent::Tick {
                     time_s,
@@ -268,5 +349,28 @@ impl PhaseObserver<'_> {
         self.inner.plan_verified(self.phase, t, objective);
         self.in_flight = Some((plan, check));
         Some(objective)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::MissionBound;
+
+    /// A part's bound counts up to what the rest of the mission proved, and never below the
+    /// part's trivial bound.
+    #[test]
+    fn a_part_bound_becomes_the_mission_bound() {
+        let m = MissionBound {
+            outer: 9.0,
+            floor: 8.0,
+        };
+        assert_eq!(m.of(8.5), 8.5);
+        assert_eq!(m.of(7.0), 8.0);
+        assert_eq!(m.of(9.7), 9.0);
+        let alone = MissionBound {
+            outer: f64::INFINITY,
+            floor: 8.0,
+        };
+        assert_eq!(alone.of(8.7), 8.7);
     }
 }

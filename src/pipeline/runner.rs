@@ -8,7 +8,9 @@
 //! [`run_phase`] solves one phase of a model and verifies what comes back; [`Tracker`] merges the
 //! phases into one [`PlanOutcome`].
 
-use super::observer::{feasibility_report, PhaseContext, PhaseObserver, PipelineObserver};
+use super::observer::{
+    feasibility_report, MissionBound, PhaseContext, PhaseObserver, PipelineObserver,
+};
 use super::outcome::{
     final_status, improves, IncumbentRecord, ModelSummary, PhaseOutcome, PipelineTracePoint,
     PlanOutcome, StopReason, ViolationRecord,
@@ -187,6 +189,8 @@ pub(super) struct PhaseRun {
     pub stopped: bool,
     /// The phase was given up for having no plan by its give-up time.
     pub gave_up: bool,
+    /// The mission bounds its observer derived while it ran (queue phases; see [`MissionBound`]).
+    pub bounds: Vec<PipelineTracePoint>,
 }
 
 /// Solves one phase of `formulation` as `spec` says: its budget from the time left since
@@ -236,6 +240,7 @@ pub(super) fn run_phase(
         tracker,
         limits,
         offset_s,
+        None,
     );
     // A portfolio of one is one solve (as `solve_portfolio` would run it); larger ones need a
     // backend per thread, built from the kind.
@@ -261,6 +266,7 @@ pub(super) fn run_phase(
         first_verified_s: seen.first_verified_s,
         stopped: seen.stopped,
         gave_up: seen.gave_up,
+        bounds: seen.bounds,
     })
 }
 
@@ -319,6 +325,7 @@ fn observe_phase<'a>(
     tracker: &Tracker,
     limits: super::planner::PhaseLimits,
     offset_s: f64,
+    mission_bound: Option<MissionBound>,
 ) -> PhaseObserver<'a> {
     observer.phase_started(spec.name(), &formulation.statistics());
     PhaseObserver::new(
@@ -332,6 +339,7 @@ fn observe_phase<'a>(
             prior_best: tracker.best_objective(),
             feasibility: spec.kind.zero_objective(),
             limits,
+            mission_bound,
         },
     )
 }
@@ -360,6 +368,7 @@ pub(super) fn run_queue_phase(
     formulation: &Formulation,
     items: &[QueueModel],
     workers: usize,
+    mission_bound: MissionBound,
     observer: &mut dyn PipelineObserver,
     tracker: &Tracker,
     start: Instant,
@@ -398,6 +407,7 @@ pub(super) fn run_queue_phase(
         tracker,
         limits,
         offset_s,
+        Some(mission_bound),
     );
     let t0 = Instant::now();
     let out = rccs_backends::queue::solve_queue(
@@ -456,6 +466,7 @@ pub(super) fn run_queue_phase(
             first_verified_s: seen.first_verified_s,
             stopped: seen.stopped,
             gave_up: seen.gave_up,
+            bounds: seen.bounds,
         },
         out,
     ))
@@ -654,6 +665,9 @@ impl Tracker {
         if let Some((plan, check)) = run.in_flight {
             self.offer(plan, check);
         }
+        // A queue phase's mission bounds (valid for the whole mission as its observer derived
+        // them), with the incumbent known when each was.
+        self.trace.extend(run.bounds);
         for inc in &incumbents {
             self.trace.push(PipelineTracePoint {
                 time_s: inc.time_s,

@@ -10,7 +10,11 @@
 //!   item started with is in [`QueueReport::cutoffs`]);
 //! - an incumbent is forwarded to the observer when it improves on every item's so far (with its
 //!   solution: the items share their columns, so the caller decodes it as one of its own), and
-//!   ticks carry that incumbent, with no bound (no item's bound is valid for the others);
+//!   ticks carry that incumbent;
+//! - once every item has started (or ended), the **queue's bound** is forwarded as a
+//!   [`SolveEvent::Bound`] whenever it improves, and ticks carry it: the weakest of the items'
+//!   bounds ([`item_bound`]), a bound of the union of the items' models (no single item's bound is
+//!   valid for the others, and an item not started yet bounds nothing);
 //! - the observer's stop request stops every running item, and no further item starts.
 //!
 //! Unlike [`crate::portfolio::solve_portfolio`], nothing is stopped when one item proves its result:
@@ -19,6 +23,7 @@
 use crate::portfolio::{better, MemberObserver, Message};
 use crate::{
     BackendError, BackendKind, MipStart, SolveEvent, SolveObserver, SolveOptions, SolveReport,
+    SolveStatus,
 };
 use rccs_ir::{MilpModel, Sense};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -158,6 +163,10 @@ pub fn solve_queue(
         drop(tx);
         let mut best_incumbent: Option<f64> = None;
         let mut announced = false;
+        // Per item, its latest dual bound while running, and what its report proves once ended.
+        let mut live: Vec<Option<f64>> = vec![None; n];
+        let mut ended: Vec<Option<f64>> = vec![None; n];
+        let mut queue_bound: Option<f64> = None;
         loop {
             match rx.recv_timeout(Duration::from_millis(20)) {
                 Ok(Message::Event(id, event, solution)) => {
@@ -187,12 +196,23 @@ pub fn solve_queue(
                                 x: solution.as_deref(),
                             });
                         }
-                        SolveEvent::Tick { time_s, nodes, .. } => {
+                        SolveEvent::Bound { bound, .. } => {
+                            keep_tighter(&mut live[id], sense, bound);
+                        }
+                        SolveEvent::Tick {
+                            time_s,
+                            nodes,
+                            bound,
+                            ..
+                        } => {
+                            if let Some(b) = bound {
+                                keep_tighter(&mut live[id], sense, b);
+                            }
                             observer.observe(&SolveEvent::Tick {
                                 time_s: time_s + offset,
                                 incumbent: best_incumbent,
-                                bound: None,
-                                gap: None,
+                                bound: queue_bound,
+                                gap: crate::relative_gap(best_incumbent, queue_bound),
                                 nodes,
                             });
                         }
@@ -201,6 +221,15 @@ pub fn solve_queue(
                 }
                 Ok(Message::Done(id, result)) => match result {
                     Ok(r) => {
+                        let cutoff = cutoffs
+                            .lock()
+                            .unwrap_or_else(|e| e.into_inner())
+                            .get(id)
+                            .copied()
+                            .flatten();
+                        if let Some(slot) = ended.get_mut(id) {
+                            *slot = Some(item_bound(sense, &r, cutoff));
+                        }
                         if let Some(slot) = reports.get_mut(id) {
                             *slot = Some(r);
                         }
@@ -211,6 +240,18 @@ pub fn solve_queue(
                 },
                 Err(mpsc::RecvTimeoutError::Timeout) => {}
                 Err(mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+            let now = {
+                let started = started.lock().unwrap_or_else(|e| e.into_inner());
+                let cutoffs = cutoffs.lock().unwrap_or_else(|e| e.into_inner());
+                union_bound(sense, &live, &ended, &started, &cutoffs)
+            };
+            if let Some(b) = now.filter(|b| queue_bound.is_none_or(|q| better(sense, q, *b))) {
+                queue_bound = Some(b);
+                observer.observe(&SolveEvent::Bound {
+                    time_s: start.elapsed().as_secs_f64(),
+                    bound: b,
+                });
             }
             if observer.stop_requested() {
                 stop.store(true, Ordering::Relaxed);
@@ -225,6 +266,95 @@ pub fn solve_queue(
         cutoffs: cutoffs.into_inner().unwrap_or_else(|e| e.into_inner()),
         started_s: started.into_inner().unwrap_or_else(|e| e.into_inner()),
     })
+}
+
+/// What an ended item's report proves of its model's solutions (in `sense`: a lower bound when
+/// minimising, an upper bound when maximising), given the objective cutoff it ran with:
+/// - infeasible: +∞ without a cutoff (no solution at all), the cutoff with one (none better);
+/// - otherwise its bound (the last one of its trace when the report has none; the objective of an
+///   optimal solve without one), capped by the cutoff (a bound under a cutoff covers only the
+///   solutions better than the cutoff; the others are no better than the cutoff);
+/// - −∞ (nothing known) when there is no bound, or the solve was unbounded.
+///
+/// ```
+/// use rccs_backends::queue::item_bound;
+/// use rccs_backends::{SolveReport, SolveStatus};
+/// use rccs_ir::Sense;
+/// let report = |status, bound| SolveReport {
+///     backend: "example".into(), status, x: None, objective: None, bound, gap: None,
+///     nodes: None, time_s: 0.0, time_to_first_s: None, trace: Vec::new(),
+/// };
+/// let min = Sense::Minimize;
+/// assert_eq!(item_bound(min, &report(SolveStatus::Infeasible, None), None), f64::INFINITY);
+/// assert_eq!(item_bound(min, &report(SolveStatus::Infeasible, None), Some(9.0)), 9.0);
+/// assert_eq!(item_bound(min, &report(SolveStatus::Feasible, Some(9.5)), Some(9.0)), 9.0);
+/// assert_eq!(item_bound(min, &report(SolveStatus::Feasible, Some(8.5)), Some(9.0)), 8.5);
+/// assert_eq!(item_bound(min, &report(SolveStatus::NoSolution, None), None), f64::NEG_INFINITY);
+/// ```
+pub fn item_bound(sense: Sense, report: &SolveReport, cutoff: Option<f64>) -> f64 {
+    let (worst, none) = match sense {
+        Sense::Minimize => (f64::NEG_INFINITY, f64::INFINITY),
+        Sense::Maximize => (f64::INFINITY, f64::NEG_INFINITY),
+    };
+    let proven = match report.status {
+        SolveStatus::Infeasible => return cutoff.unwrap_or(none),
+        SolveStatus::Unbounded => return worst,
+        SolveStatus::Optimal => report
+            .bound
+            .or_else(|| report.trace.iter().rev().find_map(|p| p.bound))
+            .or(report.objective),
+        _ => report
+            .bound
+            .or_else(|| report.trace.iter().rev().find_map(|p| p.bound)),
+    };
+    match (proven, cutoff) {
+        (Some(b), Some(c)) if better(sense, c, b) => c,
+        (Some(b), _) if !b.is_nan() => b,
+        _ => worst,
+    }
+}
+
+/// The bound of the union of the items' models while the queue runs: the weakest of the items'
+/// (an ended item's [`item_bound`]; a running item's latest dual bound, capped by its cutoff),
+/// `None` while an item has not started or a running one has reported no bound yet, and `None`
+/// when it is not finite (every item infeasible: their reports say so).
+fn union_bound(
+    sense: Sense,
+    live: &[Option<f64>],
+    ended: &[Option<f64>],
+    started: &[Option<f64>],
+    cutoffs: &[Option<f64>],
+) -> Option<f64> {
+    let mut weakest: Option<f64> = None;
+    for i in 0..live.len() {
+        let b = match (ended[i], started.get(i).copied().flatten(), live[i]) {
+            (Some(b), _, _) => b,
+            (None, Some(_), Some(b)) => match cutoffs.get(i).copied().flatten() {
+                Some(c) if better(sense, c, b) => c,
+                _ => b,
+            },
+            _ => return None,
+        };
+        weakest = Some(match weakest {
+            Some(w) if better(sense, b, w) => b,
+            Some(w) => w,
+            None => b,
+        });
+    }
+    weakest.filter(|b| b.is_finite())
+}
+
+/// Keeps the tighter of a running item's dual bounds (a solve's bound only moves one way; this
+/// keeps a stale event from undoing a newer one).
+fn keep_tighter(slot: &mut Option<f64>, sense: Sense, bound: f64) {
+    if bound.is_nan() {
+        return;
+    }
+    *slot = Some(match *slot {
+        Some(b) if better(sense, b, bound) => bound,
+        Some(b) => b,
+        None => bound,
+    });
 }
 
 /// The better of two optional objectives under `sense` (either when the other is `None`).
@@ -318,5 +448,83 @@ mod tests {
         )
         .expect("queue");
         assert_eq!(best_objective(&two), best);
+    }
+
+    /// The queue's bound events hold for the union of its items (the whole model): never above its
+    /// optimum, each tighter than the last, the last at the optimum once every item has ended.
+    #[test]
+    fn the_queue_bound_holds_for_the_union_and_ends_at_its_optimum() {
+        struct Bounds(Vec<f64>);
+        impl SolveObserver for Bounds {
+            fn observe(&mut self, event: &SolveEvent<'_>) {
+                if let SolveEvent::Bound { bound, .. } = *event {
+                    self.0.push(bound);
+                }
+            }
+        }
+        let mut b = ModelBuilder::new("split");
+        let f = b.family("f");
+        let x = b.add_var("x", 0.0, 3.0, VarKind::Integer, f);
+        let y = b.add_var("y", 0.0, 3.0, VarKind::Integer, f);
+        b.add_row("cover", f, &[(x, 2.0), (y, 3.0)], 7.0, f64::INFINITY);
+        b.set_objective(Sense::Minimize, &[(x, 3.0), (y, 4.0)], 0.0);
+        let model = b.build().expect("valid");
+        let optimum = 10.0;
+        let splits: Vec<MilpModel> = (0..=3)
+            .map(|v| {
+                let v = f64::from(v);
+                model.with_tightened_bounds(&[(x, v, v)]).expect("valid")
+            })
+            .collect();
+        let items: Vec<QueueItem<'_>> = splits
+            .iter()
+            .map(|m| QueueItem {
+                model: m,
+                mip_start: None,
+                time_limit: None,
+            })
+            .collect();
+        for workers in [1, 2] {
+            let mut seen = Bounds(Vec::new());
+            let options = SolveOptions::default();
+            solve_queue(BackendKind::Highs, &items, &options, workers, &mut seen).expect("queue");
+            let last = *seen.0.last().expect("a bound once every item ended");
+            assert!(seen.0.iter().all(|&b| b <= optimum + 1e-9), "{:?}", seen.0);
+            assert!(seen.0.windows(2).all(|w| w[0] < w[1]), "{:?}", seen.0);
+            assert!((last - optimum).abs() <= 2e-6 * optimum, "{last}");
+        }
+    }
+
+    /// What ended items prove, by status and cutoff, in both senses.
+    #[test]
+    fn item_bounds_follow_the_status_and_the_cutoff() {
+        let report = |status, objective, bound| SolveReport {
+            backend: "test".into(),
+            status,
+            x: None,
+            objective,
+            bound,
+            gap: None,
+            nodes: None,
+            time_s: 0.0,
+            time_to_first_s: None,
+            trace: Vec::new(),
+        };
+        let (min, max) = (Sense::Minimize, Sense::Maximize);
+        let optimal = report(SolveStatus::Optimal, Some(5.0), None);
+        assert_eq!(item_bound(min, &optimal, None), 5.0);
+        assert_eq!(item_bound(min, &optimal, Some(6.0)), 5.0);
+        let limited = report(SolveStatus::Feasible, Some(7.0), Some(6.5));
+        assert_eq!(item_bound(min, &limited, Some(6.0)), 6.0);
+        // Maximising: an upper bound, raised to the cutoff when the cutoff is above it.
+        let limited = report(SolveStatus::Feasible, Some(6.0), Some(6.5));
+        assert_eq!(item_bound(max, &limited, Some(7.0)), 7.0);
+        assert_eq!(item_bound(max, &limited, Some(6.2)), 6.5);
+        let infeasible = report(SolveStatus::Infeasible, None, None);
+        assert_eq!(item_bound(max, &infeasible, None), f64::NEG_INFINITY);
+        assert_eq!(item_bound(max, &infeasible, Some(3.0)), 3.0);
+        let unbounded = report(SolveStatus::Unbounded, None, None);
+        assert_eq!(item_bound(min, &unbounded, None), f64::NEG_INFINITY);
+        assert_eq!(item_bound(max, &unbounded, None), f64::INFINITY);
     }
 }
