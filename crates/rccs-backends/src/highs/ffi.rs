@@ -137,6 +137,11 @@ impl Highs {
 
     /// Sets HiGHS's `objective_bound` (the MIP search's initial upper limit: nodes whose bound is
     /// not below it are pruned) from [`SolveOptions::objective_cutoff`], for minimisation models.
+    ///
+    /// The bundled HiGHS 1.16.0 honours it in MIP solves; HiGHS 1.16.1 ignores it there (it warns
+    /// that the option "is currently interpreted incorrectly in the MIP solver" and resets it to
+    /// +∞), which would make every cutoff a no-op: sound, but the test `objective_cutoff_is_sound`
+    /// (which requires HiGHS to prune) fails on such an upgrade, so it cannot pass unnoticed.
     pub(super) fn set_cutoff(
         &mut self,
         options: &SolveOptions,
