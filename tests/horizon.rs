@@ -30,6 +30,20 @@ fn solve(s: &Scenario, strategy: Strategy) -> rccs::pipeline::PlanOutcome {
     run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
 }
 
+/// Every bound in `out`'s trace is at most `optimum` (to a relative 1e-6).
+fn assert_trace_bounds_below(out: &rccs::pipeline::PlanOutcome, optimum: f64, name: &str) {
+    for p in &out.trace {
+        if let Some(b) = p.bound {
+            assert!(
+                b <= optimum + 1e-6 * optimum.abs(),
+                "{name}: bound {b} at {:.2} s ({}) above the optimum {optimum}",
+                p.time_s,
+                p.phase
+            );
+        }
+    }
+}
+
 #[test]
 fn horizon_decomposition_matches_the_plain_optimum_and_proves_it() {
     for name in [
@@ -57,18 +71,8 @@ fn horizon_decomposition_matches_the_plain_optimum_and_proves_it() {
         assert!(verify_plan(&s, plan, &VerifyOptions::default()).is_valid());
         let bound = out.bound.expect("a finite bound");
         assert!(bound <= obj + 1e-9, "{name}: bound {bound} above {obj}");
-        // Nor is any bound the run reported on the way (the schedules' live bounds included)
-        // above the optimum.
-        for p in &out.trace {
-            if let Some(b) = p.bound {
-                assert!(
-                    b <= reference + 1e-6 * reference.abs(),
-                    "{name}: bound {b} at {:.2} s ({}) above the optimum {reference}",
-                    p.time_s,
-                    p.phase
-                );
-            }
-        }
+        // Nor is any bound the run reported on the way (the schedules' live bounds included).
+        assert_trace_bounds_below(&out, reference, name);
         // The proof: groups covering [earliest, N̄], every horizon below the plan's proven
         // infeasible, the plan's horizon in a solved group, the bound their combination.
         let proof = out.horizon_proof.as_ref().expect("a horizon proof");
@@ -220,17 +224,7 @@ fn horizon_with_schedules_matches_plain_on_generated_missions() {
             s.name
         );
         // No bound on the way (the schedules' live bounds included) above the optimum.
-        for p in &out.trace {
-            if let Some(bound) = p.bound {
-                assert!(
-                    bound <= a + 1e-6 * a.abs(),
-                    "{}: bound {bound} at {:.2} s ({}) above the optimum {a}",
-                    s.name,
-                    p.time_s,
-                    p.phase
-                );
-            }
-        }
+        assert_trace_bounds_below(&out, a, &s.name);
     }
 }
 

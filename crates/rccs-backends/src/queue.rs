@@ -386,10 +386,9 @@ mod tests {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// A knapsack split by x's value: every split solved; the best objective over the splits is the
-    /// whole model's optimum, and an item started after a better objective was known is cut off.
-    #[test]
-    fn splits_cover_the_optimum_and_later_items_get_the_cutoff() {
+    /// Minimising 3x + 4y with 2x + 3y ≥ 7, x, y ∈ {0..3} (optimum 10), and its split by x's
+    /// value into four models.
+    fn knapsack_splits() -> (MilpModel, Vec<MilpModel>) {
         let mut b = ModelBuilder::new("split");
         let f = b.family("f");
         let x = b.add_var("x", 0.0, 3.0, VarKind::Integer, f);
@@ -397,24 +396,37 @@ mod tests {
         b.add_row("cover", f, &[(x, 2.0), (y, 3.0)], 7.0, f64::INFINITY);
         b.set_objective(Sense::Minimize, &[(x, 3.0), (y, 4.0)], 0.0);
         let model = b.build().expect("valid");
-        let whole = BackendKind::Highs
-            .backend()
-            .solve(&model, &SolveOptions::default(), &mut ())
-            .expect("solve");
-        let splits: Vec<MilpModel> = (0..=3)
+        let splits = (0..=3)
             .map(|v| {
                 let v = f64::from(v);
                 model.with_tightened_bounds(&[(x, v, v)]).expect("valid")
             })
             .collect();
-        let items: Vec<QueueItem<'_>> = splits
+        (model, splits)
+    }
+
+    /// The queue items of `splits`, without starts or limits of their own.
+    fn queue_items(splits: &[MilpModel]) -> Vec<QueueItem<'_>> {
+        splits
             .iter()
             .map(|m| QueueItem {
                 model: m,
                 mip_start: None,
                 time_limit: None,
             })
-            .collect();
+            .collect()
+    }
+
+    /// A knapsack split by x's value: every split solved; the best objective over the splits is the
+    /// whole model's optimum, and an item started after a better objective was known is cut off.
+    #[test]
+    fn splits_cover_the_optimum_and_later_items_get_the_cutoff() {
+        let (model, splits) = knapsack_splits();
+        let whole = BackendKind::Highs
+            .backend()
+            .solve(&model, &SolveOptions::default(), &mut ())
+            .expect("solve");
+        let items = queue_items(&splits);
         // One worker: the items run in order, so every item after the first plan gets a cutoff.
         let out = solve_queue(
             BackendKind::Highs,
@@ -462,28 +474,9 @@ mod tests {
                 }
             }
         }
-        let mut b = ModelBuilder::new("split");
-        let f = b.family("f");
-        let x = b.add_var("x", 0.0, 3.0, VarKind::Integer, f);
-        let y = b.add_var("y", 0.0, 3.0, VarKind::Integer, f);
-        b.add_row("cover", f, &[(x, 2.0), (y, 3.0)], 7.0, f64::INFINITY);
-        b.set_objective(Sense::Minimize, &[(x, 3.0), (y, 4.0)], 0.0);
-        let model = b.build().expect("valid");
+        let (_, splits) = knapsack_splits();
         let optimum = 10.0;
-        let splits: Vec<MilpModel> = (0..=3)
-            .map(|v| {
-                let v = f64::from(v);
-                model.with_tightened_bounds(&[(x, v, v)]).expect("valid")
-            })
-            .collect();
-        let items: Vec<QueueItem<'_>> = splits
-            .iter()
-            .map(|m| QueueItem {
-                model: m,
-                mip_start: None,
-                time_limit: None,
-            })
-            .collect();
+        let items = queue_items(&splits);
         for workers in [1, 2] {
             let mut seen = Bounds(Vec::new());
             let options = SolveOptions::default();
