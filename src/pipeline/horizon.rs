@@ -28,8 +28,9 @@
 //!    phase `horizon-rest`, when it has too many schedules), each with half of the time left while
 //!    a longer horizon is still open (all of it for the last); the horizons past the last such one
 //!    are closed by that bound as one group. Time left at the end (a better plan closed horizons
-//!    that had time kept for them) goes back to the horizons still open, the lowest bound first. (One slab [N* + 1, N̄] for all of them bounded little above N* + 1 on
-//!    generated missions whose plans had N = N* + 3: `docs/formulations.md`.)
+//!    that had time kept for them) goes back to the horizons still open, the lowest bound first.
+//!    (One slab [N* + 1, N̄] for all of them bounded little above N* + 1 on generated missions
+//!    whose plans had N = N* + 3: `docs/formulations.md`.)
 //!
 //! Every model of the decomposition (the mission's slabs and schedules, and the restriction's) is
 //! built with [`PipelineOptions::decomposition`]'s encodings: by default the tight ones (heading
@@ -90,6 +91,26 @@ pub enum GroupBound {
     Unsolved,
 }
 
+impl GroupBound {
+    /// The least objective of the plans it bounds, whose trivial bound is `trivial`: +∞ when
+    /// infeasible, a finite solved value raised to `trivial`, else `trivial`.
+    ///
+    /// ```
+    /// use rccs::pipeline::horizon::GroupBound;
+    /// assert_eq!(GroupBound::Solved(8.6).lower_bound(8.0), 8.6);
+    /// assert_eq!(GroupBound::Solved(7.5).lower_bound(8.0), 8.0);
+    /// assert_eq!(GroupBound::Unsolved.lower_bound(8.0), 8.0);
+    /// assert_eq!(GroupBound::Infeasible.lower_bound(8.0), f64::INFINITY);
+    /// ```
+    pub fn lower_bound(self, trivial: f64) -> f64 {
+        match self {
+            GroupBound::Infeasible => f64::INFINITY,
+            GroupBound::Solved(b) if b.is_finite() => b.max(trivial),
+            GroupBound::Solved(_) | GroupBound::Unsolved => trivial,
+        }
+    }
+}
+
 /// One group [from, to] of horizons and what is known of it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HorizonGroup {
@@ -114,12 +135,7 @@ impl HorizonGroup {
     /// The group's lower bound on the objective of its plans: +∞ when infeasible, otherwise at
     /// least `from + effort_lower`.
     pub fn lower_bound(&self, effort_lower: f64) -> f64 {
-        let trivial = self.from as f64 + effort_lower;
-        match self.bound {
-            GroupBound::Infeasible => f64::INFINITY,
-            GroupBound::Solved(b) if b.is_finite() => b.max(trivial),
-            GroupBound::Solved(_) | GroupBound::Unsolved => trivial,
-        }
+        self.bound.lower_bound(self.from as f64 + effort_lower)
     }
 }
 
@@ -352,27 +368,27 @@ pub fn schedule_records(list: Vec<Vec<usize>>) -> Vec<ScheduleRecord> {
         .collect()
 }
 
-/// What one schedule's solve proves about the plans with that schedule: `Infeasible` when it
+/// What one schedule's solve proves about the plans with that schedule
+/// ([`rccs_backends::queue::proven_bound`], the queue's rule for its items): `Infeasible` when it
 /// proved there is none (without a cutoff), `Solved(cutoff)` when it proved none beats its cutoff,
-/// `Solved(objective)` when optimal, `Solved(bound)` at a limit with a bound, else `Unsolved`.
+/// `Solved(objective)` when optimal, `Solved(bound)` at a limit with a bound (each capped by the
+/// cutoff), else `Unsolved`.
 pub fn schedule_bound(
     status: Option<SolveStatus>,
     objective: Option<f64>,
     bound: Option<f64>,
     cutoff: Option<f64>,
 ) -> GroupBound {
-    match (status, cutoff) {
-        (None, _) => GroupBound::Unsolved,
-        (Some(SolveStatus::Infeasible), None) => GroupBound::Infeasible,
-        (Some(SolveStatus::Infeasible), Some(c)) => GroupBound::Solved(c),
-        (Some(SolveStatus::Optimal), _) => match bound.or(objective) {
-            Some(b) => GroupBound::Solved(b),
-            None => GroupBound::Unsolved,
-        },
-        // Under a cutoff c a bound b covers the plans below c only: all cost at least min(b, c).
-        (Some(_), c) => bound.map_or(GroupBound::Unsolved, |b| {
-            GroupBound::Solved(c.map_or(b, |c| b.min(c)))
-        }),
+    let Some(status) = status else {
+        return GroupBound::Unsolved;
+    };
+    let b = rccs_backends::queue::proven_bound(Sense::Minimize, status, objective, bound, cutoff);
+    if status == SolveStatus::Infeasible && b == f64::INFINITY {
+        GroupBound::Infeasible
+    } else if b.is_finite() {
+        GroupBound::Solved(b)
+    } else {
+        GroupBound::Unsolved
     }
 }
 
@@ -389,11 +405,7 @@ pub fn schedule_bound(
 pub fn schedules_bound(bounds: &[GroupBound], trivial: f64) -> f64 {
     bounds
         .iter()
-        .map(|b| match *b {
-            GroupBound::Infeasible => f64::INFINITY,
-            GroupBound::Solved(v) if v.is_finite() => v.max(trivial),
-            GroupBound::Solved(_) | GroupBound::Unsolved => trivial,
-        })
+        .map(|b| b.lower_bound(trivial))
         .fold(f64::INFINITY, f64::min)
 }
 
@@ -649,11 +661,7 @@ impl Slabs<'_> {
                 break;
             }
             let trivial = n as f64 + effort_lower;
-            let key = |r: &ScheduleRecord| match r.bound {
-                GroupBound::Solved(b) => b.max(trivial),
-                GroupBound::Unsolved => trivial,
-                GroupBound::Infeasible => f64::INFINITY,
-            };
+            let key = |r: &ScheduleRecord| r.bound.lower_bound(trivial);
             open.sort_by(|&a, &b| key(&records[a]).total_cmp(&key(&records[b])));
             if let Some(pos) = open
                 .iter()
@@ -733,11 +741,7 @@ impl Slabs<'_> {
                 };
                 r.cutoff = *cutoff;
                 r.status = Some(report.status);
-                // A solve stopped without a plan reports no bound; the last one of its trace
-                // (the solver's dual bound then) still holds.
-                let bound = report
-                    .bound
-                    .or_else(|| report.trace.iter().rev().find_map(|p| p.bound));
+                let bound = rccs_backends::queue::report_bound(report);
                 let now = schedule_bound(r.status, report.objective, bound, *cutoff);
                 // A schedule solved again (a later round or call) keeps the tighter of its two
                 // bounds (both hold) and its best plan.

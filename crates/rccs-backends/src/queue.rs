@@ -268,13 +268,8 @@ pub fn solve_queue(
     })
 }
 
-/// What an ended item's report proves of its model's solutions (in `sense`: a lower bound when
-/// minimising, an upper bound when maximising), given the objective cutoff it ran with:
-/// - infeasible: +∞ without a cutoff (no solution at all), the cutoff with one (none better);
-/// - otherwise its bound (the last one of its trace when the report has none; the objective of an
-///   optimal solve without one), capped by the cutoff (a bound under a cutoff covers only the
-///   solutions better than the cutoff; the others are no better than the cutoff);
-/// - −∞ (nothing known) when there is no bound, or the solve was unbounded.
+/// What an ended item's report proves of its model's solutions, given the objective cutoff it
+/// ran with: [`proven_bound`] of its status, objective and [`report_bound`].
 ///
 /// ```
 /// use rccs_backends::queue::item_bound;
@@ -292,20 +287,56 @@ pub fn solve_queue(
 /// assert_eq!(item_bound(min, &report(SolveStatus::NoSolution, None), None), f64::NEG_INFINITY);
 /// ```
 pub fn item_bound(sense: Sense, report: &SolveReport, cutoff: Option<f64>) -> f64 {
+    proven_bound(
+        sense,
+        report.status,
+        report.objective,
+        report_bound(report),
+        cutoff,
+    )
+}
+
+/// The dual bound a solve ended with: the report's, else the last one of its trace (a solve
+/// stopped without a plan reports no bound; the solver's dual bound then still holds).
+pub fn report_bound(report: &SolveReport) -> Option<f64> {
+    report
+        .bound
+        .or_else(|| report.trace.iter().rev().find_map(|p| p.bound))
+}
+
+/// What a solve that ended with `status`, `objective` and dual bound `bound` under the objective
+/// cutoff `cutoff` proves of its model's solutions (in `sense`: a lower bound when minimising, an
+/// upper bound when maximising):
+/// - infeasible: +∞ without a cutoff (no solution at all), the cutoff with one (none better);
+/// - otherwise its bound (the objective of an optimal solve without one), capped by the cutoff (a
+///   bound under a cutoff covers only the solutions better than the cutoff; the others are no
+///   better than the cutoff);
+/// - −∞ (nothing known) when there is no bound, or the solve was unbounded.
+///
+/// ```
+/// use rccs_backends::queue::proven_bound;
+/// use rccs_backends::SolveStatus::*;
+/// use rccs_ir::Sense::Minimize;
+/// assert_eq!(proven_bound(Minimize, Optimal, Some(5.0), None, None), 5.0);
+/// assert_eq!(proven_bound(Minimize, Feasible, Some(7.0), Some(6.5), Some(6.0)), 6.0);
+/// assert_eq!(proven_bound(Minimize, Infeasible, None, None, None), f64::INFINITY);
+/// ```
+pub fn proven_bound(
+    sense: Sense,
+    status: SolveStatus,
+    objective: Option<f64>,
+    bound: Option<f64>,
+    cutoff: Option<f64>,
+) -> f64 {
     let (worst, none) = match sense {
         Sense::Minimize => (f64::NEG_INFINITY, f64::INFINITY),
         Sense::Maximize => (f64::INFINITY, f64::NEG_INFINITY),
     };
-    let proven = match report.status {
+    let proven = match status {
         SolveStatus::Infeasible => return cutoff.unwrap_or(none),
         SolveStatus::Unbounded => return worst,
-        SolveStatus::Optimal => report
-            .bound
-            .or_else(|| report.trace.iter().rev().find_map(|p| p.bound))
-            .or(report.objective),
-        _ => report
-            .bound
-            .or_else(|| report.trace.iter().rev().find_map(|p| p.bound)),
+        SolveStatus::Optimal => bound.or(objective),
+        _ => bound,
     };
     match (proven, cutoff) {
         (Some(b), Some(c)) if better(sense, c, b) => c,
