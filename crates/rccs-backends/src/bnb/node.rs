@@ -7,6 +7,12 @@
 //! [`super::lp`]). A failed LP keeps the parent's bound and branches; a node that cannot be branched
 //! any further and whose LP failed is *dropped* — its bound stays part of the global bound, and the
 //! search can then no longer claim infeasibility.
+//!
+//! The two long heuristics, fractional diving and RINS, are not run inside the evaluation: the node
+//! returns them as [`Deferred`] work, which the search runs as jobs of their own ([`run_deferred`])
+//! and whose solutions it merges a fixed number of batches later (see [`super::parallel`]). A
+//! worker that dives then holds up no batch, and the tree is still the same for every worker
+//! count.
 
 use super::branching::{self, Observation, Pseudocosts, SelectParams};
 use super::domain::{propagate_from, reduced_cost_fixing, BoundChange, Domain};
@@ -91,6 +97,56 @@ pub(crate) struct NodeResult {
     pub outcome: Outcome,
     pub solutions: Vec<Solution>,
     pub observations: Vec<Observation>,
+    /// Heuristics the node asks for, to be run as jobs of their own ([`run_deferred`]).
+    pub deferred: Vec<Deferred>,
+}
+
+/// A primal heuristic a node asks for, run apart from the node's evaluation ([`run_deferred`]);
+/// its data are fixed when the node is evaluated, so the result does not depend on when or on
+/// which thread it runs.
+#[derive(Debug, Clone)]
+pub(crate) enum Deferred {
+    /// Fractional diving from the node's LP point `x` in its propagated domain, against the
+    /// pruning threshold the node knew.
+    Dive {
+        domain: Domain,
+        x: Vec<f64>,
+        cutoff: f64,
+    },
+    /// RINS: a sub-search of the neighbourhood `sub` for a solution better than `incumbent`,
+    /// guided by the pseudocosts of the node's batch.
+    Rins {
+        sub: Domain,
+        incumbent: Option<f64>,
+        pseudocosts: Pseudocosts,
+    },
+}
+
+impl Deferred {
+    /// Whether this is a RINS search (the longer kind: the search merges it later).
+    pub fn is_rins(&self) -> bool {
+        matches!(self, Deferred::Rins { .. })
+    }
+}
+
+/// Runs a deferred heuristic with `lp` (any thread's): the solution it found, if any, checked as
+/// every heuristic's.
+pub(crate) fn run_deferred(
+    ctx: &Context<'_>,
+    params: &EvalParams,
+    lp: &mut LpWorker<'_>,
+    job: &Deferred,
+) -> Option<Solution> {
+    match job {
+        Deferred::Dive { domain, x, cutoff } => {
+            ctx.dive(lp, domain, x, params.dive_lps, *cutoff, &mut || true)
+        }
+        Deferred::Rins {
+            sub,
+            incumbent,
+            pseudocosts,
+        } => search_neighbourhood(ctx, params, lp, sub, *incumbent, pseudocosts, &mut || true),
+    }
 }
 
 /// The pruning threshold for an internal incumbent value: nodes whose bound is at or above it cannot
@@ -123,6 +179,7 @@ pub(crate) fn evaluate(
         outcome: Outcome::Infeasible,
         solutions: Vec::new(),
         observations: Vec::new(),
+        deferred: Vec::new(),
     };
     let mut d: Domain = ctx.root.clone();
     d.apply(&node.changes);
@@ -230,14 +287,15 @@ pub(crate) fn evaluate(
         }
     }
     if every(params.dive_every) {
-        let cut = cutoff(p, params.gap, incumbent);
-        if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, cut, &mut || true) {
-            found(&mut res, s, &mut incumbent);
-        }
+        res.deferred.push(Deferred::Dive {
+            domain: d.clone(),
+            x: x.to_vec(),
+            cutoff: cutoff(p, params.gap, incumbent),
+        });
     }
     if snap.sub_mip_node == Some(node.id) {
-        // RINS around the best solution this node knows: its own if rounding or diving found a
-        // better one, else the batch's incumbent.
+        // RINS around the best solution this node knows: its own if rounding found a better one,
+        // else the batch's incumbent.
         let own = res.solutions.iter().min_by(|a, b| a.0.total_cmp(&b.0));
         let centre = match (own, snap.incumbent_x.as_deref()) {
             (Some(s), _) if incumbent == Some(s.0) => Some(s.1.as_slice()),
@@ -247,11 +305,11 @@ pub(crate) fn evaluate(
         let shares = params.sub_mip.shares;
         // The neighbourhood lies in the root box, not this node's: it must contain its centre.
         if let Some(sub) = centre.and_then(|c| neighbourhood(ctx, ctx.root, x, Some(c), shares)) {
-            let pc = &snap.pseudocosts;
-            let s = search_neighbourhood(ctx, params, lp, &sub, incumbent, pc, &mut || true);
-            if let Some(s) = s {
-                found(&mut res, s, &mut incumbent);
-            }
+            res.deferred.push(Deferred::Rins {
+                sub,
+                incumbent,
+                pseudocosts: snap.pseudocosts.clone(),
+            });
         }
     }
     cut = cutoff(p, params.gap, incumbent);

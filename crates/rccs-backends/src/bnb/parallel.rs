@@ -11,11 +11,23 @@
 //! the result are the same on every run and for every number of threads — except where the time
 //! limit or a stop request cuts the search. *Asynchronous mode* keeps every worker busy and merges
 //! results as they arrive (faster, not reproducible).
+//!
+//! *Deferred heuristics.* A node's dive or RINS search ([`Deferred`]) is a job of its own, sent out
+//! as soon as the node is merged, ahead of the next batch's nodes. In deterministic mode its
+//! solution is merged at the end of the batch [`DIVE_LAG`] (a dive) or [`RINS_LAG`] (RINS) batches
+//! after the one whose merge created it, after that batch's nodes, in creation order; the search
+//! waits there for it if it is not back yet. The merge points are counted in batches, not time, so
+//! the tree is still the same for every worker count; meanwhile the other workers go on with the
+//! batches instead of waiting at a batch's end for the worker that dives (on bell5, RINS and dives
+//! are about a sixth of the work, all of it serial before). Asynchronous mode merges them as they
+//! arrive.
 
 use super::branching::Pseudocosts;
 use super::heuristics::{Context, Solution};
 use super::lp::LpWorker;
-use super::node::{cutoff, evaluate, EvalParams, NodeResult, Outcome, Snapshot};
+use super::node::{
+    cutoff, evaluate, run_deferred, Deferred, EvalParams, NodeResult, Outcome, Snapshot,
+};
 use super::queue::{Limits, Node, NodeQueue};
 use crate::ProgressRecorder;
 use std::collections::BTreeMap;
@@ -66,10 +78,71 @@ pub(crate) struct SearchConfig<'a> {
     pub restart_when: Option<&'a (dyn Fn(f64) -> bool + Sync)>,
 }
 
+/// Batches after the one whose merge created a dive before its solution is merged
+/// (deterministic mode): a dive is at most [`EvalParams::dive_lps`] LPs, a few batches' worth.
+pub(crate) const DIVE_LAG: u64 = 8;
+
+/// Batches after the one whose merge created a RINS search before its solution is merged
+/// (deterministic mode): a RINS search is up to a few hundred nodes, some fifty batches of one
+/// worker.
+pub(crate) const RINS_LAG: u64 = 64;
+
 struct Job {
     slot: u64,
     node: Node,
     snap: Arc<Snapshot>,
+}
+
+/// What a worker is sent.
+enum Work {
+    /// A node to evaluate.
+    Node(Job),
+    /// A deferred heuristic, with its creation number.
+    Heuristic(u64, Deferred),
+}
+
+/// What a worker sends back.
+enum Done {
+    /// A node's slot, the node and its result.
+    Node(u64, Node, NodeResult),
+    /// A deferred heuristic's creation number and what it found.
+    Heuristic(u64, Option<Solution>),
+}
+
+/// The deferred heuristics sent out and not merged yet.
+#[derive(Default)]
+struct Heuristics {
+    next_id: u64,
+    /// Creation number → the batch at whose end the result is merged (deterministic mode).
+    due: BTreeMap<u64, u64>,
+    /// Results back and not merged yet, by creation number.
+    back: BTreeMap<u64, Option<Solution>>,
+}
+
+impl Heuristics {
+    /// Whether every heuristic due by the end of batch `batch` is back.
+    fn ready(&self, batch: u64) -> bool {
+        self.due
+            .iter()
+            .all(|(id, &due)| due > batch || self.back.contains_key(id))
+    }
+
+    /// Takes the results due by the end of batch `batch` (every result back when `batch` is
+    /// `u64::MAX`), in creation order.
+    fn take_due(&mut self, batch: u64) -> Vec<Option<Solution>> {
+        let ids: Vec<u64> = self
+            .back
+            .keys()
+            .copied()
+            .filter(|id| self.due.get(id).is_some_and(|&due| due <= batch))
+            .collect();
+        ids.into_iter()
+            .filter_map(|id| {
+                self.due.remove(&id);
+                self.back.remove(&id)
+            })
+            .collect()
+    }
 }
 
 struct State {
@@ -118,9 +191,9 @@ pub(crate) fn search(
     };
     st.queue.push(root);
     let workers = cfg.workers.max(1);
-    let (job_tx, job_rx) = mpsc::channel::<Job>();
+    let (job_tx, job_rx) = mpsc::channel::<Work>();
     let job_rx = Mutex::new(job_rx);
-    let (res_tx, res_rx) = mpsc::channel::<(u64, Node, NodeResult)>();
+    let (res_tx, res_rx) = mpsc::channel::<Done>();
     let mut exhausted = false;
     std::thread::scope(|scope| {
         for _ in 0..workers {
@@ -135,8 +208,16 @@ pub(crate) fn search(
                         Err(_) => break,
                     };
                     let Ok(job) = job else { break };
-                    let r = evaluate(&cfg.ctx, &cfg.params, &job.snap, &mut lp, &job.node);
-                    if res_tx.send((job.slot, job.node, r)).is_err() {
+                    let done = match job {
+                        Work::Node(job) => {
+                            let r = evaluate(&cfg.ctx, &cfg.params, &job.snap, &mut lp, &job.node);
+                            Done::Node(job.slot, job.node, r)
+                        }
+                        Work::Heuristic(id, h) => {
+                            Done::Heuristic(id, run_deferred(&cfg.ctx, &cfg.params, &mut lp, &h))
+                        }
+                    };
+                    if res_tx.send(done).is_err() {
                         break;
                     }
                 }
@@ -145,6 +226,9 @@ pub(crate) fn search(
         drop(res_tx);
         let mut in_flight: BTreeMap<u64, f64> = BTreeMap::new();
         let mut pending: BTreeMap<u64, (Node, NodeResult)> = BTreeMap::new();
+        let mut heuristics = Heuristics::default();
+        // Batches dispatched so far (deterministic mode): the one in flight is number `batches - 1`.
+        let mut batches = 0u64;
         let mut next_slot = 0u64;
         let mut stopping = false;
         loop {
@@ -186,7 +270,7 @@ pub(crate) fn search(
                     stop.store(true, Ordering::Relaxed);
                 }
             }
-            if stopping && in_flight.is_empty() {
+            if stopping && in_flight.is_empty() && heuristics.due.is_empty() {
                 break;
             }
             // Dispatch.
@@ -198,7 +282,7 @@ pub(crate) fn search(
                         0
                     }
                 } else {
-                    workers.saturating_sub(in_flight.len())
+                    workers.saturating_sub(in_flight.len() + heuristics.due.len())
                 };
                 // Never more nodes than the node limit leaves (a batch would overshoot it).
                 let want = match cfg.limits.nodes {
@@ -208,7 +292,8 @@ pub(crate) fn search(
                     }
                     None => want,
                 };
-                if want > 0 {
+                if want > 0 && !st.queue.is_empty() {
+                    batches += 1;
                     let nodes = st.queue.take(want);
                     let sub_mip_node = sub_mip_due(cfg, &mut st)
                         .then(|| nodes.first().map(|n| n.id))
@@ -222,47 +307,33 @@ pub(crate) fn search(
                         sub_mip_node,
                         pseudocosts: st.pc.clone(),
                     });
-                    let mut jobs: Vec<Job> = Vec::with_capacity(nodes.len());
                     for node in nodes {
                         in_flight.insert(next_slot, node.bound);
-                        jobs.push(Job {
+                        let job = Job {
                             slot: next_slot,
                             node,
                             snap: Arc::clone(&snap),
-                        });
+                        };
                         next_slot += 1;
-                    }
-                    // The nodes that run a dive or RINS go out first, so that the other workers
-                    // evaluate the rest of the batch meanwhile instead of waiting for them at
-                    // its end. The slots (the merge order) stay the batch order.
-                    let heavy = |j: &Job| {
-                        let every = cfg.params.dive_every;
-                        (every > 0 && j.node.id.is_multiple_of(every))
-                            || j.snap.sub_mip_node == Some(j.node.id)
-                    };
-                    jobs.sort_by_key(|j| !heavy(j));
-                    for job in jobs {
-                        if job_tx.send(job).is_err() {
+                        if job_tx.send(Work::Node(job)).is_err() {
                             stopping = true;
                         }
                     }
                 }
             }
             // Collect.
+            let mut created: Vec<Deferred> = Vec::new();
             match res_rx.recv_timeout(Duration::from_millis(20)) {
-                Ok((slot, node, r)) => {
+                Ok(Done::Node(slot, node, r)) => {
                     if cfg.deterministic {
                         pending.insert(slot, (node, r));
-                        if pending.len() == in_flight.len() {
-                            for (s, (node, r)) in std::mem::take(&mut pending) {
-                                in_flight.remove(&s);
-                                merge(cfg, &mut st, recorder, node, r);
-                            }
-                        }
                     } else {
                         in_flight.remove(&slot);
-                        merge(cfg, &mut st, recorder, node, r);
+                        created.extend(merge(cfg, &mut st, recorder, node, r));
                     }
+                }
+                Ok(Done::Heuristic(id, found)) => {
+                    heuristics.back.insert(id, found);
                 }
                 Err(mpsc::RecvTimeoutError::Timeout) => {
                     if !stopping && (cfg.limits.reached(st.nodes) || recorder.should_stop()) {
@@ -271,6 +342,43 @@ pub(crate) fn search(
                     }
                 }
                 Err(mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+            // The end of a batch (deterministic mode): its nodes in slot order, then the
+            // heuristics due by now in creation order, once all of them are back.
+            let batch = batches.saturating_sub(1);
+            if !cfg.deterministic || stopping {
+                // No merge point to wait for: every heuristic back is merged now.
+                for found in heuristics.take_due(u64::MAX) {
+                    merge_solutions(cfg, &mut st, recorder, found);
+                }
+            }
+            if cfg.deterministic
+                && !in_flight.is_empty()
+                && pending.len() == in_flight.len()
+                && (stopping || heuristics.ready(batch))
+            {
+                for (s, (node, r)) in std::mem::take(&mut pending) {
+                    in_flight.remove(&s);
+                    created.extend(merge(cfg, &mut st, recorder, node, r));
+                }
+                let due = if stopping { u64::MAX } else { batch };
+                for found in heuristics.take_due(due) {
+                    merge_solutions(cfg, &mut st, recorder, found);
+                }
+            }
+            // Deferred heuristics go out at once, ahead of the next batch's nodes.
+            for h in created {
+                if stopping {
+                    break;
+                }
+                let lag = if h.is_rins() { RINS_LAG } else { DIVE_LAG };
+                let id = heuristics.next_id;
+                heuristics.next_id += 1;
+                heuristics.due.insert(id, batches.saturating_sub(1) + lag);
+                if job_tx.send(Work::Heuristic(id, h)).is_err() {
+                    heuristics.due.remove(&id);
+                    stopping = true;
+                }
             }
         }
         drop(job_tx);
@@ -328,20 +436,15 @@ fn sub_mip_due(cfg: &SearchConfig<'_>, st: &mut State) -> bool {
     due
 }
 
-fn merge(
+/// Takes the better of `solution` and the incumbent, pruning the queue against a new one.
+fn merge_solutions(
     cfg: &SearchConfig<'_>,
     st: &mut State,
     recorder: &mut ProgressRecorder<'_>,
-    node: Node,
-    r: NodeResult,
+    solutions: impl IntoIterator<Item = Solution>,
 ) {
     let p = cfg.ctx.problem;
-    if matches!(r.outcome, Outcome::Aborted) {
-        st.queue.push(node);
-        return;
-    }
-    st.nodes += 1;
-    for s in r.solutions {
+    for s in solutions {
         if st.inc_value().is_none_or(|i| s.0 < i) {
             let (objective, x) = cfg.ctx.original_solution(&s);
             recorder.incumbent_solution(objective, &x);
@@ -352,6 +455,23 @@ fn merge(
             }
         }
     }
+}
+
+/// Merges a node's result into the search; returns the heuristics it asks for.
+fn merge(
+    cfg: &SearchConfig<'_>,
+    st: &mut State,
+    recorder: &mut ProgressRecorder<'_>,
+    node: Node,
+    r: NodeResult,
+) -> Vec<Deferred> {
+    let p = cfg.ctx.problem;
+    if matches!(r.outcome, Outcome::Aborted) {
+        st.queue.push(node);
+        return Vec::new();
+    }
+    st.nodes += 1;
+    merge_solutions(cfg, st, recorder, r.solutions);
     for o in &r.observations {
         st.pc.record(o);
     }
@@ -398,5 +518,45 @@ fn merge(
                 }
             }
         }
+    }
+    r.deferred
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Heuristics;
+
+    #[test]
+    fn heuristics_wait_for_their_batch_and_merge_in_creation_order() {
+        let mut h = Heuristics::default();
+        // Two heuristics due at the end of batch 3, one at the end of batch 10.
+        for due in [3, 10, 3] {
+            h.due.insert(h.next_id, due);
+            h.next_id += 1;
+        }
+        assert!(h.ready(2), "nothing is due by batch 2");
+        assert!(!h.ready(3), "batch 3 waits for both of its heuristics");
+        h.back.insert(2, Some((1.0, vec![1.0])));
+        h.back.insert(1, Some((0.5, vec![0.5])));
+        assert!(!h.ready(3), "heuristic 0 is not back yet");
+        assert!(
+            h.take_due(2).is_empty(),
+            "nothing is merged before its batch"
+        );
+        h.back.insert(0, None);
+        assert!(h.ready(3));
+        // Heuristic 1 is back but due later: batch 3 merges 0 and 2, in creation order.
+        let merged: Vec<Option<f64>> = h.take_due(3).into_iter().map(|s| s.map(|s| s.0)).collect();
+        assert_eq!(merged, vec![None, Some(1.0)]);
+        assert_eq!(h.due.len(), 1);
+        assert!(h.ready(10), "heuristic 1, due at batch 10, is back");
+        // At a stop every result back is merged, due or not.
+        let rest: Vec<Option<f64>> = h
+            .take_due(u64::MAX)
+            .into_iter()
+            .map(|s| s.map(|s| s.0))
+            .collect();
+        assert_eq!(rest, vec![Some(0.5)]);
+        assert!(h.due.is_empty() && h.back.is_empty());
     }
 }
