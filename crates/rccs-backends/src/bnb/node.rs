@@ -8,8 +8,10 @@
 //! any further and whose LP failed is *dropped* — its bound stays part of the global bound, and the
 //! search can then no longer claim infeasibility.
 //!
-//! The two long heuristics, fractional diving and RINS, are not run inside the evaluation: the node
-//! returns them as [`Deferred`] work, which the search runs as jobs of their own ([`run_deferred`])
+//! The two long heuristics, fractional diving and RINS, run inside the evaluation only while the
+//! tree is small ([`Snapshot::defer_heuristics`] false: nothing else to do meanwhile, and their
+//! plan is needed at once) or, for a dive, while there is no incumbent; otherwise the node returns
+//! them as [`Deferred`] work, which the search runs as jobs of their own ([`run_deferred`])
 //! and whose solutions it merges a fixed number of batches later (see [`super::parallel`]). A
 //! worker that dives then holds up no batch, and the tree is still the same for every worker
 //! count.
@@ -38,6 +40,9 @@ pub(crate) struct Snapshot {
     pub sub_mip_node: Option<u64>,
     /// Pseudocosts at the start of the batch.
     pub pseudocosts: Pseudocosts,
+    /// Return dives and RINS as [`Deferred`] work instead of running them in place (the search
+    /// sets it while the tree holds enough open nodes to keep the other workers busy meanwhile).
+    pub defer_heuristics: bool,
 }
 
 /// Settings of node evaluation.
@@ -287,11 +292,20 @@ pub(crate) fn evaluate(
         }
     }
     if every(params.dive_every) {
-        res.deferred.push(Deferred::Dive {
-            domain: d.clone(),
-            x: x.to_vec(),
-            cutoff: cutoff(p, params.gap, incumbent),
-        });
+        let cut = cutoff(p, params.gap, incumbent);
+        if !snap.defer_heuristics || incumbent.is_none() {
+            // Without an incumbent the dive's plan is what lets this node and the next ones be
+            // pruned at all: it runs here, before the node's outcome.
+            if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, cut, &mut || true) {
+                found(&mut res, s, &mut incumbent);
+            }
+        } else {
+            res.deferred.push(Deferred::Dive {
+                domain: d.clone(),
+                x: x.to_vec(),
+                cutoff: cut,
+            });
+        }
     }
     if snap.sub_mip_node == Some(node.id) {
         // RINS around the best solution this node knows: its own if rounding found a better one,
@@ -305,11 +319,19 @@ pub(crate) fn evaluate(
         let shares = params.sub_mip.shares;
         // The neighbourhood lies in the root box, not this node's: it must contain its centre.
         if let Some(sub) = centre.and_then(|c| neighbourhood(ctx, ctx.root, x, Some(c), shares)) {
-            res.deferred.push(Deferred::Rins {
-                sub,
-                incumbent,
-                pseudocosts: snap.pseudocosts.clone(),
-            });
+            if snap.defer_heuristics {
+                res.deferred.push(Deferred::Rins {
+                    sub,
+                    incumbent,
+                    pseudocosts: snap.pseudocosts.clone(),
+                });
+            } else {
+                let pc = &snap.pseudocosts;
+                let s = search_neighbourhood(ctx, params, lp, &sub, incumbent, pc, &mut || true);
+                if let Some(s) = s {
+                    found(&mut res, s, &mut incumbent);
+                }
+            }
         }
     }
     cut = cutoff(p, params.gap, incumbent);

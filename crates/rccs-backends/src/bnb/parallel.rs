@@ -12,8 +12,8 @@
 //! limit or a stop request cuts the search. *Asynchronous mode* keeps every worker busy and merges
 //! results as they arrive (faster, not reproducible).
 //!
-//! *Deferred heuristics.* A node's dive or RINS search ([`Deferred`]) is a job of its own, sent out
-//! as soon as the node is merged, ahead of the next batch's nodes. In deterministic mode its
+//! *Deferred heuristics.* Once the tree holds [`DEFER_MIN_OPEN`] open nodes, a node's dive or RINS
+//! search ([`Deferred`]) is a job of its own, sent out as soon as the node is merged, ahead of the next batch's nodes. In deterministic mode its
 //! solution is merged at the end of the batch [`DIVE_LAG`] (a dive) or [`RINS_LAG`] (RINS) batches
 //! after the one whose merge created it, after that batch's nodes, in creation order; the search
 //! waits there for it if it is not back yet. The merge points are counted in batches, not time, so
@@ -92,6 +92,12 @@ struct Job {
     node: Node,
     snap: Arc<Snapshot>,
 }
+
+/// The least number of open nodes (after a batch is taken) with which the batch's dives and RINS
+/// are deferred: a smaller tree may be closed before their merge point, and leaves the other
+/// workers little to do meanwhile, so there they run in place (gt2: its first RINS finds the
+/// optimum and closes the tree after 2 nodes; deferred, after 176).
+pub(crate) const DEFER_MIN_OPEN: usize = 16;
 
 /// What a worker is sent.
 enum Work {
@@ -306,6 +312,7 @@ pub(crate) fn search(
                             .map(|s| Arc::new(s.1.clone())),
                         sub_mip_node,
                         pseudocosts: st.pc.clone(),
+                        defer_heuristics: st.queue.len() >= DEFER_MIN_OPEN,
                     });
                     for node in nodes {
                         in_flight.insert(next_slot, node.bound);

@@ -186,6 +186,7 @@ pub(crate) fn search_neighbourhood(
         incumbent_x: None,
         sub_mip_node: None,
         pseudocosts: pc.clone(),
+        defer_heuristics: false,
     };
     let mut queue = NodeQueue::new();
     queue.push(Node {
