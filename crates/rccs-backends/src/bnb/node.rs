@@ -292,19 +292,17 @@ pub(crate) fn evaluate(
         }
     }
     if every(params.dive_every) {
-        let cut = cutoff(p, params.gap, incumbent);
-        if !snap.defer_heuristics || incumbent.is_none() {
-            // Without an incumbent the dive's plan is what lets this node and the next ones be
-            // pruned at all: it runs here, before the node's outcome.
-            if let Some(s) = ctx.dive(lp, &d, x, params.dive_lps, cut, &mut || true) {
-                found(&mut res, s, &mut incumbent);
-            }
-        } else {
-            res.deferred.push(Deferred::Dive {
-                domain: d.clone(),
-                x: x.to_vec(),
-                cutoff: cut,
-            });
+        let job = Deferred::Dive {
+            domain: d.clone(),
+            x: x.to_vec(),
+            cutoff: cutoff(p, params.gap, incumbent),
+        };
+        // Without an incumbent the dive's plan is what lets this node and the next ones be
+        // pruned at all: it runs here, before the node's outcome.
+        if snap.defer_heuristics && incumbent.is_some() {
+            res.deferred.push(job);
+        } else if let Some(s) = run_deferred(ctx, params, lp, &job) {
+            found(&mut res, s, &mut incumbent);
         }
     }
     if snap.sub_mip_node == Some(node.id) {
@@ -319,18 +317,15 @@ pub(crate) fn evaluate(
         let shares = params.sub_mip.shares;
         // The neighbourhood lies in the root box, not this node's: it must contain its centre.
         if let Some(sub) = centre.and_then(|c| neighbourhood(ctx, ctx.root, x, Some(c), shares)) {
+            let job = Deferred::Rins {
+                sub,
+                incumbent,
+                pseudocosts: snap.pseudocosts.clone(),
+            };
             if snap.defer_heuristics {
-                res.deferred.push(Deferred::Rins {
-                    sub,
-                    incumbent,
-                    pseudocosts: snap.pseudocosts.clone(),
-                });
-            } else {
-                let pc = &snap.pseudocosts;
-                let s = search_neighbourhood(ctx, params, lp, &sub, incumbent, pc, &mut || true);
-                if let Some(s) = s {
-                    found(&mut res, s, &mut incumbent);
-                }
+                res.deferred.push(job);
+            } else if let Some(s) = run_deferred(ctx, params, lp, &job) {
+                found(&mut res, s, &mut incumbent);
             }
         }
     }

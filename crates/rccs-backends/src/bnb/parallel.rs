@@ -13,10 +13,10 @@
 //! results as they arrive (faster, not reproducible).
 //!
 //! *Deferred heuristics.* Once the tree holds [`DEFER_MIN_OPEN`] open nodes, a node's dive or RINS
-//! search ([`Deferred`]) is a job of its own, sent out as soon as the node is merged, ahead of the next batch's nodes. In deterministic mode its
-//! solution is merged at the end of the batch [`DIVE_LAG`] (a dive) or [`RINS_LAG`] (RINS) batches
-//! after the one whose merge created it, after that batch's nodes, in creation order; the search
-//! waits there for it if it is not back yet. The merge points are counted in batches, not time, so
+//! search ([`Deferred`]) is a job of its own, sent out as soon as the node is merged, ahead of the
+//! next batch's nodes. In deterministic mode its solution is merged at the end of the batch
+//! [`DIVE_LAG`] (a dive) or [`RINS_LAG`] (RINS) batches after the one whose merge created it, after
+//! that batch's nodes, in creation order; the search waits there for it if it is not back yet. The merge points are counted in batches, not time, so
 //! the tree is still the same for every worker count; meanwhile the other workers go on with the
 //! batches instead of waiting at a batch's end for the worker that dives (on bell5, RINS and dives
 //! are about a sixth of the work, all of it serial before). Asynchronous mode merges them as they
@@ -350,8 +350,7 @@ pub(crate) fn search(
                 }
                 Err(mpsc::RecvTimeoutError::Disconnected) => break,
             }
-            // The end of a batch (deterministic mode): its nodes in slot order, then the
-            // heuristics due by now in creation order, once all of them are back.
+            // The batch in flight (deterministic mode).
             let batch = batches.saturating_sub(1);
             if !cfg.deterministic || stopping {
                 // No merge point to wait for: every heuristic back is merged now.
@@ -359,6 +358,8 @@ pub(crate) fn search(
                     merge_solutions(cfg, &mut st, recorder, found);
                 }
             }
+            // The end of a batch (deterministic mode): its nodes in slot order, then the
+            // heuristics due by now in creation order, once all of them are back.
             if cfg.deterministic
                 && !in_flight.is_empty()
                 && pending.len() == in_flight.len()
@@ -381,7 +382,7 @@ pub(crate) fn search(
                 let lag = if h.is_rins() { RINS_LAG } else { DIVE_LAG };
                 let id = heuristics.next_id;
                 heuristics.next_id += 1;
-                heuristics.due.insert(id, batches.saturating_sub(1) + lag);
+                heuristics.due.insert(id, batch + lag);
                 if job_tx.send(Work::Heuristic(id, h)).is_err() {
                     heuristics.due.remove(&id);
                     stopping = true;
