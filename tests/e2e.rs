@@ -453,6 +453,50 @@ fn cbc_probe_first_runs_the_staged_phases() {
     );
 }
 
+/// With HiGHS as the first-plan backend, CBC (which gets no feasibility phase of its own: a zero
+/// objective does not speed it up) starts from HiGHS's zero-objective plan: the feasibility phase
+/// runs on HiGHS, every later phase on CBC, and the optimum is the plain solve's.
+#[cfg(all(feature = "cbc", feature = "highs"))]
+#[test]
+fn cbc_starts_from_the_first_plan_backends_plan() {
+    let s = scenario("one_relay_wall.toml");
+    let plain = solve(
+        &s,
+        BackendKind::Cbc,
+        FormulationOptions::default(),
+        Strategy::Plain,
+    );
+    let options = PipelineOptions {
+        backend: BackendKind::Cbc,
+        first_plan_backend: Some(BackendKind::Highs),
+        time_limit: Duration::from_secs(180),
+        strategy: Strategy::FeasibilityFirst,
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+    check_staged(
+        "one_relay_wall.toml",
+        &plain,
+        &out,
+        Strategy::FeasibilityFirst,
+        &["feasibility", "fixed-chain", "full"],
+    );
+    let backends: Vec<&str> = out
+        .phases
+        .iter()
+        .map(|p| p.report.backend.as_str())
+        .collect();
+    assert_eq!(backends, ["highs", "cbc", "cbc"]);
+    assert!(out.phases[0].verified == Some(true), "{:?}", out.phases[0]);
+    assert!(
+        out.phases[1].mip_start,
+        "the fixed-chain phase starts from HiGHS's plan"
+    );
+    assert_eq!(out.backend, "cbc");
+    let settings = rccs::pipeline::PlanSettings::new(&s.name, &options);
+    assert_eq!(settings.first_plan_backend.as_deref(), Some("highs"));
+}
+
 /// A backend whose first solve (the probe) reports nothing and returns only once it is asked to
 /// stop, and which hands every later solve to `inner`. With a zero give-up time the probe then
 /// gives up at its first poll whatever the real backend could have found, so the hand-over to the

@@ -845,7 +845,10 @@ pub(super) fn run_horizon_of(
         // fixed-chain restriction races the receding planner for the first plan.
         let side = side_spec(
             options,
-            backend.zero_objective_speeds_feasibility(),
+            options
+                .first_plan_kind()
+                .backend()
+                .zero_objective_speeds_feasibility(),
             end_share,
         );
         let side_model = match &restricted {

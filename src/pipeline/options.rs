@@ -196,8 +196,17 @@ impl std::str::FromStr for DecompositionEncodings {
 /// Options of [`run_pipeline`](super::run_pipeline).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PipelineOptions {
-    /// The backend every phase uses.
+    /// The backend every phase uses, but for the first-plan phases when
+    /// [`PipelineOptions::first_plan_backend`] names another.
     pub backend: BackendKind,
+    /// The backend of the phases that only look for a first plan: the zero-objective
+    /// restriction ([`PhaseKind::Feasibility`](super::planner::PhaseKind::Feasibility)) and the
+    /// fixed-chain side of the first-plan race (`--first-plan-backend`). `None` (default): the
+    /// [`PipelineOptions::backend`]. With HiGHS here, a backend that finds no first plan of a
+    /// large mission on its own (CBC, bnb on the paper mission) gets HiGHS's first plan, verified,
+    /// as its MIP start, and every later phase, bound and gap is still its own; the report names
+    /// each phase's backend.
+    pub first_plan_backend: Option<BackendKind>,
     /// Total wall-clock budget.
     pub time_limit: Duration,
     /// Relative gap at which the final phase stops.
@@ -277,6 +286,7 @@ impl Default for PipelineOptions {
     fn default() -> Self {
         PipelineOptions {
             backend: BackendKind::default(),
+            first_plan_backend: None,
             time_limit: Duration::from_secs(60),
             relative_gap: 1e-6,
             threads: 1,
@@ -303,6 +313,20 @@ impl Default for PipelineOptions {
 }
 
 impl PipelineOptions {
+    /// The backend of the first-plan phases: [`PipelineOptions::first_plan_backend`], else
+    /// [`PipelineOptions::backend`].
+    pub fn first_plan_kind(&self) -> BackendKind {
+        self.first_plan_backend.unwrap_or(self.backend)
+    }
+
+    /// These options with the first-plan backend as the backend (for a first-plan phase).
+    pub(super) fn for_first_plan(&self) -> PipelineOptions {
+        PipelineOptions {
+            backend: self.first_plan_kind(),
+            ..self.clone()
+        }
+    }
+
     /// Checks the shares, the reserve and the portfolio size; the error names the option.
     ///
     /// ```

@@ -70,6 +70,10 @@ pub struct PlanSettings {
     /// Bound on each solve's search memory, in bytes (`None`: no bound).
     #[serde(default)]
     pub memory_limit: Option<u64>,
+    /// The backend of the first-plan phases when it is not `backend`
+    /// ([`PipelineOptions::first_plan_backend`]); `None`: `backend`.
+    #[serde(default)]
+    pub first_plan_backend: Option<String>,
 }
 
 impl PlanSettings {
@@ -94,6 +98,10 @@ impl PlanSettings {
             decomposition: Some(options.decomposition),
             node_limit: options.node_limit,
             memory_limit: options.memory_limit,
+            first_plan_backend: options
+                .first_plan_backend
+                .filter(|k| *k != options.backend)
+                .map(|k| k.as_str().to_string()),
         }
     }
 }

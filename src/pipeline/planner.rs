@@ -409,10 +409,17 @@ impl PhasePlan {
             }
             _ => {}
         }
+        // The feasibility phase runs on the first-plan backend: its traits decide.
+        let zero_objective_helps = match options.first_plan_backend {
+            Some(kind) if kind != options.backend => {
+                kind.backend().zero_objective_speeds_feasibility()
+            }
+            _ => traits.zero_objective_speeds_feasibility,
+        };
         let feasibility_first = matches!(
             options.strategy,
             Strategy::FeasibilityFirst | Strategy::ProbeFirst | Strategy::RecedingFirst
-        ) && traits.zero_objective_speeds_feasibility;
+        ) && zero_objective_helps;
         if options.strategy.is_staged() && requested.chain == ChainMode::Free {
             let restricted = restricted_formulation(&requested);
             if feasibility_first {

@@ -9,7 +9,7 @@
 //! ([`PhaseKind::Feasibility`], as in strategy `feasibility_first`; its plans are plans of the
 //! mission) finds a plan there in seconds. Neither is known to win in advance, so both run: the
 //! receding planner on the calling thread with the pipeline's backend, the restriction on a
-//! second thread with a backend of its own ([`PipelineOptions::backend`]). The first verified
+//! second thread with a backend of its own ([`PipelineOptions::first_plan_kind`]). The first verified
 //! plan stops the other (a backend that honours stop requests ends at once), and both phases are
 //! recorded, in that order, with what they found.
 //!
@@ -192,7 +192,8 @@ pub(super) fn race_first_plan(
     };
     let (receding_run, side_run) = std::thread::scope(|scope| {
         let side = scope.spawn(|| {
-            let side_backend = options.backend.backend();
+            let side_options = options.for_first_plan();
+            let side_backend = side_options.backend.backend();
             let mut side_observer = SideObserver {
                 phase: side_spec.name(),
                 found: &found,
@@ -203,7 +204,7 @@ pub(super) fn race_first_plan(
             let empty = Tracker::new(sense);
             run_phase(
                 scenario,
-                options,
+                &side_options,
                 side_spec,
                 restricted,
                 side_backend.as_ref(),

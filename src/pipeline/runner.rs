@@ -112,12 +112,25 @@ pub(super) fn run_plan_of(
         let Some(formulation) = models.for_phase(spec)? else {
             continue;
         };
+        // The feasibility phase runs on the first-plan backend when the options name one.
+        let first_plan = (spec.kind == PhaseKind::Feasibility
+            && options.first_plan_kind() != options.backend)
+            .then(|| {
+                (
+                    options.for_first_plan(),
+                    options.first_plan_kind().backend(),
+                )
+            });
+        let (phase_options, phase_backend): (&PipelineOptions, &dyn Backend) = match &first_plan {
+            Some((o, b)) => (o, b.as_ref()),
+            None => (options, backend),
+        };
         let run = run_phase(
             scenario,
-            options,
+            phase_options,
             spec,
             formulation,
-            backend,
+            phase_backend,
             observer,
             &tracker,
             start,

@@ -264,6 +264,10 @@ fn pipeline_options(
         probe_share: e.probe_share,
         full_reserve: e.full_reserve,
         restricted_portfolio: e.restricted_portfolio,
+        first_plan_backend: e
+            .first_plan_backend
+            .as_deref()
+            .and_then(|name| name.parse().ok()),
         ..PipelineOptions::default()
     }
 }

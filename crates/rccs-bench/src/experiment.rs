@@ -16,6 +16,7 @@
 //! probe_share = 0.02         # probe_first: the full model's share without a plan before the phases
 //! full_reserve = 0.1         # staged: share of the budget always left to the full phase
 //! restricted_portfolio = 1   # staged: fixed-chain solves side by side (default 1)
+//! first_plan_backend = "highs"  # the first-plan phases' backend (default: each run's backend)
 //! missing_backends = "error" # a named backend this build lacks: "error" (default) or "skip"
 //! decomposition = "tight"    # horizon decomposition's encodings: "tight" (default) or "requested"
 //!
@@ -142,6 +143,11 @@ pub struct Experiment {
     /// Default: the pipeline's (1). More than 1 uses more cores than `threads` says.
     #[serde(default = "default_portfolio")]
     pub restricted_portfolio: usize,
+    /// The backend of every run's first-plan phases (the pipeline's `first_plan_backend`: the
+    /// zero-objective fixed-chain model, the first-plan race's side), a name this build has; its
+    /// plan is the MIP start of the run's own backend. Default: each run's backend.
+    #[serde(default)]
+    pub first_plan_backend: Option<String>,
     /// Staged pipeline: share of the budget always left to the full phase, in
     /// [0, 1 − restricted_share]. Default: the pipeline's (0.1).
     #[serde(default = "default_reserve")]
@@ -592,6 +598,10 @@ impl Experiment {
         }
         if self.restricted_portfolio == 0 {
             return Err(fail.invalid("restricted_portfolio", "must be at least 1"));
+        }
+        if let Some(name) = &self.first_plan_backend {
+            name.parse::<BackendKind>()
+                .map_err(|e| fail.invalid("first_plan_backend", e.to_string()))?;
         }
         if !(self.full_reserve >= 0.0 && self.full_reserve <= 1.0 - self.restricted_share) {
             return Err(fail.invalid(

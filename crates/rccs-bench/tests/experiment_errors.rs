@@ -147,6 +147,13 @@ fn bad_values_name_the_field() {
         ),
         "restricted_portfolio",
     );
+    assert_names(
+        &GOOD.replace(
+            "repetitions = 2",
+            "repetitions = 2\nfirst_plan_backend = \"gurobi\"",
+        ),
+        "first_plan_backend",
+    );
 }
 
 #[test]

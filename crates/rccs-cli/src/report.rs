@@ -265,6 +265,13 @@ pub fn plan_markdown(
             num(100.0 * settings.restricted_share, 3)
         );
     }
+    if let Some(first) = &settings.first_plan_backend {
+        let _ = writeln!(
+            s,
+            "| first-plan backend | {first} (the first-plan phases; its plan is the MIP start of the {} phases) |",
+            settings.backend
+        );
+    }
     if settings.strategy.is_staged() && settings.restricted_portfolio > 1 {
         let _ = writeln!(
             s,

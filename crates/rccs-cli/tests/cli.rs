@@ -172,6 +172,13 @@ fn usage_errors_exit_2() {
         err.contains("unknown backend 'gurobi'") && err.contains("this build has"),
         "{err}"
     );
+    let o = rccs(&["plan", wall, "--first-plan-backend", "gurobi"]);
+    expect_code(&o, 2, "rccs plan --first-plan-backend gurobi");
+    let err = stderr(&o);
+    assert!(
+        err.contains("--first-plan-backend") && err.contains("unknown backend 'gurobi'"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -253,6 +253,14 @@ pub fn summary_markdown(results: &Results, charts: &[ChartFile]) -> String {
         PipelineOptions::default().probe_at_least.as_secs_f64(),
         max_reps
     );
+    if let Some(first) = &e.first_plan_backend {
+        let _ = writeln!(
+            md,
+            "- **First-plan backend:** {first}: every run's first-plan phases (the zero-objective \
+             fixed-chain model, the first-plan race's side) ran on {first}, whose verified plan \
+             was the MIP start of the run's own backend; bounds and gaps are that backend's"
+        );
+    }
     let _ = writeln!(
         md,
         "\nTimes are wall-clock seconds on the machine above, from the start of a run (formulation \

@@ -9,6 +9,7 @@ use crate::progress::{stopping_note, Progress, ProgressMode};
 use crate::report::{plan_markdown, PlanReport};
 use clap::builder::TypedValueParser;
 use clap::Args;
+use rccs::backends::{BackendKind, SolveStatus};
 use rccs::files::{remove_stale_temporaries, write_atomic};
 use rccs::model::fmt::{num, opt_num, opt_pct};
 use rccs::pipeline::receding::RecedingOptions;
@@ -45,6 +46,12 @@ pub struct PlanArgs {
     /// are infeasible) in the report.
     #[arg(long, value_name = "S", default_value = "receding_first")]
     pub strategy: Strategy,
+    /// The backend of the phases that only look for a first plan (the zero-objective fixed-chain
+    /// model, the fixed-chain side of the first-plan race), e.g. `highs` with `--backend cbc`:
+    /// its first plan, verified, is the MIP start of the backend's own phases, whose bound and
+    /// gap are reported. Default: the --backend.
+    #[arg(long, value_name = "B")]
+    pub first_plan_backend: Option<BackendKind>,
     /// Receding horizon: the steps of a window.
     #[arg(long, value_name = "H", default_value_t = PipelineOptions::default().receding.window,
           value_parser = clap::value_parser!(u32).range(1..=1000).map(|v| v as usize))]
@@ -183,6 +190,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     let defaults = PipelineOptions::default();
     let options = PipelineOptions {
         backend: args.solver.backend,
+        first_plan_backend: args.first_plan_backend,
         time_limit: args.solver.time_limit,
         relative_gap: args.solver.gap,
         threads: args.solver.threads as usize,
@@ -228,7 +236,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     let mode = ProgressMode::detect(args.quiet);
     if mode != ProgressMode::Quiet {
         println!(
-            "planning {} ({}): {} agents, {} obstacles, {} targets, N̄ = {}; backend {}, time limit {} s, strategy {}, {}{}",
+            "planning {} ({}): {} agents, {} obstacles, {} targets, N̄ = {}; backend {}{}, time limit {} s, strategy {}, {}{}",
             scenario.name,
             args.scenario.display(),
             scenario.n_agents(),
@@ -236,6 +244,10 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             scenario.targets.len(),
             scenario.params.max_horizon,
             args.solver.backend,
+            match options.first_plan_backend {
+                Some(k) if k != options.backend => format!(" (first plans: {k})"),
+                _ => String::new(),
+            },
             num(args.solver.time_limit.as_secs_f64(), 3),
             match (args.strategy, args.portfolio) {
                 (s, n) if s.is_staged() && n > 1 =>
@@ -452,8 +464,14 @@ fn print_summary(
         .phases
         .iter()
         .map(|p| {
+            // A phase on another backend (the first-plan backend) says which.
+            let on = if p.report.backend == outcome.backend {
+                String::new()
+            } else {
+                format!(" on {}", p.report.backend)
+            };
             format!(
-                "{} {} in {} s",
+                "{}{on} {} in {} s",
                 p.name,
                 p.report.status,
                 num(p.report.time_s, 2)
@@ -479,6 +497,15 @@ fn print_summary(
     );
     if outcome.verified {
         println!("  plan     {dir}/plan.json, plan.csv");
+    } else if outcome.status == SolveStatus::NoSolution
+        && settings.first_plan_backend.is_none()
+        && settings.backend != "highs"
+        && "highs".parse::<BackendKind>().is_ok()
+    {
+        println!(
+            "  hint     --first-plan-backend highs starts {} from HiGHS's first plan",
+            settings.backend
+        );
     }
     if outcome.has_rejected_plan() {
         println!("  rejected {dir}/plan.rejected.json");
