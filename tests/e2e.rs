@@ -425,12 +425,9 @@ fn probe_without_a_plan_hands_over_to_the_restricted_phases() {
     }
 }
 
-/// The probe needs a backend that can be stopped while it solves, and the feasibility phase one
-/// that a zero objective helps: CBC is neither, so probe_first is staged there, with plain's
-/// verified optimum.
+/// one_relay_wall and CBC's plain solve of it, the reference of the CBC pipeline tests.
 #[cfg(feature = "cbc")]
-#[test]
-fn cbc_probe_first_runs_the_staged_phases() {
+fn cbc_plain_one_relay_wall() -> (Scenario, rccs::pipeline::PlanOutcome) {
     let s = scenario("one_relay_wall.toml");
     let plain = solve(
         &s,
@@ -438,6 +435,16 @@ fn cbc_probe_first_runs_the_staged_phases() {
         FormulationOptions::default(),
         Strategy::Plain,
     );
+    (s, plain)
+}
+
+/// The probe needs a backend that can be stopped while it solves, and the feasibility phase one
+/// that a zero objective helps: CBC is neither, so probe_first is staged there, with plain's
+/// verified optimum.
+#[cfg(feature = "cbc")]
+#[test]
+fn cbc_probe_first_runs_the_staged_phases() {
+    let (s, plain) = cbc_plain_one_relay_wall();
     let out = solve(
         &s,
         BackendKind::Cbc,
@@ -459,13 +466,7 @@ fn cbc_probe_first_runs_the_staged_phases() {
 #[cfg(all(feature = "cbc", feature = "highs"))]
 #[test]
 fn cbc_starts_from_the_first_plan_backends_plan() {
-    let s = scenario("one_relay_wall.toml");
-    let plain = solve(
-        &s,
-        BackendKind::Cbc,
-        FormulationOptions::default(),
-        Strategy::Plain,
-    );
+    let (s, plain) = cbc_plain_one_relay_wall();
     let options = PipelineOptions {
         backend: BackendKind::Cbc,
         first_plan_backend: Some(BackendKind::Highs),

@@ -104,7 +104,7 @@ enum Command {
     /// Re-write summary.md, results.csv, results.json and charts/ from a results.json (for
     /// instance after a change of the summary's layout), without solving; plans/ is kept.
     Report {
-        /// The results.json of an earlier run.
+        /// The results.json of an earlier run, or the directory that holds it.
         #[arg(value_name = "RESULTS.json")]
         results: PathBuf,
         /// Output directory (default: the directory of RESULTS.json).
@@ -215,6 +215,11 @@ fn run() -> Result<ExitCode> {
         Command::Report { results, out } => {
             // The plans are not part of results.json: they are read back from the files it lists
             // (writing the outputs replaces plans/).
+            let results = if results.is_dir() {
+                results.join("results.json")
+            } else {
+                results
+            };
             let mut parsed = output::read_results(&results)?;
             let dir = out.unwrap_or_else(|| {
                 results

@@ -94,6 +94,15 @@ fn run_then_report_rewrites_the_same_outputs() {
         let file = r["plan_file"].as_str().expect("plan file");
         assert!(again.join(file).is_file(), "{file} not re-written");
     }
+    // The directory that holds results.json does as well as the file.
+    let from_dir = dir.join("from-dir");
+    let o = bench(&["report", s(&out), "--out", s(&from_dir)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for f in ["summary.md", "results.csv", "results.json"] {
+        let a = std::fs::read_to_string(out.join(f)).expect(f);
+        let b = std::fs::read_to_string(from_dir.join(f)).expect(f);
+        assert!(a == b, "{f} differs after `rccs-bench report DIR`");
+    }
 }
 
 #[test]

@@ -191,8 +191,12 @@ fn sharded_then_merged_equals_one_run() {
         "{}",
         back.experiment_origin
     );
-    // Every run of these tiny missions gets a verified plan; the plans are merged too.
-    assert!(whole.runs.iter().all(|r| r.verified()));
+    // Every run of these tiny missions proves its optimum with a verified plan; the plans are
+    // merged too.
+    assert!(whole
+        .runs
+        .iter()
+        .all(|r| r.verified() && r.status() == Some(rccs::backends::SolveStatus::Optimal)));
     assert_eq!(back.plans.iter().flatten().count(), total);
     // The scaling chart and section exist in both, with one point per run.
     let chart = written
@@ -226,9 +230,16 @@ fn sharded_then_merged_equals_one_run() {
             cells[col("objective_at_10s")],
             by_10.map(|v| v.to_string()).unwrap_or_default()
         );
-        assert!(by_10.is_some(), "run {}: a plan by 10 s", r.id);
-        // Beyond the run's 10 s limit: no figure.
-        assert!(cells[col("objective_at_60s")].is_empty());
+        // Every run ends with its proven optimum before its 60 s limit, so the figure at 60 s is
+        // the run's objective.
+        let by_60 = rccs_bench::record::state_at(r.trace(), 60.0).0;
+        assert_eq!(
+            cells[col("objective_at_60s")],
+            by_60.map(|v| v.to_string()).unwrap_or_default()
+        );
+        assert_eq!(by_60, r.objective(), "run {}", r.id);
+        // Beyond the run's 60 s limit: no figure.
+        assert!(cells[col("objective_at_120s")].is_empty());
     }
 
     // Refusals: a shard missing, given twice, or of another experiment.
