@@ -319,6 +319,12 @@ impl PipelineOptions {
         self.first_plan_backend.unwrap_or(self.backend)
     }
 
+    /// [`PipelineOptions::first_plan_backend`] when it is not [`PipelineOptions::backend`]: the
+    /// case in which the first-plan phases run on a backend of their own.
+    pub fn distinct_first_plan_backend(&self) -> Option<BackendKind> {
+        self.first_plan_backend.filter(|k| *k != self.backend)
+    }
+
     /// These options with the first-plan backend as the backend (for a first-plan phase).
     pub(super) fn for_first_plan(&self) -> PipelineOptions {
         PipelineOptions {

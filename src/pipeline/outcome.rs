@@ -99,8 +99,7 @@ impl PlanSettings {
             node_limit: options.node_limit,
             memory_limit: options.memory_limit,
             first_plan_backend: options
-                .first_plan_backend
-                .filter(|k| *k != options.backend)
+                .distinct_first_plan_backend()
                 .map(|k| k.as_str().to_string()),
         }
     }

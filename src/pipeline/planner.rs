@@ -410,11 +410,9 @@ impl PhasePlan {
             _ => {}
         }
         // The feasibility phase runs on the first-plan backend: its traits decide.
-        let zero_objective_helps = match options.first_plan_backend {
-            Some(kind) if kind != options.backend => {
-                kind.backend().zero_objective_speeds_feasibility()
-            }
-            _ => traits.zero_objective_speeds_feasibility,
+        let zero_objective_helps = match options.distinct_first_plan_backend() {
+            Some(kind) => kind.backend().zero_objective_speeds_feasibility(),
+            None => traits.zero_objective_speeds_feasibility,
         };
         let feasibility_first = matches!(
             options.strategy,

@@ -113,14 +113,10 @@ pub(super) fn run_plan_of(
             continue;
         };
         // The feasibility phase runs on the first-plan backend when the options name one.
-        let first_plan = (spec.kind == PhaseKind::Feasibility
-            && options.first_plan_kind() != options.backend)
-            .then(|| {
-                (
-                    options.for_first_plan(),
-                    options.first_plan_kind().backend(),
-                )
-            });
+        let first_plan = options
+            .distinct_first_plan_backend()
+            .filter(|_| spec.kind == PhaseKind::Feasibility)
+            .map(|kind| (options.for_first_plan(), kind.backend()));
         let (phase_options, phase_backend): (&PipelineOptions, &dyn Backend) = match &first_plan {
             Some((o, b)) => (o, b.as_ref()),
             None => (options, backend),

@@ -244,10 +244,9 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
             scenario.targets.len(),
             scenario.params.max_horizon,
             args.solver.backend,
-            match options.first_plan_backend {
-                Some(k) if k != options.backend => format!(" (first plans: {k})"),
-                _ => String::new(),
-            },
+            options
+                .distinct_first_plan_backend()
+                .map_or(String::new(), |k| format!(" (first plans: {k})")),
             num(args.solver.time_limit.as_secs_f64(), 3),
             match (args.strategy, args.portfolio) {
                 (s, n) if s.is_staged() && n > 1 =>
