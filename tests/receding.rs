@@ -98,6 +98,44 @@ fn a_receding_plan_of_each_small_scenario_verifies() {
 }
 
 #[test]
+fn a_single_window_reaching_n_bar_plans_the_optimum_and_may_arrive_moving() {
+    // N̄ ≤ H: the first window is the whole mission. It visits every target and reaches N̄, so
+    // nothing follows it and its robots need not stop (the full model's plans arrive moving):
+    // solved to optimality, it is the full model's optimum. With every robot held at rest at the
+    // window's end, no_relay ended at 2.005833 against its optimum 2.002917.
+    let mut moving_at_the_end = 0;
+    for name in ["no_relay.toml", "one_relay_wall.toml", "three_relays.toml"] {
+        let s = scenario(name);
+        assert!(s.params.max_horizon <= RecedingOptions::default().window);
+        let out = receding(
+            &s,
+            RecedingOptions {
+                window_gap: 0.0,
+                ..patient()
+            },
+        );
+        assert_verified(name, &s, &out);
+        let summary = out.receding.as_ref().expect("a receding summary");
+        assert_eq!(summary.windows.len(), 1, "{name}: {summary:?}");
+        let optimum = expected_optimum(name);
+        let objective = out.objective.expect("an objective");
+        assert!(
+            (objective - optimum).abs() <= 1e-6 * optimum,
+            "{name}: {objective} against the optimum {optimum}"
+        );
+        let plan = out.plan.as_ref().expect("a plan");
+        if plan
+            .agents
+            .iter()
+            .any(|a| a.states.last().is_some_and(|st| st.speed > 1e-9))
+        {
+            moving_at_the_end += 1;
+        }
+    }
+    assert!(moving_at_the_end > 0, "no plan arrives moving");
+}
+
+#[test]
 fn a_mission_out_of_reach_ends_without_a_plan() {
     let s = scenario("unreachable_target.toml");
     let out = receding(&s, patient());

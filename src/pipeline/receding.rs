@@ -23,7 +23,10 @@
 //!
 //! # Recursive feasibility
 //!
-//! Every window ends with every robot at rest. Robots at rest keep whatever they had at their
+//! Every window ends with every robot at rest, except one that visits every remaining target and
+//! reaches step N̄: that window is the end of the plan (the plan is cut at N̄, or at its last
+//! visit when that comes later), so it may arrive moving as the full model's plans do, and
+//! nothing follows it that needs a terminal set. Robots at rest keep whatever they had at their
 //! last step for ever: the same positions (no collision, inside the region), the same headings
 //! (no heading increment), the same links, which stay in their cones with line of sight and no
 //! facing because nothing moved; the base never moves anyway. So "everyone stops" is always a
@@ -47,7 +50,8 @@
 //! (no proof that nothing better exists), the same window is solved again with twice the time, at
 //! most [`MAX_BOOST`] times per state; otherwise the same state is planned again with a
 //! window two steps longer, up to [`RecedingOptions::longest_window`]; then with the next best
-//! visiting order ([`RecedingOptions::orders`] in all) and the first window length again. When
+//! visiting order ([`RecedingOptions::orders`] in all) that orders the targets left differently
+//! from those already tried at this state, and the first window length again. When
 //! those are exhausted, or after [`RecedingOptions::max_windows`] windows, or when the plan
 //! cannot end by its step limit, the planner stops without a plan (and says why). Every window
 //! either commits at least one step or moves down this finite ladder, so the planner always ends.
@@ -552,6 +556,9 @@ pub(super) fn run_receding(
         ..RecedingSummary::default()
     };
     let mut order_index = 0;
+    // The visiting orders (of the targets left) whose ladder has been climbed at this state: a
+    // later order that agrees with one of them on the targets left is skipped.
+    let mut tried_here: Vec<Vec<usize>> = Vec::new();
     let mut window_len = ro.window;
     let mut stalled = 0usize;
     // Doublings of the window's time cap at the current state (see the module docs).
@@ -597,6 +604,10 @@ pub(super) fn run_receding(
             families,
             graph: &geo.graph,
             points: &geo.points,
+            // The plan has N̄ steps, or its last visit's when that comes later (see the module
+            // docs): a window reaching step N̄ that visits every target is cut at or before its
+            // end, so its robots need not stop.
+            ends_plan: s0 + steps >= nbar,
         };
         let started_s = start.elapsed().as_secs_f64();
         let window = match formulate_window(&request) {
@@ -674,6 +685,7 @@ pub(super) fn run_receding(
             (Some(plan), Some(made)) if made.leader_progress || (made.moved && stalled == 0) => {
                 stalled = if made.leader_progress { 0 } else { stalled + 1 };
                 boost = 0;
+                tried_here.clear();
                 committed.append(scenario, &plan, made.len);
                 committed.mark_visits(scenario, s0 + 1, s0 + made.len);
                 tail = window_tail(&plan, made.len);
@@ -705,8 +717,11 @@ pub(super) fn run_receding(
                     boost += 1;
                 } else if window_len + 2 <= ro.longest_window && window_len < limit - s0 {
                     window_len += 2;
-                } else if order_index + 1 < orders.len() {
-                    order_index += 1;
+                } else if let Some(next) = {
+                    tried_here.push(order.clone());
+                    next_untried_order(&orders, order_index, &left, &tried_here)
+                } {
+                    order_index = next;
                     window_len = ro.window;
                 } else {
                     break format!(
@@ -797,6 +812,25 @@ pub(super) fn run_receding(
     })
 }
 
+/// The first of `orders` after `current` that visits the targets `left` in an order not in
+/// `tried` (with one target left, or orders that differ only in visited targets, the next order
+/// would repeat a ladder already climbed).
+fn next_untried_order(
+    orders: &[Vec<usize>],
+    current: usize,
+    left: &[usize],
+    tried: &[Vec<usize>],
+) -> Option<usize> {
+    (current + 1..orders.len()).find(|&j| {
+        let order: Vec<usize> = orders[j]
+            .iter()
+            .copied()
+            .filter(|e| left.contains(e))
+            .collect();
+        !tried.contains(&order)
+    })
+}
+
 /// What committing a window would do.
 struct Made {
     /// Steps to commit.
@@ -864,4 +898,25 @@ fn window_tail(plan: &Plan, from: usize) -> (Vec<Vec<AgentState>>, Vec<Vec<Link>
         .collect();
     let links = plan.links.iter().skip(from).cloned().collect();
     (states, links)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::next_untried_order;
+
+    #[test]
+    fn an_order_that_repeats_a_tried_one_on_the_targets_left_is_skipped() {
+        let orders = vec![vec![0, 1, 2], vec![1, 0, 2], vec![0, 2, 1], vec![2, 1, 0]];
+        // Target 0 visited: [1, 2] was tried (as order 0); order 1 is [1, 2] again, order 2 is
+        // [2, 1], new.
+        let tried = vec![vec![1, 2]];
+        assert_eq!(next_untried_order(&orders, 0, &[1, 2], &tried), Some(2));
+        // With [2, 1] tried as well, order 3 ([2, 1]) repeats it: nothing is left.
+        let tried = vec![vec![1, 2], vec![2, 1]];
+        assert_eq!(next_untried_order(&orders, 2, &[1, 2], &tried), None);
+        // One target left: every order is the same.
+        assert_eq!(next_untried_order(&orders, 0, &[2], &[vec![2]]), None);
+        // Nothing tried yet at this state: the next order, whatever it is.
+        assert_eq!(next_untried_order(&orders, 1, &[0, 1, 2], &[]), Some(2));
+    }
 }

@@ -199,6 +199,9 @@ pub struct Variables {
     pub target: Vec<Vec<Option<VarId>>>,
     /// Mission horizon N.
     pub horizon: Option<VarId>,
+    /// A receding-horizon window's binary q_m, "the window visits every target it aims at"
+    /// (created by [`window::WindowTargets`]; `None` in every other formulation).
+    pub all_visited: Option<VarId>,
     /// |a|, `[i][k]` (cost auxiliaries; `None` for the static base).
     pub accel_abs: Vec<Vec<Option<VarId>>>,
     /// |Δψ̄|, `[i][k]` (cost auxiliaries; `None` where the heading cannot change).

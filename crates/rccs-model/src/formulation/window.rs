@@ -25,6 +25,12 @@
 //!   their last step for ever (nothing moves; a heading never changes), so the tail of a window
 //!   after its first steps, followed by standing still, is a feasible point of the next window
 //!   (it is what [`Window::standing_start`] encodes as its MIP start).
+//!   A window that reaches the plan's last step ([`WindowRequest::ends_plan`]) needs that
+//!   terminal set only when it leaves a target for later: a window that visits every target is
+//!   the end of the plan, and nothing follows it that the robots' speeds at its end could make
+//!   infeasible (the full model, likewise, lets the robots arrive moving). There the rows become
+//!   ξ_min·q_m ≤ ξ_i(H) ≤ ξ_max·q_m, with q_m = 1 exactly when every target is visited; a
+//!   standing point still satisfies them, so the MIP start above is unchanged.
 //!
 //! The terminal cost is linear. For each p < m the path from the leader's start (p = 0) or the
 //! p-th target (p ≥ 1) to the next target around the grown obstacles
@@ -258,9 +264,15 @@ impl WindowTargets {
     }
 }
 
-/// The family `rest_at_end`: every robot at rest at the window's last step.
+/// The family `rest_at_end`: every robot at rest at the window's last step, or, with
+/// `unless_all_visited`, only when the window leaves a target unvisited (see the
+/// [module docs](self)).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct RestAtEnd;
+pub struct RestAtEnd {
+    /// Relax the rows when the window visits every target (its q_m = 1): for a window that
+    /// reaches the plan's last step, whose end is then the plan's end.
+    pub unless_all_visited: bool,
+}
 
 /// Name of a column of `window_targets`.
 fn q_name(p: usize) -> String {
@@ -505,6 +517,7 @@ impl ConstraintFamily for WindowTargets {
         row.extend(total.iter().map(|&(x, c)| (x, -c)));
         b.add_row("west_def".to_string(), f, &row, 0.0, 0.0);
         v.horizon = Some(est);
+        v.all_visited = Some(q[m]);
         if let Ok(mut kept) = self.columns.lock() {
             *kept = columns;
         }
@@ -531,12 +544,56 @@ impl ConstraintFamily for RestAtEnd {
         let f = ctx.builder.family(self.name());
         let v = &*ctx.vars;
         let n = v.steps;
+        let finished = match (self.unless_all_visited, v.all_visited) {
+            (false, _) => None,
+            (true, Some(q)) => Some(q),
+            (true, None) => {
+                return Err(FormulationError::Options(
+                    "rest_at_end: relaxed when every target is visited, but no window_targets \
+                     family created the binary that says so"
+                        .into(),
+                ))
+            }
+        };
         for i in 0..v.n_agents {
             if i == ctx.scenario.base_index() {
                 continue;
             }
-            ctx.builder
-                .add_row(format!("rest_{i}"), f, &[(v.speed[i][n], 1.0)], 0.0, 0.0);
+            let speed = v.speed[i][n];
+            match finished {
+                None => {
+                    ctx.builder
+                        .add_row(format!("rest_{i}"), f, &[(speed, 1.0)], 0.0, 0.0);
+                }
+                Some(q) => {
+                    // ξ_min·q ≤ ξ(H) ≤ ξ_max·q: the variable's own bounds when q = 1, rest when 0.
+                    let (lo, hi) = ctx
+                        .builder
+                        .var(speed)
+                        .map_or((0.0, 0.0), |x| (x.lower, x.upper));
+                    if !(lo.is_finite() && hi.is_finite()) {
+                        return Err(FormulationError::Options(format!(
+                            "rest_at_end: the speed of agent {i} at step {n} has infinite bounds"
+                        )));
+                    }
+                    ctx.builder.add_row(
+                        format!("rest_{i}_hi"),
+                        f,
+                        &[(speed, 1.0), (q, -hi)],
+                        f64::NEG_INFINITY,
+                        0.0,
+                    );
+                    if lo < 0.0 {
+                        ctx.builder.add_row(
+                            format!("rest_{i}_lo"),
+                            f,
+                            &[(speed, 1.0), (q, -lo)],
+                            0.0,
+                            f64::INFINITY,
+                        );
+                    }
+                }
+            }
         }
         Ok(())
     }
@@ -583,6 +640,10 @@ pub struct WindowRequest<'a> {
     pub graph: &'a VisibilityGraph,
     /// The point aimed at in each of the mission's targets ([`target_point`]).
     pub points: &'a [Vec2],
+    /// The window reaches the plan's last step, so a window that visits every target is the end
+    /// of the plan and its robots need not stop ([`RestAtEnd::unless_all_visited`]). Set it only
+    /// when the plan is cut at or before the window's end.
+    pub ends_plan: bool,
 }
 
 /// A formulated window: the moved scenario, the speeds it starts with, its targets and its MILP.
@@ -634,7 +695,11 @@ pub fn formulate_window(request: &WindowRequest<'_>) -> Result<Window, Formulati
         .families
         .clone()
         .replace("targets", WindowTargets::new(cost.clone()))
-        .and_then(|set| set.with(RestAtEnd))
+        .and_then(|set| {
+            set.with(RestAtEnd {
+                unless_all_visited: r.ends_plan,
+            })
+        })
         .map_err(|e| FormulationError::Options(format!("window families: {e}")))?;
     let formulation = families.formulate_from(&scenario, r.options, &initial)?;
     Ok(Window {
@@ -772,7 +837,7 @@ mod tests {
             .collect()
     }
 
-    fn paper_window(targets: &[usize], steps: usize) -> (Scenario, Window) {
+    fn paper_window(targets: &[usize], steps: usize, ends_plan: bool) -> (Scenario, Window) {
         let s = Scenario::paper_4x3();
         let graph = leader_graph(&s);
         let points: Vec<Vec2> = s.targets.iter().map(|t| target_point(&s, t)).collect();
@@ -786,6 +851,7 @@ mod tests {
             families: &FamilySet::builtin(),
             graph: &graph,
             points: &points,
+            ends_plan,
         })
         .expect("the paper start formulates");
         (s, window)
@@ -796,7 +862,7 @@ mod tests {
         // Recursive feasibility starts here: the scenario's start, standing still with the
         // file-order chain, satisfies every row of the default (segment-safe, rotation-window)
         // families of a window, by the exact checker of the IR.
-        let (s, window) = paper_window(&[0, 1], 4);
+        let (s, window) = paper_window(&[0, 1], 4, false);
         let start = at_rest(&s);
         let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
         let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
@@ -816,11 +882,65 @@ mod tests {
     }
 
     #[test]
+    fn a_window_ending_the_plan_may_arrive_moving_only_when_it_visits_every_target() {
+        // Without `ends_plan` every robot stops at the window's end whatever it visits; with it,
+        // the leader may end moving exactly when q_m = 1 (every target visited), and standing
+        // still stays a feasible point (the MIP start of recursive feasibility).
+        let (s, resting) = paper_window(&[0, 1], 4, false);
+        let (_, ending) = paper_window(&[0, 1], 4, true);
+        let leader = s.leader_index();
+        let rest_rows_hold = |w: &Window, moving: bool, all_visited: bool| -> bool {
+            let start = at_rest(&s);
+            let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
+            let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
+            let mut x = w
+                .standing_start(&prefix, &[chain])
+                .expect("the standing start encodes");
+            let v = &w.formulation.vars;
+            if moving {
+                x[v.speed[leader][4].0] = s.params.speed_max;
+            }
+            let q = w.formulation.vars.all_visited.expect("a window has q_m");
+            x[q.0] = if all_visited { 1.0 } else { 0.0 };
+            let model = &w.formulation.model;
+            let family = model
+                .families()
+                .iter()
+                .position(|f| f == "rest_at_end")
+                .expect("the family exists");
+            let activity = model.row_activities(&x);
+            model
+                .rows()
+                .iter()
+                .zip(&activity)
+                .filter(|(r, _)| r.family.0 == family)
+                .all(|(r, &a)| a >= r.lower - 1e-9 && a <= r.upper + 1e-9)
+        };
+        for all_visited in [false, true] {
+            assert!(rest_rows_hold(&resting, false, all_visited));
+            assert!(!rest_rows_hold(&resting, true, all_visited));
+            assert!(rest_rows_hold(&ending, false, all_visited));
+        }
+        assert!(!rest_rows_hold(&ending, true, false));
+        assert!(rest_rows_hold(&ending, true, true));
+        // Standing still satisfies every row of the relaxed window too.
+        let start = at_rest(&s);
+        let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
+        let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
+        let x = ending
+            .standing_start(&prefix, &[chain])
+            .expect("the standing start encodes");
+        let tol = Tolerances::default();
+        let check = check_solution(&ending.formulation.model, &x, &tol);
+        assert!(check.is_feasible(&tol), "{check:?}");
+    }
+
+    #[test]
     fn the_terminal_cost_goes_around_the_grown_obstacle_in_the_way() {
         // From the leader's start (2.1, 2.2) the straight line to the second target (3.5, 2.5)
         // crosses obstacle 2 (x 2.6–2.9, y 1.7–3.0) grown by the body: the cost counts the path
         // around it, from its first corner on.
-        let (s, window) = paper_window(&[1], 4);
+        let (s, window) = paper_window(&[1], 4, false);
         let cost = &window.cost;
         let start = s.agents[s.leader_index()].position;
         let goal = target_point(&s, &s.targets[1]);
