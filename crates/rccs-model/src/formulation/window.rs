@@ -42,6 +42,14 @@
 //! line of the path's second segment (the side away from the start, where the second corner is in
 //! view): without it, a leader that reached the first corner inside the window would gain nothing
 //! by going on.
+//!
+//! The estimate also counts the steps the leader loses turning: Σ_g τ_p(g)·b(H, g) over its
+//! heading binaries at the window's end, with τ_p(g) the loss of [`turn_steps`] from heading g
+//! toward the leg's first segment (from the leader's start or the p-th target to w) at the
+//! scenario's largest heading steps. Without it a leader facing away from its path gains nothing
+//! in a window by turning toward it (the distance term sees positions only): where the turn must
+//! come before any progress, e.g. because the relays must turn with it, every short window's
+//! optimum was to stand still.
 
 use super::bigm::{add_indicator_ge, add_indicator_le, clean, Indicator};
 use super::targets::{possible_visit_steps_from, reach_by_step};
@@ -82,12 +90,63 @@ pub struct TerminalCost {
     pub restart_steps: f64,
     /// Unit vectors of the polyhedral norm.
     pub directions: Vec<Vec2>,
+    /// `turn_steps[p][g]`: steps the leader loses turning from heading g at the window's end
+    /// toward leg p's first direction ([`turn_steps`]); empty rows where the leg has no direction.
+    pub turn_steps: Vec<Vec<f64>>,
+}
+
+/// The steps a robot heading `heading` loses before it drives along `direction` when it turns at
+/// most `left` (radians, counter-clockwise) or `right` (clockwise) per step and each step drives
+/// one step length along its new heading: Σ_k (1 − max(0, cos φ_k)) with φ_k the misalignment
+/// left after k steps of turning (a step driven at more than 90° off is not driven at all, so it
+/// is lost whole). 0 when aligned; no loss is counted when the robot cannot turn that way.
+///
+/// ```
+/// use rccs_model::formulation::window::turn_steps;
+/// use std::f64::consts::PI;
+/// let rate = PI / 3.0; // 60° per step
+/// assert_eq!(turn_steps(0.0, 0.0, rate, rate), 0.0);
+/// assert_eq!(turn_steps(0.0, PI / 3.0, rate, rate), 0.0); // one turn, then aligned
+/// // 90° off: 30° still off after the first step, which drives cos 30° of its length.
+/// let quarter = turn_steps(0.0, PI / 2.0, rate, rate);
+/// assert!((quarter - (1.0 - (PI / 6.0).cos())).abs() < 1e-12);
+/// // Facing away: the first step drives 120° off (lost), the second 60° off (half lost).
+/// assert!((turn_steps(0.0, PI, rate, rate) - 1.5).abs() < 1e-12);
+/// ```
+pub fn turn_steps(heading: f64, direction: f64, left: f64, right: f64) -> f64 {
+    let tau = 2.0 * std::f64::consts::PI;
+    let mut off = (direction - heading).rem_euclid(tau);
+    if off > std::f64::consts::PI {
+        off -= tau;
+    }
+    let rate = if off >= 0.0 { left } else { right };
+    let mut off = off.abs();
+    if off < 1e-9 || rate <= 1e-9 {
+        return 0.0;
+    }
+    let mut lost = 0.0;
+    while off > 1e-9 {
+        off = (off - rate).max(0.0);
+        lost += 1.0 - off.cos().max(0.0);
+    }
+    lost
 }
 
 impl TerminalCost {
-    /// The cost (steps) of the leader ending at `r` with exactly `p < m` targets visited: the best
-    /// option whose region holds `r`, and which option that is.
-    pub fn value(&self, p: usize, r: Vec2) -> (f64, usize) {
+    /// The cost (steps) of the leader ending at `r` with heading index `heading` (no turning term
+    /// when `None`) and exactly `p < m` targets visited: the best option whose region holds `r`,
+    /// and which option that is.
+    pub fn value(&self, p: usize, r: Vec2, heading: Option<usize>) -> (f64, usize) {
+        let turn = heading
+            .and_then(|g| self.turn_steps.get(p).and_then(|t| t.get(g)))
+            .copied()
+            .unwrap_or(0.0);
+        let (cost, option) = self.distance_value(p, r);
+        (cost + turn, option)
+    }
+
+    /// [`TerminalCost::value`] without the turning term.
+    fn distance_value(&self, p: usize, r: Vec2) -> (f64, usize) {
         self.legs[p]
             .iter()
             .enumerate()
@@ -194,7 +253,7 @@ impl TerminalCost {
         for e in (0..m.saturating_sub(1)).rev() {
             tail[e] = tail[e + 1] + path_or_straight(graph, points[e], points[e + 1]).length;
         }
-        let legs = (0..m)
+        let legs: Vec<Vec<LegOption>> = (0..m)
             .map(|q| {
                 let from = if q == 0 { start } else { points[q - 1] };
                 let path = path_or_straight(graph, from, points[q]);
@@ -230,11 +289,35 @@ impl TerminalCost {
                 Vec2::new(clean(a.cos()), clean(a.sin()))
             })
             .collect();
+        // Leg q starts along the segment from its start to its first waypoint.
+        let turn_steps = legs
+            .iter()
+            .enumerate()
+            .map(|(q, options)| {
+                let from = if q == 0 { start } else { points[q - 1] };
+                let d = options[0].waypoint - from;
+                if d.norm() < 1e-9 {
+                    return Vec::new();
+                }
+                let direction = d.y.atan2(d.x);
+                (0..p.orientations)
+                    .map(|g| {
+                        turn_steps(
+                            window.heading_angle(g),
+                            direction,
+                            p.heading_step_max,
+                            -p.heading_step_min,
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
         TerminalCost {
             legs,
             step_length: p.speed_max * p.sampling_period,
             restart_steps: restart_steps(window),
             directions,
+            turn_steps,
         }
     }
 }
@@ -348,13 +431,13 @@ impl ConstraintFamily for WindowTargets {
             out.set(id, nw);
         }
         let leader = plan.agents.len().saturating_sub(1);
-        let r = plan
-            .state(leader, n)
-            .map_or(Vec2::zeros(), |s| Vec2::new(s.position[0], s.position[1]));
+        let last = plan.state(leader, n);
+        let r = last.map_or(Vec2::zeros(), |s| Vec2::new(s.position[0], s.position[1]));
+        let heading = last.map(|s| s.heading_index);
         let mut active = 0.0;
         for q in 0..m {
             let (value, option) = if q == p {
-                self.cost.value(q, r)
+                self.cost.value(q, r, heading)
             } else {
                 (0.0, 0)
             };
@@ -447,6 +530,8 @@ impl ConstraintFamily for WindowTargets {
         ];
         let step = self.cost.step_length;
         let (rx, ry) = (v.rx[leader][n], v.ry[leader][n]);
+        // The leader's heading binaries at the window's end, for the turning term.
+        let heading_end: Vec<VarId> = v.heading[leader][n].clone();
         let mut total = vec![(nw, 1.0)];
         let mut largest: f64 = 0.0;
         let mut columns = WindowColumns {
@@ -456,6 +541,14 @@ impl ConstraintFamily for WindowTargets {
             s: Vec::new(),
         };
         for (p, options) in self.cost.legs.iter().enumerate() {
+            let turn: &[f64] = self
+                .cost
+                .turn_steps
+                .get(p)
+                .map(Vec::as_slice)
+                .filter(|t| t.len() == heading_end.len())
+                .unwrap_or(&[]);
+            let turn_max = turn.iter().copied().fold(0.0, f64::max);
             let cmax = options
                 .iter()
                 .map(|o| {
@@ -463,7 +556,7 @@ impl ConstraintFamily for WindowTargets {
                         .iter()
                         .map(|c| (c - o.waypoint).norm())
                         .fold(0.0, f64::max);
-                    (far + o.remaining) / step + self.cost.restart_steps
+                    (far + o.remaining) / step + self.cost.restart_steps + turn_max
                 })
                 .fold(0.0, f64::max);
             largest = largest.max(cmax);
@@ -482,10 +575,17 @@ impl ConstraintFamily for WindowTargets {
                     });
                 }
                 for (g, u) in self.cost.directions.iter().enumerate() {
-                    let terms: Vec<_> = [(c, 1.0), (rx, -u.x / step), (ry, -u.y / step)]
+                    let mut terms: Vec<_> = [(c, 1.0), (rx, -u.x / step), (ry, -u.y / step)]
                         .into_iter()
                         .filter(|t| t.1 != 0.0)
                         .collect();
+                    terms.extend(
+                        heading_end
+                            .iter()
+                            .zip(turn)
+                            .filter(|(_, &t)| t > 0.0)
+                            .map(|(&b, &t)| (b, -t)),
+                    );
                     let rhs = (o.remaining - u.dot(&o.waypoint)) / step + self.cost.restart_steps;
                     add_indicator_ge(b, format!("wcost_{p}_{oi}_{g}"), f, &terms, rhs, &ind)?;
                 }
@@ -936,6 +1036,40 @@ mod tests {
     }
 
     #[test]
+    fn the_terminal_cost_counts_the_turn_toward_the_path() {
+        // From the paper's start: the heading nearest the path's first segment loses nothing,
+        // the one facing away at least a step, and the estimate adds the loss of the heading the
+        // leader ends with to the distance term.
+        let (s, window) = paper_window(&[0, 1], 4, false);
+        let cost = &window.cost;
+        let n = s.params.orientations;
+        let turn = &cost.turn_steps[0];
+        assert_eq!(turn.len(), n);
+        let start = s.agents[s.leader_index()].position;
+        let d = cost.legs[0][0].waypoint - start;
+        let direction = d.y.atan2(d.x);
+        let off = |g: usize| {
+            let a = (s.heading_angle(g) - direction).rem_euclid(std::f64::consts::TAU);
+            a.min(std::f64::consts::TAU - a)
+        };
+        let toward = (0..n).min_by(|&a, &b| off(a).total_cmp(&off(b))).unwrap();
+        let away = (0..n).max_by(|&a, &b| off(a).total_cmp(&off(b))).unwrap();
+        assert!(turn[toward] < 0.01, "{turn:?}");
+        assert!(turn[away] >= 1.0, "{turn:?}");
+        // The loss grows with the misalignment.
+        for a in 0..n {
+            for b in 0..n {
+                if off(a) < off(b) - 1e-9 {
+                    assert!(turn[a] <= turn[b] + 1e-12, "{a} {b}: {turn:?}");
+                }
+            }
+        }
+        let (distance, _) = cost.value(0, start, None);
+        let (facing_away, _) = cost.value(0, start, Some(away));
+        assert!((facing_away - distance - turn[away]).abs() < 1e-12);
+    }
+
+    #[test]
     fn the_terminal_cost_goes_around_the_grown_obstacle_in_the_way() {
         // From the leader's start (2.1, 2.2) the straight line to the second target (3.5, 2.5)
         // crosses obstacle 2 (x 2.6–2.9, y 1.7–3.0) grown by the body: the cost counts the path
@@ -954,7 +1088,7 @@ mod tests {
         let straight = (goal - start).norm();
         let around = (corner - start).norm() + cost.legs[0][0].remaining;
         assert!(around > straight + 0.05, "{around} vs {straight}");
-        let (value, _) = cost.value(0, start);
+        let (value, _) = cost.value(0, start, None);
         let steps = straight / cost.step_length + cost.restart_steps;
         assert!(value > steps, "{value} vs the straight line's {steps}");
     }
