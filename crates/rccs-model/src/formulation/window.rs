@@ -957,21 +957,30 @@ mod tests {
         (s, window)
     }
 
+    /// The scenario's start standing still with the file-order chain, encoded for `window`.
+    fn standing_point(s: &Scenario, window: &Window) -> Vec<f64> {
+        let prefix: Vec<Vec<AgentState>> = at_rest(s).into_iter().map(|a| vec![a]).collect();
+        let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
+        window
+            .standing_start(&prefix, &[chain])
+            .expect("the standing start encodes")
+    }
+
+    /// `x` satisfies every row of `window` by the IR's exact checker.
+    fn assert_feasible(window: &Window, x: &[f64]) {
+        let tol = Tolerances::default();
+        let check = check_solution(&window.formulation.model, x, &tol);
+        assert!(check.is_feasible(&tol), "{check:?}");
+    }
+
     #[test]
     fn standing_still_is_a_feasible_point_of_the_first_window() {
         // Recursive feasibility starts here: the scenario's start, standing still with the
         // file-order chain, satisfies every row of the default (segment-safe, rotation-window)
         // families of a window, by the exact checker of the IR.
         let (s, window) = paper_window(&[0, 1], 4, false);
-        let start = at_rest(&s);
-        let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
-        let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
-        let x = window
-            .standing_start(&prefix, &[chain])
-            .expect("the standing start encodes");
-        let tol = Tolerances::default();
-        let check = check_solution(&window.formulation.model, &x, &tol);
-        assert!(check.is_feasible(&tol), "{check:?}");
+        let x = standing_point(&s, &window);
+        assert_feasible(&window, &x);
         // Nobody moves in the decoded plan, no target is visited, and every robot ends at rest.
         let plan = window.decode(&x);
         assert_eq!(plan.target_visits, vec![5, 5]);
@@ -990,12 +999,7 @@ mod tests {
         let (_, ending) = paper_window(&[0, 1], 4, true);
         let leader = s.leader_index();
         let rest_rows_hold = |w: &Window, moving: bool, all_visited: bool| -> bool {
-            let start = at_rest(&s);
-            let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
-            let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
-            let mut x = w
-                .standing_start(&prefix, &[chain])
-                .expect("the standing start encodes");
+            let mut x = standing_point(&s, w);
             let v = &w.formulation.vars;
             if moving {
                 x[v.speed[leader][4].0] = s.params.speed_max;
@@ -1024,15 +1028,7 @@ mod tests {
         assert!(!rest_rows_hold(&ending, true, false));
         assert!(rest_rows_hold(&ending, true, true));
         // Standing still satisfies every row of the relaxed window too.
-        let start = at_rest(&s);
-        let prefix: Vec<Vec<AgentState>> = start.into_iter().map(|a| vec![a]).collect();
-        let chain: Vec<Link> = (1..s.n_agents()).map(|j| Link::new(j - 1, j)).collect();
-        let x = ending
-            .standing_start(&prefix, &[chain])
-            .expect("the standing start encodes");
-        let tol = Tolerances::default();
-        let check = check_solution(&ending.formulation.model, &x, &tol);
-        assert!(check.is_feasible(&tol), "{check:?}");
+        assert_feasible(&ending, &standing_point(&s, &ending));
     }
 
     #[test]
