@@ -844,10 +844,8 @@ pub(super) fn run_horizon_of(
         // With a second core (and no node budget, which a race would share unpredictably) the
         // fixed-chain restriction races the receding planner for the first plan.
         // The side runs on the first-plan backend: its traits decide.
-        let zero_objective_helps = match options.distinct_first_plan_backend() {
-            Some(kind) => kind.backend().zero_objective_speeds_feasibility(),
-            None => backend.zero_objective_speeds_feasibility(),
-        };
+        let zero_objective_helps =
+            options.first_plan_zero_objective_helps(backend.zero_objective_speeds_feasibility());
         let side = side_spec(options, zero_objective_helps, end_share);
         let side_model = match &restricted {
             Some(_) if options.workers < 2 || options.node_limit.is_some() => None,

@@ -325,6 +325,16 @@ impl PipelineOptions {
         self.first_plan_backend.filter(|k| *k != self.backend)
     }
 
+    /// Whether the first-plan phases find their plan sooner with a zero objective: the trait of
+    /// the first-plan backend when it is not the backend, else `backend_trait` (the trait of the
+    /// backend the pipeline was handed).
+    pub(super) fn first_plan_zero_objective_helps(&self, backend_trait: bool) -> bool {
+        self.distinct_first_plan_backend()
+            .map_or(backend_trait, |kind| {
+                kind.backend().zero_objective_speeds_feasibility()
+            })
+    }
+
     /// These options with the first-plan backend as the backend (for a first-plan phase).
     pub(super) fn for_first_plan(&self) -> PipelineOptions {
         PipelineOptions {

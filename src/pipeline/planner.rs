@@ -410,10 +410,8 @@ impl PhasePlan {
             _ => {}
         }
         // The feasibility phase runs on the first-plan backend: its traits decide.
-        let zero_objective_helps = match options.distinct_first_plan_backend() {
-            Some(kind) => kind.backend().zero_objective_speeds_feasibility(),
-            None => traits.zero_objective_speeds_feasibility,
-        };
+        let zero_objective_helps =
+            options.first_plan_zero_objective_helps(traits.zero_objective_speeds_feasibility);
         let feasibility_first = matches!(
             options.strategy,
             Strategy::FeasibilityFirst | Strategy::ProbeFirst | Strategy::RecedingFirst

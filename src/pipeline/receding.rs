@@ -586,11 +586,7 @@ pub(super) fn run_receding(
         if now >= deadline {
             break "time limit".into();
         }
-        let order: Vec<usize> = orders[order_index]
-            .iter()
-            .copied()
-            .filter(|e| left.contains(e))
-            .collect();
+        let order = order_of_left(&orders[order_index], &left);
         let first_states = committed.last_states();
         // A window never runs past the step limit: near the end it shrinks to the steps left,
         // and the last window is the rest of the mission.
@@ -821,14 +817,12 @@ fn next_untried_order(
     left: &[usize],
     tried: &[Vec<usize>],
 ) -> Option<usize> {
-    (current + 1..orders.len()).find(|&j| {
-        let order: Vec<usize> = orders[j]
-            .iter()
-            .copied()
-            .filter(|e| left.contains(e))
-            .collect();
-        !tried.contains(&order)
-    })
+    (current + 1..orders.len()).find(|&j| !tried.contains(&order_of_left(&orders[j], left)))
+}
+
+/// `order` without the targets visited: the targets `left`, in `order`'s order.
+fn order_of_left(order: &[usize], left: &[usize]) -> Vec<usize> {
+    order.iter().copied().filter(|e| left.contains(e)).collect()
 }
 
 /// What committing a window would do.

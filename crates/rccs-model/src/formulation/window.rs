@@ -253,7 +253,8 @@ impl TerminalCost {
         for e in (0..m.saturating_sub(1)).rev() {
             tail[e] = tail[e + 1] + path_or_straight(graph, points[e], points[e + 1]).length;
         }
-        let legs: Vec<Vec<LegOption>> = (0..m)
+        // Leg q's options, and the leader's turning loss per heading toward its first segment.
+        let (legs, turn_steps): (Vec<Vec<LegOption>>, Vec<Vec<f64>>) = (0..m)
             .map(|q| {
                 let from = if q == 0 { start } else { points[q - 1] };
                 let path = path_or_straight(graph, from, points[q]);
@@ -280,36 +281,29 @@ impl TerminalCost {
                         });
                     }
                 }
-                options
+                let d = options[0].waypoint - from;
+                let turn = if d.norm() < 1e-9 {
+                    Vec::new()
+                } else {
+                    let direction = d.y.atan2(d.x);
+                    (0..p.orientations)
+                        .map(|g| {
+                            turn_steps(
+                                window.heading_angle(g),
+                                direction,
+                                p.heading_step_max,
+                                -p.heading_step_min,
+                            )
+                        })
+                        .collect()
+                };
+                (options, turn)
             })
-            .collect();
+            .unzip();
         let directions = (0..NORM_DIRECTIONS)
             .map(|g| {
                 let a = 2.0 * std::f64::consts::PI * g as f64 / NORM_DIRECTIONS as f64;
                 Vec2::new(clean(a.cos()), clean(a.sin()))
-            })
-            .collect();
-        // Leg q starts along the segment from its start to its first waypoint.
-        let turn_steps = legs
-            .iter()
-            .enumerate()
-            .map(|(q, options)| {
-                let from = if q == 0 { start } else { points[q - 1] };
-                let d = options[0].waypoint - from;
-                if d.norm() < 1e-9 {
-                    return Vec::new();
-                }
-                let direction = d.y.atan2(d.x);
-                (0..p.orientations)
-                    .map(|g| {
-                        turn_steps(
-                            window.heading_angle(g),
-                            direction,
-                            p.heading_step_max,
-                            -p.heading_step_min,
-                        )
-                    })
-                    .collect()
             })
             .collect();
         TerminalCost {
