@@ -153,32 +153,38 @@ fn usage_errors_exit_2() {
         expect_code(&o, 2, &format!("rccs {}", args.join(" ")));
         assert!(!stderr(&o).is_empty(), "{args:?}: no message");
     }
-    let o = rccs(&["plan", wall, "--probe-share", "1"]);
-    expect_code(&o, 2, "rccs plan --probe-share 1");
-    assert!(stderr(&o).contains("--probe-share must lie in (0, 1)"));
-    let o = rccs(&["plan", wall, "--restricted-share", "0"]);
-    expect_code(&o, 2, "rccs plan --restricted-share 0");
-    assert!(stderr(&o).contains("--restricted-share must lie in (0, 1)"));
-    let o = rccs(&["plan", wall, "--decomposition", "loose"]);
-    expect_code(&o, 2, "rccs plan --decomposition loose");
-    let err = stderr(&o);
-    assert!(
-        err.contains("--decomposition") && err.contains("expected tight or requested"),
-        "{err}"
-    );
-    let o = rccs(&["plan", wall, "--backend", "gurobi"]);
-    let err = stderr(&o);
-    assert!(
-        err.contains("unknown backend 'gurobi'") && err.contains("this build has"),
-        "{err}"
-    );
-    let o = rccs(&["plan", wall, "--first-plan-backend", "gurobi"]);
-    expect_code(&o, 2, "rccs plan --first-plan-backend gurobi");
-    let err = stderr(&o);
-    assert!(
-        err.contains("--first-plan-backend") && err.contains("unknown backend 'gurobi'"),
-        "{err}"
-    );
+    // Messages that name the offending option (and, for backends, what the build has).
+    let named: [(&[&str], &[&str]); 5] = [
+        (
+            &["--probe-share", "1"],
+            &["--probe-share must lie in (0, 1)"],
+        ),
+        (
+            &["--restricted-share", "0"],
+            &["--restricted-share must lie in (0, 1)"],
+        ),
+        (
+            &["--decomposition", "loose"],
+            &["--decomposition", "expected tight or requested"],
+        ),
+        (
+            &["--backend", "gurobi"],
+            &["unknown backend 'gurobi'", "this build has"],
+        ),
+        (
+            &["--first-plan-backend", "gurobi"],
+            &["--first-plan-backend", "unknown backend 'gurobi'"],
+        ),
+    ];
+    for (flags, needles) in named {
+        let args: Vec<&str> = ["plan", wall].iter().chain(flags).copied().collect();
+        let o = rccs(&args);
+        expect_code(&o, 2, &format!("rccs {}", args.join(" ")));
+        let err = stderr(&o);
+        for needle in needles {
+            assert!(err.contains(needle), "{args:?}: {needle:?} not in {err}");
+        }
+    }
 }
 
 #[test]
