@@ -328,3 +328,51 @@ fn the_first_plan_race_ends_with_a_verified_plan_and_both_phases_recorded() {
     // Never below the proven optimum.
     assert!(obj >= expected_optimum("paper_4x3.toml") - 1e-6, "{obj}");
 }
+
+#[test]
+fn past_two_windows_the_fixed_chain_receding_planner_races() {
+    // one_relay_wall with N̄ = 10 > 2H = 8: the side of the first-plan race is the receding
+    // planner on the restriction's encodings, not the whole restriction. Both planners are
+    // recorded (the free one first); whichever wins, its plan is verified, the outcome keeps the
+    // windows of the one with the plan, and the loser ends when the winner has its plan.
+    let s = scenario("one_relay_wall.toml").with_max_horizon(10);
+    let options = PipelineOptions {
+        backend: BackendKind::Highs,
+        time_limit: Duration::from_secs(120),
+        strategy: Strategy::RecedingFirst,
+        probe_max_binaries: 0,
+        receding: patient(),
+        workers: 2,
+        ..PipelineOptions::default()
+    };
+    let out = run_pipeline(&s, &options, &mut ()).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = out.phases.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(
+        &names[..2],
+        ["receding", "receding-fixed-chain"],
+        "{names:?}"
+    );
+    let winner = out.phases[..2]
+        .iter()
+        .find(|p| p.verified == Some(true))
+        .unwrap_or_else(|| panic!("neither planner has a verified plan: {names:?}"));
+    let summary = out.receding.as_ref().expect("a receding summary");
+    assert_eq!(summary.phase, winner.name);
+    assert_eq!(summary.ended, "plan");
+    assert!(out.stop_reason.is_none(), "{:?}", out.stop_reason);
+    assert!(
+        names[2..].iter().all(|n| n.starts_with("horizon-")),
+        "{names:?}"
+    );
+    // The pipeline's plan (the race's, or a better one of the decomposition) passes the
+    // verifier run again here.
+    let plan = out.plan.as_ref().expect("a plan");
+    let report = verify_plan(&s, plan, &VerifyOptions::default());
+    assert!(report.is_valid(), "{report}");
+    if let Some(bound) = out.bound {
+        assert!(
+            bound <= plan.objective + 1e-9,
+            "bound {bound} above the plan"
+        );
+    }
+}

@@ -52,7 +52,7 @@
 use super::observer::{MissionBound, PipelineObserver};
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
-use super::race::{race_first_plan, side_spec};
+use super::race::{race_first_plan, receding_side_spec, side_spec, RaceSide};
 use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
@@ -841,29 +841,42 @@ pub(super) fn run_horizon_of(
             max_binaries: None,
             min_binaries: None,
         };
-        // With a second core (and no node budget, which a race would share unpredictably) the
-        // fixed-chain restriction races the receding planner for the first plan.
-        // The side runs on the first-plan backend: its traits decide.
+        // With a second core (and no node budget, which a race would share unpredictably) a
+        // fixed-chain search races the receding planner for the first plan (`pipeline::race`):
+        // the whole restriction on a mission of at most two windows, else the fixed-chain
+        // receding planner. The side runs on the first-plan backend: its traits decide.
+        let racing = restricted.is_some() && options.workers >= 2 && options.node_limit.is_none();
         let zero_objective_helps =
             options.first_plan_zero_objective_helps(backend.zero_objective_speeds_feasibility());
-        let side = side_spec(options, zero_objective_helps, end_share);
+        let whole = side_spec(options, zero_objective_helps, end_share);
         let side_model = match &restricted {
-            Some(_) if options.workers < 2 || options.node_limit.is_some() => None,
-            Some(r) if r.options == side.formulation => Some(std::borrow::Cow::Borrowed(r)),
-            Some(_) => match formulate(scenario, &side.formulation) {
+            Some(_) if !racing || !RaceSide::whole_restriction(scenario, options) => None,
+            Some(r) if r.options == whole.formulation => Some(std::borrow::Cow::Borrowed(r)),
+            Some(_) => match formulate(scenario, &whole.formulation) {
                 Ok(f) => Some(std::borrow::Cow::Owned(f)),
                 Err(FormulationError::InitialDataRejected(_)) => None,
                 Err(e) => return Err(e.into()),
             },
             None => None,
         };
-        let stopped = match &side_model {
-            Some(r) => race_first_plan(
+        let side = match &side_model {
+            Some(model) => Some(RaceSide::Restriction {
+                spec: whole,
+                model: model.as_ref(),
+            }),
+            None if racing && !RaceSide::whole_restriction(scenario, options) => {
+                Some(RaceSide::Receding {
+                    spec: receding_side_spec(options, end_share),
+                })
+            }
+            None => None,
+        };
+        let stopped = match &side {
+            Some(side) => race_first_plan(
                 scenario,
                 options,
                 &spec,
-                &side,
-                r,
+                side,
                 backend,
                 observer,
                 &mut tracker,

@@ -72,7 +72,9 @@
 //! - [`observer`]: [`PipelineObserver`], and the adapter from one phase's solver events to it;
 //! - [`horizon`]: strategy `horizon`, the decomposition by the mission horizon N and its proof.
 //! - `race`: the first-plan race of `receding_first` on large models (the receding planner and
-//!   the fixed-chain restriction side by side, the first verified plan stopping the other).
+//!   a fixed-chain search side by side: the whole restriction on missions of at most two
+//!   windows, else the receding planner on fixed-chain windows; the first verified plan stops
+//!   the other).
 //!
 //! A new strategy that is a sequence of phases over the scenario is a [`Strategy`] variant and a
 //! branch of [`planner::PhasePlan::new`]. One that changes the problem it solves (a receding

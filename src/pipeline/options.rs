@@ -201,7 +201,8 @@ pub struct PipelineOptions {
     pub backend: BackendKind,
     /// The backend of the phases that only look for a first plan: the zero-objective
     /// restriction ([`PhaseKind::Feasibility`](super::planner::PhaseKind::Feasibility)) and the
-    /// fixed-chain side of the first-plan race (`--first-plan-backend`). `None` (default): the
+    /// fixed-chain side of the first-plan race (the restriction or the fixed-chain receding
+    /// planner, `--first-plan-backend`). `None` (default): the
     /// [`PipelineOptions::backend`]. With HiGHS here, a backend that finds no first plan of a
     /// large mission on its own (CBC, bnb on the paper mission) gets HiGHS's first plan, verified,
     /// as its MIP start, and every later phase, bound and gap is still its own; the report names

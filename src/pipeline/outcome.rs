@@ -318,7 +318,9 @@ pub struct PlanOutcome {
     /// report (not serialised; [`PlanOutcome::violations`] lists its violations).
     #[serde(skip)]
     pub rejected: Option<(Plan, VerifyReport)>,
-    /// The receding-horizon phase's windows, when the strategy ran it.
+    /// The receding-horizon phase's windows, when the strategy ran it (with two receding
+    /// planners in the first-plan race, those of the one that found the plan; its
+    /// [`RecedingSummary::phase`] names it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub receding: Option<RecedingSummary>,
 }

@@ -71,13 +71,17 @@ pub enum PhaseKind {
     /// The receding-horizon planner ([`super::receding`]): windows of the requested formulation's
     /// families, not one model.
     Receding,
+    /// The receding-horizon planner on the restriction's encodings (fixed chain): the second
+    /// entrant of the first-plan race on missions longer than two windows ([`super::race`]).
+    RecedingRestricted,
 }
 
 impl PhaseKind {
     /// Every kind, in pipeline order.
-    pub const ALL: [PhaseKind; 11] = [
+    pub const ALL: [PhaseKind; 12] = [
         PhaseKind::Probe,
         PhaseKind::Receding,
+        PhaseKind::RecedingRestricted,
         PhaseKind::Feasibility,
         PhaseKind::Restricted,
         PhaseKind::Full,
@@ -103,6 +107,7 @@ impl PhaseKind {
             PhaseKind::HorizonRestrictedFeasibility => "horizon-fixed-chain-feasibility",
             PhaseKind::HorizonRestricted => "horizon-fixed-chain",
             PhaseKind::Receding => "receding",
+            PhaseKind::RecedingRestricted => "receding-fixed-chain",
         }
     }
 
@@ -135,6 +140,7 @@ impl PhaseKind {
             PhaseKind::Probe
             | PhaseKind::Feasibility
             | PhaseKind::Receding
+            | PhaseKind::RecedingRestricted
             | PhaseKind::HorizonFeasibility
             | PhaseKind::HorizonRestrictedFeasibility => MipStartRule::None,
         }
@@ -484,11 +490,14 @@ pub fn next_after(kind: PhaseKind, status: SolveStatus, gave_up: bool) -> Next {
             }
         }
         PhaseKind::Feasibility if status == SolveStatus::Infeasible => Next::SkipRestricted,
-        PhaseKind::Receding if status == SolveStatus::Feasible => Next::SkipRestricted,
+        PhaseKind::Receding | PhaseKind::RecedingRestricted if status == SolveStatus::Feasible => {
+            Next::SkipRestricted
+        }
         PhaseKind::Feasibility
         | PhaseKind::Restricted
         | PhaseKind::Full
         | PhaseKind::Receding
+        | PhaseKind::RecedingRestricted
         | PhaseKind::HorizonFeasibility
         | PhaseKind::HorizonEffort
         | PhaseKind::HorizonSchedules
@@ -591,6 +600,16 @@ mod tests {
             next_after(PhaseKind::Receding, SolveStatus::NoSolution, false),
             Next::Continue
         );
+        // So does one of the fixed-chain receding planner (the race's side), which, like the
+        // receding phase, starts from no plan and solves windows rather than one model.
+        let side = PhaseKind::RecedingRestricted;
+        assert_eq!(side.name(), "receding-fixed-chain");
+        assert_eq!(
+            next_after(side, SolveStatus::Feasible, false),
+            Next::SkipRestricted
+        );
+        assert_eq!(side.mip_start(), MipStartRule::None);
+        assert!(!side.solves_full_model() && !side.zero_objective());
     }
 
     #[test]

@@ -1,32 +1,46 @@
-//! The first-plan race of `receding_first` on large models: the receding-horizon planner and the
-//! fixed-chain restriction side by side on two cores, the first verified plan ending both.
+//! The first-plan race of `receding_first` on large models: the receding-horizon planner and a
+//! second first-plan search side by side on two cores, the first verified plan ending both.
 //!
 //! The receding planner needs no big model and finds good plans when the mission leaves it room,
 //! but it cannot find one when the scenario's N̄ is (nearly) the least horizon a plan needs: its
 //! windows see a few steps ahead, and a plan that must be optimal in its step count is what they
 //! cannot promise (on the paper mission, N̄ = N* = 8, every receding run ends without a plan).
-//! The fixed-chain restriction of the whole model with a zero objective
-//! ([`PhaseKind::Feasibility`], as in strategy `feasibility_first`; its plans are plans of the
-//! mission) finds a plan there in seconds. Neither is known to win in advance, so both run: the
-//! receding planner on the calling thread with the pipeline's backend, the restriction on a
-//! second thread with a backend of its own ([`PipelineOptions::first_plan_kind`]). The first verified
-//! plan stops the other (a backend that honours stop requests ends at once), and both phases are
-//! recorded, in that order, with what they found.
+//! What runs beside it ([`RaceSide`]) depends on the mission's length:
+//!
+//! - **At most two windows long** (N̄ ≤ 2H, [`RaceSide::for_mission`]): the fixed-chain
+//!   restriction of the whole model with a zero objective ([`PhaseKind::Feasibility`], as in
+//!   strategy `feasibility_first`; its plans are plans of the mission). Such a model is not much
+//!   larger than two windows, and it finds the paper mission's plan in seconds.
+//! - **Longer**: the receding planner again, on the restriction's encodings (fixed chain, faces,
+//!   adjacency: [`PhaseKind::RecedingRestricted`]). The whole restriction of a long mission finds
+//!   nothing in time (no plan within 30 s on any of the 24 `scaling-30s` missions, 1198 to 10849
+//!   binaries), while fixed-chain windows are smaller and easier than free-chain ones: where the
+//!   free planner's windows cannot improve on standing still before their time cap, the
+//!   fixed-chain planner often gets through (measured in `docs/measurements.md`). Every window
+//!   of either planner starts from a state whose chain is its own (the fixed planner's is the
+//!   file order from the start on), so both plans are plans of the mission.
+//!
+//! Neither entrant is known to win in advance, so both run: the receding planner on the calling
+//! thread with the pipeline's backend, the side on a second thread with a backend of its own
+//! ([`PipelineOptions::first_plan_kind`]). The first verified plan stops the other (a backend
+//! that honours stop requests ends at once); an entrant that ends without a plan leaves the other
+//! running until its own end. Both phases are recorded, in that order, with what they found.
 //!
 //! On a backend whose search gains nothing from a zero objective
 //! ([`rccs_backends::Backend::zero_objective_speeds_feasibility`] false: bnb) the restriction runs
 //! with its objective and ends at its first plan ([`PhaseKind::Restricted`] with a zero soft
 //! share).
 //!
-//! The restriction's events reach the pipeline's observer from the calling thread (its phase
-//! start and its verified plans, passed through a channel and handed on whenever the receding
-//! planner's solver polls for a stop); a user's stop request ends both.
+//! The side's events reach the pipeline's observer from the calling thread (its phase start and
+//! its verified plans, passed through a channel and handed on whenever the receding planner's
+//! solver polls for a stop, and while the calling thread waits for the side); a user's stop
+//! request ends both.
 
 use super::observer::PipelineObserver;
 use super::outcome::StopReason;
 use super::planner::{Budget, PhaseKind, PhaseSolver, PhaseSpec};
 use super::receding;
-use super::runner::{run_phase, Tracker};
+use super::runner::{run_phase, PhaseRun, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{Backend, SolveEvent};
 use rccs_model::formulation::{DynamicsEncoding, FamilySet, Formulation, FormulationOptions};
@@ -125,7 +139,40 @@ impl PipelineObserver for RaceObserver<'_> {
     }
 }
 
-/// The side phase of the race: the restriction with a zero objective where that speeds the
+/// What races the receding planner for the first plan (see the module docs).
+pub(super) enum RaceSide<'a> {
+    /// The restriction of the whole model, phase `spec` on the model `model` (built with
+    /// `spec`'s formulation).
+    Restriction {
+        /// The phase.
+        spec: PhaseSpec,
+        /// Its model.
+        model: &'a Formulation,
+    },
+    /// The receding planner with `spec`'s formulation (the restriction's encodings).
+    Receding {
+        /// The phase ([`PhaseKind::RecedingRestricted`]).
+        spec: PhaseSpec,
+    },
+}
+
+impl RaceSide<'_> {
+    /// Whether the side of `scenario`'s race is the whole restriction (N̄ ≤ 2H, H the receding
+    /// window; the paper mission's N̄ = 8 with the default H = 4) rather than the fixed-chain
+    /// receding planner.
+    pub(super) fn whole_restriction(scenario: &Scenario, options: &PipelineOptions) -> bool {
+        scenario.params.max_horizon <= 2 * options.receding.window
+    }
+
+    /// The side's phase.
+    fn spec(&self) -> &PhaseSpec {
+        match self {
+            RaceSide::Restriction { spec, .. } | RaceSide::Receding { spec } => spec,
+        }
+    }
+}
+
+/// The whole restriction's phase in the race: with a zero objective where that speeds the
 /// backend's first plan, else with its objective, ending at its first plan; either until
 /// `end_share` of the limit. Its dynamics are the indicator rows whatever the requested encoding:
 /// the hull's extra columns find the first plan later (4.8 s against 1.4–1.8 s on the paper
@@ -159,17 +206,40 @@ pub(super) fn side_spec(
     }
 }
 
-/// Runs the receding phase `receding_spec` and the restriction's phase `side_spec` (on
-/// `restricted`, its formulation) side by side, until the first verified plan or the receding
-/// phase's end (see the module docs), and records both in `tracker`. Returns whether the user
-/// stopped the run (the stop reason is then set).
+/// The fixed-chain receding planner's phase in the race, until `end_share` of the limit: the
+/// requested formulation with the restriction's chain, line-of-sight and heading encodings.
+pub(super) fn receding_side_spec(options: &PipelineOptions, end_share: f64) -> PhaseSpec {
+    let kind = PhaseKind::RecedingRestricted;
+    PhaseSpec {
+        kind,
+        formulation: super::planner::restricted_formulation(&options.formulation),
+        budget: Budget::Shares {
+            end_share,
+            soft_share: 0.0,
+        },
+        solver: PhaseSolver::Single,
+        seed: options.seed,
+        mip_start: kind.mip_start(),
+        max_binaries: None,
+        min_binaries: None,
+    }
+}
+
+/// What the side thread ran: a phase on the restriction's model, or the receding planner.
+enum SideRun<'a> {
+    Phase(Box<PhaseRun>, &'a Formulation),
+    Receding(Box<receding::RecedingRun>),
+}
+
+/// Runs the receding phase `receding_spec` and `side` side by side, until the first verified
+/// plan or the end of both (see the module docs), and records both in `tracker`. Returns whether
+/// the user stopped the run (the stop reason is then set).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn race_first_plan(
     scenario: &Scenario,
     options: &PipelineOptions,
     receding_spec: &PhaseSpec,
-    side_spec: &PhaseSpec,
-    restricted: &Formulation,
+    side: &RaceSide<'_>,
     backend: &dyn Backend,
     observer: &mut dyn PipelineObserver,
     tracker: &mut Tracker,
@@ -183,7 +253,7 @@ pub(super) fn race_first_plan(
         .budget
         .limits(options.time_limit, start.elapsed());
     let deadline = Instant::now() + limits.time_limit;
-    let sense = restricted.model.objective().sense;
+    let side_spec = side.spec();
     let mut race_observer = RaceObserver {
         inner: observer,
         found: &found,
@@ -191,7 +261,7 @@ pub(super) fn race_first_plan(
         user_stop: false,
     };
     let (receding_run, side_run) = std::thread::scope(|scope| {
-        let side = scope.spawn(|| {
+        let side = scope.spawn(|| -> Result<SideRun<'_>, PipelineError> {
             let side_options = options.for_first_plan();
             let side_backend = side_options.backend.backend();
             let mut side_observer = SideObserver {
@@ -200,20 +270,43 @@ pub(super) fn race_first_plan(
                 stop: &stop_side,
                 tx,
             };
-            // The side phase is the first of the run: no plan to start from.
-            let empty = Tracker::new(sense);
-            run_phase(
-                scenario,
-                &side_options,
-                side_spec,
-                restricted,
-                side_backend.as_ref(),
-                &mut side_observer,
-                &empty,
-                start,
-            )
+            match side {
+                RaceSide::Restriction { spec, model } => {
+                    // The side phase is the first of the run: no plan to start from.
+                    let empty = Tracker::new(model.model.objective().sense);
+                    run_phase(
+                        scenario,
+                        &side_options,
+                        spec,
+                        model,
+                        side_backend.as_ref(),
+                        &mut side_observer,
+                        &empty,
+                        start,
+                    )
+                    .map(|run| SideRun::Phase(Box::new(run), model))
+                }
+                RaceSide::Receding { spec } => {
+                    let side_options = PipelineOptions {
+                        formulation: spec.formulation,
+                        ..side_options
+                    };
+                    receding::run_receding(
+                        spec.name(),
+                        scenario,
+                        &side_options,
+                        &FamilySet::builtin(),
+                        side_backend.as_ref(),
+                        &mut side_observer,
+                        start,
+                        deadline,
+                    )
+                    .map(|run| SideRun::Receding(Box::new(run)))
+                }
+            }
         });
         let receding_run = receding::run_receding(
+            receding_spec.name(),
             scenario,
             options,
             &FamilySet::builtin(),
@@ -222,11 +315,15 @@ pub(super) fn race_first_plan(
             start,
             deadline,
         );
-        // The receding phase is over (a plan, none, or a stop): the side ends too.
-        stop_side.store(true, Ordering::Relaxed);
+        // A plan (or an error) ends the side at once; without one the side runs on to its end.
+        if !matches!(&receding_run, Ok(run) if run.plan.is_none()) {
+            stop_side.store(true, Ordering::Relaxed);
+        }
         while !side.is_finished() {
             race_observer.drain();
-            race_observer.user_stopped();
+            if race_observer.user_stopped() {
+                stop_side.store(true, Ordering::Relaxed);
+            }
             std::thread::sleep(Duration::from_millis(5));
         }
         let side_run = side.join();
@@ -246,9 +343,66 @@ pub(super) fn race_first_plan(
             format!("stopped: phase {} found a plan first", side_spec.name());
     }
     tracker.record_receding(receding_spec, receding_run, offset_s);
-    tracker.record(scenario, options, side_spec, restricted, side_run);
+    match side_run {
+        SideRun::Phase(run, model) => tracker.record(scenario, options, side_spec, model, *run),
+        SideRun::Receding(run) => {
+            let mut run = *run;
+            if run.stopped && !user_stop {
+                run.stopped = false;
+                run.summary.ended =
+                    format!("stopped: phase {} found a plan first", receding_spec.name());
+            }
+            tracker.record_receding(side_spec, run, offset_s)
+        }
+    }
     if user_stop {
         tracker.stop_reason = Some(StopReason::Interrupted);
     }
     Ok(user_stop)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn missions_of_at_most_two_windows_race_the_whole_restriction() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/paper_4x3.toml");
+        let paper = Scenario::from_file(path).expect("the paper mission parses");
+        let options = PipelineOptions::default();
+        let h = options.receding.window;
+        assert!(RaceSide::whole_restriction(
+            &paper.with_max_horizon(2 * h),
+            &options
+        ));
+        assert!(RaceSide::whole_restriction(
+            &paper.with_max_horizon(h),
+            &options
+        ));
+        assert!(!RaceSide::whole_restriction(
+            &paper.with_max_horizon(2 * h + 1),
+            &options
+        ));
+        // Longer windows make longer missions "short".
+        let longer = PipelineOptions {
+            receding: receding::RecedingOptions {
+                window: 6,
+                longest_window: 8,
+                ..options.receding
+            },
+            ..PipelineOptions::default()
+        };
+        assert!(RaceSide::whole_restriction(
+            &paper.with_max_horizon(12),
+            &longer
+        ));
+        // The fixed-chain planner's phase keeps the requested formulation but for the
+        // restriction's encodings.
+        let spec = receding_side_spec(&options, 0.9);
+        assert_eq!(spec.kind, PhaseKind::RecedingRestricted);
+        assert_eq!(
+            spec.formulation,
+            super::super::planner::restricted_formulation(&options.formulation)
+        );
+    }
 }

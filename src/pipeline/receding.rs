@@ -245,6 +245,10 @@ pub struct WindowRecord {
 /// A receding-horizon run: its windows and how it ended (`report.json`'s `receding`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct RecedingSummary {
+    /// The phase whose windows these are: `receding`, or `receding-fixed-chain` when the
+    /// fixed-chain planner of the first-plan race found the plan (`pipeline::race`).
+    #[serde(default)]
+    pub phase: String,
     /// Every window solved, in order.
     pub windows: Vec<WindowRecord>,
     /// The most steps a plan could have ([`RecedingOptions::step_limit`]).
@@ -508,9 +512,12 @@ pub fn verification_scenario(scenario: &Scenario, plan: &Plan) -> Scenario {
     }
 }
 
-/// Runs the receding-horizon planner on `scenario` until `deadline`, windows formulated with
-/// `families` and solved by `backend`; `start` is when the pipeline started.
+/// Runs the receding-horizon planner on `scenario` as the phase named `phase` until `deadline`,
+/// windows formulated with `families` (and `options.formulation`'s encodings) and solved by
+/// `backend`; `start` is when the pipeline started.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn run_receding(
+    phase: &'static str,
     scenario: &Scenario,
     options: &PipelineOptions,
     families: &FamilySet,
@@ -552,6 +559,7 @@ pub(super) fn run_receding(
         vec![file_order_chain(n_agents)],
     );
     let mut summary = RecedingSummary {
+        phase: phase.to_string(),
         step_limit: limit,
         ..RecedingSummary::default()
     };
@@ -615,7 +623,7 @@ pub(super) fn run_receding(
         };
         let stats = window.formulation.statistics();
         if first_window.is_none() {
-            observer.phase_started("receding", &stats);
+            observer.phase_started(phase, &stats);
             first_window = Some(stats.clone());
         }
         let mip_start = window.standing_start(&tail.0, &tail.1);
@@ -750,7 +758,7 @@ pub(super) fn run_receding(
                 let check = verify_plan(&verification_scenario(scenario, &p), &p, &options.verify);
                 if check.is_valid() {
                     let t = start.elapsed().as_secs_f64();
-                    observer.plan_verified("receding", t, p.objective);
+                    observer.plan_verified(phase, t, p.objective);
                     verified_at_s = Some(t);
                     summary.plan_steps = Some(p.max_horizon);
                     plan = Some((p, check));

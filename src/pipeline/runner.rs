@@ -295,6 +295,7 @@ pub(super) fn run_receding_phase(
     let limits = spec.budget.limits(options.time_limit, start.elapsed());
     let deadline = Instant::now() + limits.time_limit;
     let run = receding::run_receding(
+        spec.name(),
         scenario,
         options,
         &FamilySet::builtin(),
@@ -542,6 +543,7 @@ impl Tracker {
     pub(super) fn record_receding(&mut self, spec: &PhaseSpec, run: RecedingRun, offset_s: f64) {
         let name = spec.name();
         let prior_best = self.best_objective();
+        let has_plan = run.plan.is_some();
         if let Some(t) = run.verified_at_s {
             self.time_to_first.get_or_insert(t);
         }
@@ -582,7 +584,11 @@ impl Tracker {
                 .map(ModelSummary::new)
                 .unwrap_or_default(),
         });
-        self.receding = Some(run.summary);
+        // Two receding planners may race for the first plan (`pipeline::race`): the outcome
+        // keeps the windows of the one that found it, else those of the first recorded.
+        if self.receding.is_none() || has_plan {
+            self.receding = Some(run.summary);
+        }
     }
 
     /// The nodes a node budget of `limit` leaves after the phases so far (`None` without a

@@ -40,8 +40,10 @@ pub struct PlanArgs {
     /// the fixed-chain phase; probe_first: the full model first, and feasibility_first's phases
     /// only if it has no plan after the probe share of the limit; receding: the receding-horizon
     /// planner alone (windows of a few steps, the first ones committed); receding_first: the
-    /// receding-horizon plan first, then the full model warm-started with it (a full model of at
-    /// most 1000 binaries gets probe_first instead); horizon: feasibility at fixed horizons N from
+    /// receding-horizon planner and a fixed-chain search (the whole restriction when N̄ is at
+    /// most two windows, else fixed-chain windows) race for the first plan on two cores, then
+    /// strategy horizon starts from it (a full model of at most 1000 binaries gets probe_first
+    /// instead); horizon: feasibility at fixed horizons N from
     /// the earliest up, then the effort at the least feasible N, with the proof (which horizons
     /// are infeasible) in the report.
     #[arg(long, value_name = "S", default_value = "receding_first")]
