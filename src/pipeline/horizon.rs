@@ -320,6 +320,19 @@ pub fn visit_schedules(
 /// every visit column fixed (1 at the schedule's step, 0 elsewhere). `None` when empty by the
 /// column bounds.
 pub fn schedule_slab(full: &Formulation, n: usize, visits: &[usize]) -> Option<MilpModel> {
+    let changes = schedule_bounds(full, n, visits)?;
+    full.model.with_tightened_bounds(&changes).ok()
+}
+
+/// The column bounds that make `full`'s model the schedule's ([`schedule_slab`]) without building
+/// it: N = `n`, every visit column fixed. `None` when they leave a column empty (no visit column
+/// at a schedule's step, or a bound outside the column's), so that the schedule is infeasible
+/// without a solve.
+pub fn schedule_bounds(
+    full: &Formulation,
+    n: usize,
+    visits: &[usize],
+) -> Option<Vec<(VarId, f64, f64)>> {
     let n_var = full.vars.horizon?;
     let mut changes: Vec<(VarId, f64, f64)> = vec![(n_var, n as f64, n as f64)];
     for (cols, &at) in full.vars.target.iter().zip(visits) {
@@ -331,7 +344,12 @@ pub fn schedule_slab(full: &Formulation, n: usize, visits: &[usize]) -> Option<M
             }
         }
     }
-    full.model.with_tightened_bounds(&changes).ok()
+    let vars = full.model.vars();
+    let fits = changes.iter().all(|&(id, lo, up)| {
+        vars.get(id.0)
+            .is_some_and(|v| v.lower.max(lo) <= v.upper.min(up))
+    });
+    fits.then_some(changes)
 }
 
 /// The tighter of two valid bounds of the same plans: infeasible over any value, the larger
@@ -674,14 +692,15 @@ impl Slabs<'_> {
             // time left, tried on generated missions, restarted the solves too often to pay:
             // docs/formulations.md).
             let slice = (round == 0).then_some(triage);
-            // The models, built for this round only (a horizon's schedules together would hold
-            // hundreds of copies of the mission's model). A schedule empty by its column bounds
-            // is infeasible without a solve.
+            // The schedules' bound changes: each model is built when its solve starts (a
+            // horizon's schedules together would hold hundreds of copies of the mission's model,
+            // and building them all first took 17 s of a 30 s run on a 40455-binary mission). A
+            // schedule empty by its column bounds is infeasible without a solve.
             let mut items: Vec<QueueModel> = Vec::with_capacity(open.len());
-            open.retain(|&i| match schedule_slab(full, n, &records[i].visits) {
-                Some(model) => {
+            open.retain(|&i| match schedule_bounds(full, n, &records[i].visits) {
+                Some(bounds) => {
                     items.push(QueueModel {
-                        model,
+                        bounds,
                         takes_start: Some(&records[i].visits) == incumbent.as_ref(),
                         time_limit: slice,
                     });

@@ -25,7 +25,7 @@ use rccs_backends::{relative_gap, Backend, MipStart, SolveOptions, SolveReport, 
 use rccs_model::formulation::{
     formulate, formulate_within, FamilySet, Formulation, FormulationError, FormulationOptions,
 };
-use rccs_model::ir::{MilpModel, ModelStatistics, Sense};
+use rccs_model::ir::{MilpModel, ModelStatistics, Sense, VarId};
 use rccs_model::plan::Plan;
 use rccs_model::scenario::Scenario;
 use rccs_model::verify::{verify_plan, VerifyReport};
@@ -354,11 +354,12 @@ fn observe_phase<'a>(
     )
 }
 
-/// One item of a queue phase: a model with the columns of the phase's formulation, and whether
-/// the best plan so far may be its MIP start (it satisfies the item's column bounds).
+/// One item of a queue phase: the phase formulation's model with column bounds tightened (built
+/// when the item starts, [`rccs_backends::queue::QueueItem::bounds`]), and whether the best plan
+/// so far may be its MIP start (it satisfies the item's column bounds).
 pub(super) struct QueueModel {
-    /// The model.
-    pub model: MilpModel,
+    /// The bounds tightened on the phase formulation's model.
+    pub bounds: Vec<(VarId, f64, f64)>,
     /// Whether the best plan's encoding fits it.
     pub takes_start: bool,
     /// The longest it may run (`None`: the phase's budget).
@@ -400,7 +401,8 @@ pub(super) fn run_queue_phase(
     let queue: Vec<rccs_backends::queue::QueueItem<'_>> = items
         .iter()
         .map(|i| rccs_backends::queue::QueueItem {
-            model: &i.model,
+            model: &formulation.model,
+            bounds: &i.bounds,
             mip_start: if i.takes_start {
                 mip_start.as_ref()
             } else {

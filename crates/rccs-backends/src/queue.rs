@@ -25,16 +25,24 @@ use crate::{
     BackendError, BackendKind, MipStart, SolveEvent, SolveObserver, SolveOptions, SolveReport,
     SolveStatus,
 };
-use rccs_ir::{MilpModel, Sense};
+use rccs_ir::{MilpModel, Sense, VarId};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{mpsc, Mutex};
 use std::time::{Duration, Instant};
 
 /// One model of the queue and its MIP start (`None`: none, or the caller's start does not fit it).
+///
+/// The model is `model` with the column bounds `bounds` tightened on it
+/// ([`MilpModel::with_tightened_bounds`]), built by the worker when the item starts: items that
+/// are bound changes of one large model (a decomposition's subproblems) then hold at most one
+/// copy of it per worker, however many there are, and an item never started costs nothing.
 #[derive(Debug, Clone, Copy)]
 pub struct QueueItem<'a> {
-    /// The model.
+    /// The model (before `bounds`).
     pub model: &'a MilpModel,
+    /// Column bounds tightened on `model` when the item starts (empty: `model` as it is). Bounds
+    /// that leave a column empty, or name no column, are an error of the item.
+    pub bounds: &'a [(VarId, f64, f64)],
     /// Its MIP start.
     pub mip_start: Option<&'a MipStart>,
     /// The longest this item may run (within the queue's time limit); `None`: no cap of its own.
@@ -70,12 +78,11 @@ pub struct QueueReport {
 /// b.add_row("r", f, &[(x, 2.0), (y, 2.0)], 3.0, f64::INFINITY);
 /// b.set_objective(Sense::Minimize, &[(x, 1.0), (y, 1.5)], 0.0);
 /// let model = b.build().unwrap();
-/// // Two subproblems: y = 0 and y ≥ 1.
-/// let y0 = model.with_tightened_bounds(&[(y, 0.0, 0.0)]).unwrap();
-/// let y1 = model.with_tightened_bounds(&[(y, 1.0, 3.0)]).unwrap();
+/// // Two subproblems, y = 0 and y ≥ 1, built when their solves start.
+/// let (y0, y1) = ([(y, 0.0, 0.0)], [(y, 1.0, 3.0)]);
 /// let items = [
-///     QueueItem { model: &y0, mip_start: None, time_limit: None },
-///     QueueItem { model: &y1, mip_start: None, time_limit: None },
+///     QueueItem { model: &model, bounds: &y0, mip_start: None, time_limit: None },
+///     QueueItem { model: &model, bounds: &y1, mip_start: None, time_limit: None },
 /// ];
 /// let out = solve_queue(BackendKind::Highs, &items, &SolveOptions::default(), 2, &mut ()).unwrap();
 /// let best = out.reports.iter().flatten().filter_map(|r| r.objective).fold(f64::INFINITY, f64::min);
@@ -146,13 +153,34 @@ pub fn solve_queue(
                     objective_cutoff: cutoff,
                     ..options.clone()
                 };
+                let tightened;
+                let model = if item.bounds.is_empty() {
+                    item.model
+                } else {
+                    match item.model.with_tightened_bounds(item.bounds) {
+                        Ok(m) => {
+                            tightened = m;
+                            &tightened
+                        }
+                        Err(e) => {
+                            let _ = tx.send(Message::Done(
+                                id,
+                                Err(BackendError::Rejected {
+                                    backend: kind.as_str(),
+                                    message: format!("queue item {id}'s bounds: {e}"),
+                                }),
+                            ));
+                            continue;
+                        }
+                    }
+                };
                 let backend = kind.backend();
                 let mut obs = MemberObserver {
                     id,
                     tx: tx.clone(),
                     stop,
                 };
-                let result = backend.solve(item.model, &item_options, &mut obs);
+                let result = backend.solve(model, &item_options, &mut obs);
                 // Backends that hand no incumbents over report their plan only here.
                 if let Ok(r) = &result {
                     offer(best, sense, r.objective);
@@ -442,10 +470,51 @@ mod tests {
             .iter()
             .map(|m| QueueItem {
                 model: m,
+                bounds: &[],
                 mip_start: None,
                 time_limit: None,
             })
             .collect()
+    }
+
+    /// Items given as bound changes of one model solve the same subproblems as the models those
+    /// changes build; bounds that empty a column are the item's error.
+    #[test]
+    fn items_built_from_bounds_at_their_start_match_prebuilt_ones() {
+        let (model, splits) = knapsack_splits();
+        let x = VarId(0);
+        let changes: Vec<[(VarId, f64, f64); 1]> =
+            (0..=3).map(|v| [(x, f64::from(v), f64::from(v))]).collect();
+        let lazy: Vec<QueueItem<'_>> = changes
+            .iter()
+            .map(|c| QueueItem {
+                model: &model,
+                bounds: c,
+                mip_start: None,
+                time_limit: None,
+            })
+            .collect();
+        let options = SolveOptions::default();
+        let a = solve_queue(BackendKind::Highs, &lazy, &options, 2, &mut ()).expect("queue");
+        let built = queue_items(&splits);
+        let b = solve_queue(BackendKind::Highs, &built, &options, 1, &mut ()).expect("queue");
+        for (ra, rb) in a.reports.iter().zip(&b.reports) {
+            let (ra, rb) = (ra.as_ref().expect("ran"), rb.as_ref().expect("ran"));
+            assert_eq!(ra.status, rb.status);
+            if ra.status == SolveStatus::Optimal && rb.status == SolveStatus::Optimal {
+                assert_eq!(ra.objective, rb.objective);
+            }
+        }
+        assert_eq!(best_objective(&a), 10.0);
+        let empty = [(x, 5.0, 6.0)];
+        let bad = [QueueItem {
+            model: &model,
+            bounds: &empty,
+            mip_start: None,
+            time_limit: None,
+        }];
+        let err = solve_queue(BackendKind::Highs, &bad, &options, 1, &mut ()).unwrap_err();
+        assert!(err.to_string().contains("queue item 0's bounds"), "{err}");
     }
 
     /// A knapsack split by x's value: every split solved; the best objective over the splits is the
