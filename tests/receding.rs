@@ -359,6 +359,12 @@ fn past_two_windows_the_fixed_chain_receding_planner_races() {
     let summary = out.receding.as_ref().expect("a receding summary");
     assert_eq!(summary.phase, winner.name);
     assert_eq!(summary.ended, "plan");
+    let other = out
+        .receding_race
+        .as_ref()
+        .expect("the other planner's windows");
+    assert_ne!(other.phase, winner.name);
+    assert!(["receding", "receding-fixed-chain"].contains(&other.phase.as_str()));
     assert!(out.stop_reason.is_none(), "{:?}", out.stop_reason);
     assert!(
         names[2..].iter().all(|n| n.starts_with("horizon-")),

@@ -323,6 +323,10 @@ pub struct PlanOutcome {
     /// [`RecedingSummary::phase`] names it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub receding: Option<RecedingSummary>,
+    /// The other receding planner's windows when two raced for the first plan (the one
+    /// [`PlanOutcome::receding`] does not hold), so that a race without a plan shows both.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub receding_race: Option<RecedingSummary>,
 }
 
 impl PlanOutcome {
@@ -426,6 +430,7 @@ mod tests {
             rejected: None,
             horizon_proof: None,
             receding: None,
+            receding_race: None,
         }
     }
 

@@ -503,6 +503,8 @@ pub(super) struct Tracker {
     pub(super) stop_reason: Option<StopReason>,
     /// The receding phase's windows.
     receding: Option<RecedingSummary>,
+    /// The other receding planner's windows, when two raced.
+    receding_race: Option<RecedingSummary>,
     /// `Some(N̄)` when reported plans may have N > N̄ (see [`Tracker::plans_may_exceed`]).
     beyond: Option<usize>,
 }
@@ -526,6 +528,7 @@ impl Tracker {
             full_bound: None,
             final_report: None,
             receding: None,
+            receding_race: None,
             beyond: None,
             stop_reason: None,
         }
@@ -586,10 +589,15 @@ impl Tracker {
                 .map(ModelSummary::new)
                 .unwrap_or_default(),
         });
-        // Two receding planners may race for the first plan (`pipeline::race`): the outcome
-        // keeps the windows of the one that found it, else those of the first recorded.
-        if self.receding.is_none() || has_plan {
+        // Two receding planners may race for the first plan (`pipeline::race`): the outcome's
+        // `receding` holds the windows of the one that found it, else those of the first
+        // recorded, and `receding_race` the other's.
+        if self.receding.is_none() {
             self.receding = Some(run.summary);
+        } else if has_plan {
+            self.receding_race = self.receding.replace(run.summary);
+        } else {
+            self.receding_race = Some(run.summary);
         }
     }
 
@@ -788,6 +796,7 @@ impl Tracker {
             verification: self.best.map(|(_, v)| v),
             rejected: self.rejected,
             receding: self.receding,
+            receding_race: self.receding_race,
             horizon_proof: None,
         }
     }
