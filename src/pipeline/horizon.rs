@@ -22,7 +22,13 @@
 //!    infeasible). The loop stops at [`FEASIBILITY_SHARE`] of the time limit.
 //! 2. **Effort at N***: the restriction's slab [N*, N*] with its objective (phase
 //!    `horizon-fixed-chain`, as in strategy `staged`), then the mission's (phase
-//!    `horizon-effort`), each warm-started with the best plan.
+//!    `horizon-effort`), each warm-started with the best plan. With few visit schedules the
+//!    horizon is split by them instead (phase `horizon-schedules`, a work queue on every core): a
+//!    triage round, then the schedules it left open with the chain fixed to the file order and
+//!    the decomposition's other encodings (phase `horizon-fixed-chain`, [`FIXED_CHAIN_SHARE`] of
+//!    the limit: an incumbent, MIP start and cutoff, not a bound; on the paper mission it finds
+//!    the optimum 4.3 s into the round, the free-chain schedules after 98 s), then the open
+//!    schedules until the end.
 //! 3. **Longer horizons**, one at a time: N = N* + 1, N* + 2, … is solved only while its trivial
 //!    bound N + e_lo is below the incumbent, split by visit schedule like N* (or as its slab,
 //!    phase `horizon-rest`, when it has too many schedules), each with half of the time left while
@@ -56,7 +62,9 @@ use super::race::{race_first_plan, receding_side_spec, side_spec, RaceSide};
 use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
-use rccs_model::formulation::{formulate, ChainMode, Formulation, FormulationError};
+use rccs_model::formulation::{
+    formulate, ChainMode, Formulation, FormulationError, FormulationOptions,
+};
 use rccs_model::ir::{MilpModel, Sense, VarId};
 use rccs_model::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -74,6 +82,45 @@ pub const QUICK_SHARE: f64 = 0.02;
 /// Most visit schedules step 2 splits the least feasible horizon into; with more (many targets,
 /// long horizons) that horizon is solved as one model.
 pub const MAX_SCHEDULES: usize = 256;
+
+/// Share of the time limit (at least 1 s) the fixed-chain round of the least feasible horizon's
+/// schedules may run, each schedule at most as long (the module docs' step 2): long enough
+/// for an incumbent (the paper mission's optimum came 4.3 s into the round), short enough not to
+/// delay the free-chain round, whose bound work is the proof.
+pub const FIXED_CHAIN_SHARE: f64 = 0.05;
+
+/// The schedules of `records` that no solve has settled yet (never run, or stopped at a limit;
+/// the triage round, `round` 0, takes the ones never run only), the best plan's schedule
+/// (`incumbent`, its visit steps) first, then the lowest bounds (at least `trivial`).
+fn open_schedules(
+    records: &[ScheduleRecord],
+    round: usize,
+    incumbent: Option<&[usize]>,
+    trivial: f64,
+) -> Vec<usize> {
+    let key = |r: &ScheduleRecord| r.bound.lower_bound(trivial);
+    let mut open: Vec<usize> = (0..records.len())
+        .filter(|&i| match records[i].status {
+            None => true,
+            Some(SolveStatus::Optimal | SolveStatus::Infeasible) => false,
+            Some(_) => round > 0,
+        })
+        .collect();
+    open.sort_by(|&a, &b| key(&records[a]).total_cmp(&key(&records[b])));
+    if let Some(pos) = open
+        .iter()
+        .position(|&i| Some(records[i].visits.as_slice()) == incumbent)
+    {
+        let first = open.remove(pos);
+        open.insert(0, first);
+    }
+    open
+}
+
+/// The visit steps of the best plan so far.
+fn best_visits(tracker: &Tracker) -> Option<&[usize]> {
+    tracker.best_plan().map(|p| p.target_visits.as_slice())
+}
 
 /// Share of the time limit (at least 1 s) each visit schedule gets in the triage round of step 2,
 /// before the schedules it left open share the rest.
@@ -463,9 +510,34 @@ struct Slabs<'a> {
     options: &'a PipelineOptions,
     backend: &'a dyn Backend,
     start: Instant,
+    /// The decomposition's model with the chain fixed to the file order, built at its first use
+    /// (`None` inside: the chain is fixed already, or the encodings reject the start).
+    fixed_chain: std::cell::OnceCell<Option<Formulation>>,
 }
 
 impl Slabs<'_> {
+    /// `full`'s formulation with the chain fixed to the file order (its other encodings kept),
+    /// built once; `None` when `full` fixes the chain already or the start does not fit it.
+    fn fixed_chain_model(&self, full: &Formulation) -> Result<Option<&Formulation>, PipelineError> {
+        if let Some(built) = self.fixed_chain.get() {
+            return Ok(built.as_ref());
+        }
+        let built = if full.options.chain == ChainMode::Free {
+            let fixed = FormulationOptions {
+                chain: ChainMode::Fixed,
+                ..full.options
+            };
+            match formulate(self.scenario, &fixed) {
+                Ok(f) => Some(f),
+                Err(FormulationError::InitialDataRejected(_)) => None,
+                Err(e) => return Err(e.into()),
+            }
+        } else {
+            None
+        };
+        Ok(self.fixed_chain.get_or_init(|| built).as_ref())
+    }
+
     /// The phase's spec: the restriction's phases run as a seed portfolio of
     /// [`PipelineOptions::restricted_portfolio`] members (as in the staged strategies), the
     /// mission's as one solve.
@@ -591,10 +663,16 @@ impl Slabs<'_> {
     ) -> Result<(HorizonGroup, bool), PipelineError> {
         let m = work.horizon;
         if let Some(records) = work.schedules.as_mut() {
+            let fixed_chain = if work.fixed_chain_done {
+                None
+            } else {
+                work.fixed_chain_done = true;
+                self.fixed_chain_model(full)?
+            };
             return self.solve_schedules(
                 tracker,
                 observer,
-                full,
+                (full, fixed_chain),
                 m,
                 records,
                 effort_lower,
@@ -632,12 +710,16 @@ impl Slabs<'_> {
     /// round runs, the queue's bound of its schedules, with the bounds of the schedules outside the
     /// round and `outer`, is the mission's bound, passed on live and kept in the trace
     /// ([`MissionBound`]).
+    ///
+    /// With `fixed_chain` (the least feasible horizon's first call), the schedules the triage
+    /// round leaves open are solved first with the chain fixed to the file order
+    /// ([`Slabs::fixed_chain_round`]), for an incumbent and cutoff before the free-chain round.
     #[allow(clippy::too_many_arguments)]
     fn solve_schedules(
         &self,
         tracker: &mut Tracker,
         observer: &mut dyn PipelineObserver,
-        full: &Formulation,
+        (full, fixed_chain): (&Formulation, Option<&Formulation>),
         n: usize,
         records: &mut [ScheduleRecord],
         effort_lower: f64,
@@ -655,38 +737,30 @@ impl Slabs<'_> {
         let mut nodes_total: Option<u64> = Some(0);
         let end = self.options.time_limit.mul_f64(end_share.min(1.0));
         let budget = Budget::until(end_share);
+        let trivial = n as f64 + effort_lower;
+        let key = |r: &ScheduleRecord| r.bound.lower_bound(trivial);
         for round in 0..2 {
             let left = end.saturating_sub(self.start.elapsed());
             if stopped || left.is_zero() {
                 break;
             }
+            if let (1, Some(fixed)) = (round, fixed_chain) {
+                let open = open_schedules(records, round, best_visits(tracker), trivial);
+                stopped =
+                    self.fixed_chain_round(tracker, observer, fixed, n, &open, records, end_share)?;
+                if stopped {
+                    break;
+                }
+            }
             // The open schedules of this round: the best plan's first, then the lowest bounds
             // (the group's bound is the least of them).
             let incumbent = tracker.best_plan().map(|p| p.target_visits.clone());
-            // Open: a schedule that no solve has settled yet (never run, or stopped at a limit);
-            // the triage round takes the ones never run only.
-            let mut open: Vec<usize> = (0..records.len())
-                .filter(|&i| match records[i].status {
-                    None => true,
-                    Some(SolveStatus::Optimal | SolveStatus::Infeasible) => false,
-                    Some(_) => round > 0,
-                })
-                .collect();
+            let mut open = open_schedules(records, round, best_visits(tracker), trivial);
             if open.is_empty() {
                 if round == 0 {
                     continue;
                 }
                 break;
-            }
-            let trivial = n as f64 + effort_lower;
-            let key = |r: &ScheduleRecord| r.bound.lower_bound(trivial);
-            open.sort_by(|&a, &b| key(&records[a]).total_cmp(&key(&records[b])));
-            if let Some(pos) = open
-                .iter()
-                .position(|&i| Some(&records[i].visits) == incumbent.as_ref())
-            {
-                let first = open.remove(pos);
-                open.insert(0, first);
             }
             // Past the triage round every open schedule may run to the end (equal slices of the
             // time left, tried on generated missions, restarted the solves too often to pay:
@@ -742,7 +816,7 @@ impl Slabs<'_> {
                 full,
                 &items,
                 self.options.workers,
-                mission_bound,
+                Some(mission_bound),
                 observer,
                 tracker,
                 self.start,
@@ -797,6 +871,66 @@ impl Slabs<'_> {
             nodes: nodes_total,
         };
         Ok((group, stopped))
+    }
+
+    /// The fixed-chain round of horizon `n`'s open schedules (`open`, indices into `records`, in
+    /// the order the free-chain round takes them): each schedule's model with the chain fixed to
+    /// the file order (`fixed`, the decomposition's other encodings kept), with the objective, as
+    /// a work queue until [`FIXED_CHAIN_SHARE`] of the limit from now, each solve at most that
+    /// long, the best plan as MIP start where it encodes. Its plans are plans of the mission:
+    /// the best becomes the incumbent, the MIP start and cutoff of the free-chain round that
+    /// follows. Its bounds and infeasibility prove nothing about the mission (the fixed chain is
+    /// a restriction), so the schedules' records are left as they are. Returns whether the user
+    /// stopped the run.
+    #[allow(clippy::too_many_arguments)]
+    fn fixed_chain_round(
+        &self,
+        tracker: &mut Tracker,
+        observer: &mut dyn PipelineObserver,
+        fixed: &Formulation,
+        n: usize,
+        open: &[usize],
+        records: &[ScheduleRecord],
+        end_share: f64,
+    ) -> Result<bool, PipelineError> {
+        let incumbent = tracker.best_plan().map(|p| p.target_visits.clone());
+        let slice = self
+            .options
+            .time_limit
+            .mul_f64(FIXED_CHAIN_SHARE)
+            .max(std::time::Duration::from_secs(1));
+        let items: Vec<QueueModel> = open
+            .iter()
+            .filter_map(|&i| {
+                let bounds = schedule_bounds(fixed, n, &records[i].visits)?;
+                Some(QueueModel {
+                    bounds,
+                    takes_start: Some(&records[i].visits) == incumbent.as_ref(),
+                    time_limit: Some(slice),
+                })
+            })
+            .collect();
+        if items.is_empty() {
+            return Ok(false);
+        }
+        let share = slice.as_secs_f64() / self.options.time_limit.as_secs_f64();
+        let budget = Budget::until(self.share_from_now(share, end_share));
+        let spec = self.spec(PhaseKind::HorizonRestricted, fixed, budget);
+        let (run, _) = run_queue_phase(
+            self.scenario,
+            self.options,
+            &spec,
+            fixed,
+            &items,
+            self.options.workers,
+            None,
+            observer,
+            tracker,
+            self.start,
+        )?;
+        let stopped = run.stopped;
+        tracker.record(self.scenario, self.options, &spec, fixed, run);
+        Ok(stopped)
     }
 
     /// The end of a phase that may run `share` of the limit from now, capped at `cap`.
@@ -937,6 +1071,7 @@ pub(super) fn run_horizon_of(
         options,
         backend,
         start,
+        fixed_chain: std::cell::OnceCell::new(),
     };
     let mut groups: Vec<HorizonGroup> = Vec::new();
     let mut schedules: Vec<ScheduleRecord> = Vec::new();
@@ -1044,6 +1179,8 @@ pub(super) fn run_horizon_of(
                         horizon: m,
                         schedules: split.map(schedule_records),
                         group: groups.len(),
+                        // Only the least feasible horizon gets the fixed-chain round.
+                        fixed_chain_done: m != n,
                     };
                     if let (Some(r), None, true) = (&restricted, &work.schedules, m == n) {
                         let budget = Budget::Shares {
@@ -1220,6 +1357,8 @@ struct HorizonWork {
     horizon: usize,
     schedules: Option<Vec<ScheduleRecord>>,
     group: usize,
+    /// Whether the fixed-chain round of its schedules ran ([`Slabs::solve_schedules`]).
+    fixed_chain_done: bool,
 }
 
 /// A group closed (or left open) by its trivial bound only.
@@ -1239,6 +1378,28 @@ fn trivial_group(from: usize, to: usize, start: Instant) -> HorizonGroup {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn open_schedules_put_the_incumbents_first_then_the_lowest_bounds() {
+        let mut records = schedule_records(vec![vec![3, 8], vec![4, 8], vec![5, 8], vec![8, 2]]);
+        // (3, 8) settled, (4, 8) cut at a limit with bound 8.6, (5, 8) cut with 8.5, (8, 2)
+        // never run.
+        records[0].status = Some(SolveStatus::Infeasible);
+        records[0].bound = GroupBound::Infeasible;
+        for (i, b) in [(1, 8.6), (2, 8.5)] {
+            records[i].status = Some(SolveStatus::Feasible);
+            records[i].bound = GroupBound::Solved(b);
+        }
+        // The triage round takes the schedules never run only.
+        assert_eq!(open_schedules(&records, 0, None, 8.0), [3]);
+        // Later rounds every unsettled one, the lowest bound first (never run: the trivial 8.0)…
+        assert_eq!(open_schedules(&records, 1, None, 8.0), [3, 2, 1]);
+        // …but the best plan's schedule before all.
+        assert_eq!(open_schedules(&records, 1, Some(&[4, 8]), 8.0), [1, 3, 2]);
+        // A settled schedule stays out even when it holds the best plan.
+        records[1].status = Some(SolveStatus::Optimal);
+        assert_eq!(open_schedules(&records, 1, Some(&[4, 8]), 8.0), [3, 2]);
+    }
 
     fn group(from: usize, to: usize, bound: GroupBound) -> HorizonGroup {
         HorizonGroup {

@@ -72,7 +72,7 @@ pub enum PhaseKind {
     /// families, not one model.
     Receding,
     /// The receding-horizon planner on the restriction's encodings (fixed chain): the second
-    /// entrant of the first-plan race on missions longer than two windows ([`super::race`]).
+    /// entrant of the first-plan race on missions longer than two windows (`pipeline::race`).
     RecedingRestricted,
 }
 

@@ -379,7 +379,7 @@ pub(super) fn run_queue_phase(
     formulation: &Formulation,
     items: &[QueueModel],
     workers: usize,
-    mission_bound: MissionBound,
+    mission_bound: Option<MissionBound>,
     observer: &mut dyn PipelineObserver,
     tracker: &Tracker,
     start: Instant,
@@ -419,7 +419,7 @@ pub(super) fn run_queue_phase(
         tracker,
         limits,
         offset_s,
-        Some(mission_bound),
+        mission_bound,
     );
     let t0 = Instant::now();
     let out = rccs_backends::queue::solve_queue(
