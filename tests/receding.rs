@@ -334,7 +334,8 @@ fn past_two_windows_the_fixed_chain_receding_planner_races() {
     // one_relay_wall with N̄ = 10 > 2H = 8: the side of the first-plan race is the receding
     // planner on the restriction's encodings, not the whole restriction. Both planners are
     // recorded (the free one first); whichever wins, its plan is verified, the outcome keeps the
-    // windows of the one with the plan, and the loser ends when the winner has its plan.
+    // windows of the first one with a plan (both may have one when they finish together) and the
+    // other's beside them, and the loser ends when the winner has its plan.
     let s = scenario("one_relay_wall.toml").with_max_horizon(10);
     let options = PipelineOptions {
         backend: BackendKind::Highs,

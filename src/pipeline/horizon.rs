@@ -58,7 +58,7 @@
 use super::observer::{MissionBound, PipelineObserver};
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
-use super::race::{race_first_plan, receding_side_spec, side_spec, RaceSide};
+use super::race::{race_first_plan, race_phase, receding_side_spec, side_spec, RaceSide};
 use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
@@ -981,19 +981,7 @@ pub(super) fn run_horizon_of(
     };
     if receding_first {
         let end_share = 1.0 - options.full_reserve;
-        let spec = PhaseSpec {
-            kind: PhaseKind::Receding,
-            formulation: options.formulation,
-            budget: Budget::Shares {
-                end_share,
-                soft_share: 0.0,
-            },
-            solver: PhaseSolver::Single,
-            seed: options.seed,
-            mip_start: PhaseKind::Receding.mip_start(),
-            max_binaries: None,
-            min_binaries: None,
-        };
+        let spec = race_phase(PhaseKind::Receding, options.formulation, options, end_share);
         // With a second core (and no node budget, which a race would share unpredictably) a
         // fixed-chain search races the receding planner for the first plan (`pipeline::race`):
         // the whole restriction on a mission of at most two windows, else the fixed-chain

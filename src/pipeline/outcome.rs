@@ -319,8 +319,8 @@ pub struct PlanOutcome {
     #[serde(skip)]
     pub rejected: Option<(Plan, VerifyReport)>,
     /// The receding-horizon phase's windows, when the strategy ran it (with two receding
-    /// planners in the first-plan race, those of the one that found the plan; its
-    /// [`RecedingSummary::phase`] names it).
+    /// planners in the first-plan race, those of the first recorded that found a plan, the free
+    /// one when both did; its [`RecedingSummary::phase`] names it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub receding: Option<RecedingSummary>,
     /// The other receding planner's windows when two raced for the first plan (the one

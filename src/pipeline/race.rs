@@ -188,31 +188,36 @@ pub(super) fn side_spec(
     } else {
         PhaseKind::Restricted
     };
-    PhaseSpec {
-        kind,
-        formulation: FormulationOptions {
-            dynamics: DynamicsEncoding::BigM,
-            ..super::planner::restricted_formulation(&options.formulation)
-        },
-        budget: Budget::Shares {
-            end_share,
-            soft_share: 0.0,
-        },
-        solver: PhaseSolver::Single,
-        seed: options.seed,
-        mip_start: kind.mip_start(),
-        max_binaries: None,
-        min_binaries: None,
-    }
+    let formulation = FormulationOptions {
+        dynamics: DynamicsEncoding::BigM,
+        ..super::planner::restricted_formulation(&options.formulation)
+    };
+    race_phase(kind, formulation, options, end_share)
 }
 
 /// The fixed-chain receding planner's phase in the race, until `end_share` of the limit: the
 /// requested formulation with the restriction's chain, line-of-sight and heading encodings.
 pub(super) fn receding_side_spec(options: &PipelineOptions, end_share: f64) -> PhaseSpec {
-    let kind = PhaseKind::RecedingRestricted;
+    let formulation = super::planner::restricted_formulation(&options.formulation);
+    race_phase(
+        PhaseKind::RecedingRestricted,
+        formulation,
+        options,
+        end_share,
+    )
+}
+
+/// A phase of the race: `kind` on `formulation`, one solve with the pipeline's seed, until
+/// `end_share` of the limit (no earlier soft end), with `kind`'s MIP-start rule.
+pub(super) fn race_phase(
+    kind: PhaseKind,
+    formulation: FormulationOptions,
+    options: &PipelineOptions,
+    end_share: f64,
+) -> PhaseSpec {
     PhaseSpec {
         kind,
-        formulation: super::planner::restricted_formulation(&options.formulation),
+        formulation,
         budget: Budget::Shares {
             end_share,
             soft_share: 0.0,

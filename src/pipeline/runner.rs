@@ -590,11 +590,16 @@ impl Tracker {
                 .unwrap_or_default(),
         });
         // Two receding planners may race for the first plan (`pipeline::race`): the outcome's
-        // `receding` holds the windows of the one that found it, else those of the first
-        // recorded, and `receding_race` the other's.
+        // `receding` holds the windows of the first recorded with a plan (both may have one when
+        // they finish together), else those of the first recorded, and `receding_race` the
+        // other's.
+        let first_without_plan = self
+            .receding
+            .as_ref()
+            .is_some_and(|r| r.plan_steps.is_none());
         if self.receding.is_none() {
             self.receding = Some(run.summary);
-        } else if has_plan {
+        } else if has_plan && first_without_plan {
             self.receding_race = self.receding.replace(run.summary);
         } else {
             self.receding_race = Some(run.summary);
