@@ -358,13 +358,17 @@ fn past_two_windows_the_fixed_chain_receding_planner_races() {
         .find(|p| p.verified == Some(true))
         .unwrap_or_else(|| panic!("neither planner has a verified plan: {names:?}"));
     let summary = out.receding.as_ref().expect("a receding summary");
-    assert_eq!(summary.phase, winner.name);
-    assert_eq!(summary.ended, "plan");
+    let verified: Vec<_> = out.phases[..2]
+        .iter()
+        .map(|p| (&p.name, p.verified))
+        .collect();
+    assert_eq!(summary.phase, winner.name, "{verified:?}");
+    assert_eq!(summary.ended, "plan", "{verified:?}");
     let other = out
         .receding_race
         .as_ref()
         .expect("the other planner's windows");
-    assert_ne!(other.phase, winner.name);
+    assert_ne!(other.phase, winner.name, "{verified:?}");
     assert!(["receding", "receding-fixed-chain"].contains(&other.phase.as_str()));
     assert!(out.stop_reason.is_none(), "{:?}", out.stop_reason);
     assert!(
