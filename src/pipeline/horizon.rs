@@ -59,7 +59,9 @@ use super::observer::{MissionBound, PipelineObserver};
 use super::outcome::PlanOutcome;
 use super::planner::{restricted_formulation, Budget, PhaseKind, PhaseSolver, PhaseSpec};
 use super::race::{race_first_plan, race_phase, receding_side_spec, side_spec, RaceSide};
-use super::runner::{run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker};
+use super::runner::{
+    formulate_if_start_fits, run_phase, run_queue_phase, run_receding_phase, QueueModel, Tracker,
+};
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{relative_gap, Backend, SolveStatus};
 use rccs_model::formulation::{
@@ -527,11 +529,7 @@ impl Slabs<'_> {
                 chain: ChainMode::Fixed,
                 ..full.options
             };
-            match formulate(self.scenario, &fixed) {
-                Ok(f) => Some(f),
-                Err(FormulationError::InitialDataRejected(_)) => None,
-                Err(e) => return Err(e.into()),
-            }
+            formulate_if_start_fits(self.scenario, &fixed)?
         } else {
             None
         };
@@ -971,11 +969,7 @@ pub(super) fn run_horizon_of(
     // The restriction of the staged strategies finds plans much sooner (its plans are plans of
     // the mission; its bounds and infeasibility prove nothing about the mission).
     let restricted = if full.options.chain == ChainMode::Free {
-        match formulate(scenario, &restricted_formulation(&full.options)) {
-            Ok(f) => Some(f),
-            Err(FormulationError::InitialDataRejected(_)) => None,
-            Err(e) => return Err(e.into()),
-        }
+        formulate_if_start_fits(scenario, &restricted_formulation(&full.options))?
     } else {
         None
     };
@@ -986,31 +980,30 @@ pub(super) fn run_horizon_of(
         // fixed-chain search races the receding planner for the first plan (`pipeline::race`):
         // the whole restriction on a mission of at most two windows, else the fixed-chain
         // receding planner. The side runs on the first-plan backend: its traits decide.
-        let racing = restricted.is_some() && options.workers >= 2 && options.node_limit.is_none();
+        let racing = options.workers >= 2 && options.node_limit.is_none();
         let zero_objective_helps =
             options.first_plan_zero_objective_helps(backend.zero_objective_speeds_feasibility());
         let whole = side_spec(options, zero_objective_helps, end_share);
+        let whole_side = RaceSide::whole_restriction(scenario, options);
+        // The whole restriction's model in the side's encodings (`restricted` when they agree).
         let side_model = match &restricted {
-            Some(_) if !racing || !RaceSide::whole_restriction(scenario, options) => None,
-            Some(r) if r.options == whole.formulation => Some(std::borrow::Cow::Borrowed(r)),
-            Some(_) => match formulate(scenario, &whole.formulation) {
-                Ok(f) => Some(std::borrow::Cow::Owned(f)),
-                Err(FormulationError::InitialDataRejected(_)) => None,
-                Err(e) => return Err(e.into()),
-            },
-            None => None,
+            Some(r) if racing && whole_side && r.options == whole.formulation => {
+                Some(std::borrow::Cow::Borrowed(r))
+            }
+            Some(_) if racing && whole_side => {
+                formulate_if_start_fits(scenario, &whole.formulation)?.map(std::borrow::Cow::Owned)
+            }
+            _ => None,
         };
-        let side = match &side_model {
-            Some(model) => Some(RaceSide::Restriction {
+        let side = match (&restricted, &side_model) {
+            (_, Some(model)) => Some(RaceSide::Restriction {
                 spec: whole,
                 model: model.as_ref(),
             }),
-            None if racing && !RaceSide::whole_restriction(scenario, options) => {
-                Some(RaceSide::Receding {
-                    spec: receding_side_spec(options, end_share),
-                })
-            }
-            None => None,
+            (Some(_), None) if racing && !whole_side => Some(RaceSide::Receding {
+                spec: receding_side_spec(options, end_share),
+            }),
+            _ => None,
         };
         let stopped = match &side {
             Some(side) => race_first_plan(

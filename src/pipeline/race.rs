@@ -335,29 +335,25 @@ pub(super) fn race_first_plan(
         race_observer.drain();
         (receding_run, side_run)
     });
-    let mut receding_run = receding_run?;
+    let receding_run = receding_run?;
     let side_run = match side_run {
         Ok(run) => run?,
         Err(panic) => std::panic::resume_unwind(panic),
     };
     let user_stop = race_observer.user_stopped();
-    if receding_run.stopped && !user_stop {
-        // Stopped by the side's plan, not by the user.
-        receding_run.stopped = false;
-        receding_run.summary.ended =
-            format!("stopped: phase {} found a plan first", side_spec.name());
-    }
-    tracker.record_receding(receding_spec, receding_run, offset_s);
+    // A receding planner stopped by the other entrant's plan, not by the user.
+    let stopped_by = |mut run: receding::RecedingRun, winner: &PhaseSpec| {
+        if run.stopped && !user_stop {
+            run.stopped = false;
+            run.summary.ended = format!("stopped: phase {} found a plan first", winner.name());
+        }
+        run
+    };
+    tracker.record_receding(receding_spec, stopped_by(receding_run, side_spec), offset_s);
     match side_run {
         SideRun::Phase(run, model) => tracker.record(scenario, options, side_spec, model, *run),
         SideRun::Receding(run) => {
-            let mut run = *run;
-            if run.stopped && !user_stop {
-                run.stopped = false;
-                run.summary.ended =
-                    format!("stopped: phase {} found a plan first", receding_spec.name());
-            }
-            tracker.record_receding(side_spec, run, offset_s)
+            tracker.record_receding(side_spec, stopped_by(*run, receding_spec), offset_s)
         }
     }
     if user_stop {

@@ -245,8 +245,9 @@ pub struct WindowRecord {
 /// A receding-horizon run: its windows and how it ended (`report.json`'s `receding`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct RecedingSummary {
-    /// The phase whose windows these are: `receding`, or `receding-fixed-chain` when the
-    /// fixed-chain planner of the first-plan race found the plan (`pipeline::race`).
+    /// The phase whose windows these are: `receding`, or `receding-fixed-chain` for the
+    /// fixed-chain planner of the first-plan race (`pipeline::race`); `plan_steps` is set only
+    /// for a planner that made a verified plan.
     #[serde(default)]
     pub phase: String,
     /// Every window solved, in order.

@@ -170,13 +170,22 @@ impl<'s> Formulations<'s> {
             return Ok(Some(&self.full));
         }
         if self.restricted.is_none() {
-            self.restricted = Some(match formulate(self.scenario, &spec.formulation) {
-                Ok(f) => Some(f),
-                Err(FormulationError::InitialDataRejected(_)) => None,
-                Err(e) => return Err(e.into()),
-            });
+            self.restricted = Some(formulate_if_start_fits(self.scenario, &spec.formulation)?);
         }
         Ok(self.restricted.as_ref().and_then(Option::as_ref))
+    }
+}
+
+/// `scenario` formulated with `options`, or `None` when those encodings reject the scenario's
+/// data at k = 0 (a restriction the start rules out: its phases are skipped, nothing fails).
+pub(super) fn formulate_if_start_fits(
+    scenario: &Scenario,
+    options: &FormulationOptions,
+) -> Result<Option<Formulation>, PipelineError> {
+    match formulate(scenario, options) {
+        Ok(f) => Ok(Some(f)),
+        Err(FormulationError::InitialDataRejected(_)) => Ok(None),
+        Err(e) => Err(e.into()),
     }
 }
 
@@ -548,7 +557,6 @@ impl Tracker {
     pub(super) fn record_receding(&mut self, spec: &PhaseSpec, run: RecedingRun, offset_s: f64) {
         let name = spec.name();
         let prior_best = self.best_objective();
-        let has_plan = run.plan.is_some();
         if let Some(t) = run.verified_at_s {
             self.time_to_first.get_or_insert(t);
         }
@@ -599,7 +607,7 @@ impl Tracker {
             .is_some_and(|r| r.plan_steps.is_none());
         if self.receding.is_none() {
             self.receding = Some(run.summary);
-        } else if has_plan && first_without_plan {
+        } else if run.summary.plan_steps.is_some() && first_without_plan {
             self.receding_race = self.receding.replace(run.summary);
         } else {
             self.receding_race = Some(run.summary);
