@@ -84,6 +84,9 @@ pub(crate) struct Work {
     pub col_alive: Vec<bool>,
     pub steps: Vec<Step>,
     pub infeasible: bool,
+    /// Why [`Work::infeasible`] was set: the reduction, the row or column and the amounts (logged
+    /// at debug level).
+    pub infeasible_reason: Option<String>,
     pub stats: Stats,
     /// Something changed in the current round.
     pub changed: bool,
@@ -141,6 +144,7 @@ impl Work {
             col_alive: vec![true; n],
             steps: Vec::new(),
             infeasible: false,
+            infeasible_reason: None,
             stats: Stats::default(),
             changed: false,
         }
@@ -305,13 +309,22 @@ impl Work {
         }
         if self.lb[j] > self.ub[j] {
             let gap = self.lb[j] - self.ub[j];
-            if self.integer(j) || gap > 1e-9 * (1.0 + self.ub[j].abs()) {
-                self.infeasible = true;
+            if self.integer(j) || gap > reductions::INFEAS_TOL * self.ub[j].abs().max(1.0) {
+                let (lb, ub) = (self.lb[j], self.ub[j]);
+                self.mark_infeasible(|| format!("column {j}: bounds [{lb:e}, {ub:e}] empty"));
             } else {
                 let mid = 0.5 * (self.lb[j] + self.ub[j]);
                 self.lb[j] = mid;
                 self.ub[j] = mid;
             }
+        }
+    }
+
+    /// Marks the model infeasible; `why` names the reduction's row or column and amounts.
+    pub fn mark_infeasible(&mut self, why: impl FnOnce() -> String) {
+        if !self.infeasible {
+            self.infeasible = true;
+            self.infeasible_reason = Some(why());
         }
     }
 
@@ -366,9 +379,16 @@ impl Work {
 /// Presolves `model` (see the module docs).
 pub(crate) fn presolve(model: &MilpModel) -> Presolved {
     let mut w = Work::new(model);
-    for (j, (l, u)) in w.lb.iter().zip(&w.ub).enumerate() {
-        if l > u && (w.kind[j].is_integral() || l - u > 1e-9 * (1.0 + u.abs())) {
-            return Presolved::Infeasible;
+    // Bounds crossed within the tolerance are a point (as in `Work::tighten`).
+    for j in 0..w.lb.len() {
+        let (l, u) = (w.lb[j], w.ub[j]);
+        if l > u {
+            if w.kind[j].is_integral() || l - u > reductions::INFEAS_TOL * u.abs().max(1.0) {
+                log::debug!("bnb presolve: infeasible: column {j}'s bounds [{l:e}, {u:e}]");
+                return Presolved::Infeasible;
+            }
+            let mid = 0.5 * (l + u);
+            (w.lb[j], w.ub[j]) = (mid, mid);
         }
     }
     for round in 0..MAX_ROUNDS {
@@ -376,6 +396,13 @@ pub(crate) fn presolve(model: &MilpModel) -> Presolved {
         w.stats.rounds = round + 1;
         reductions::round(&mut w);
         if w.infeasible {
+            log::debug!(
+                "bnb presolve: infeasible in round {}: {}",
+                round + 1,
+                w.infeasible_reason
+                    .as_deref()
+                    .unwrap_or("no reason recorded")
+            );
             return Presolved::Infeasible;
         }
         if !w.changed {
@@ -387,6 +414,11 @@ pub(crate) fn presolve(model: &MilpModel) -> Presolved {
         if w.row_alive[i] && w.rows[i].is_empty() {
             let t = |s: f64| 1e-6 * s.abs().max(1.0);
             if w.up[i] < -t(w.up[i]) || w.lo[i] > t(w.lo[i]) {
+                log::debug!(
+                    "bnb presolve: infeasible: emptied row {i}'s sides [{:e}, {:e}]",
+                    w.lo[i],
+                    w.up[i]
+                );
                 return Presolved::Infeasible;
             }
         }
@@ -641,6 +673,44 @@ mod tests {
         let full = postsolve.solution(&best.1);
         assert_eq!(full, vec![2.0, 0.0]);
         assert!((model.objective_value(&full) - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bounds_crossed_by_rounding_are_a_point_not_an_infeasible_model() {
+        // A receding window's start fixed from an interior-point solve: x's bounds implied by two
+        // rows cross by 1.7e-9 (HiGHS's and the checker's tolerances accept it). Presolve used to
+        // call that infeasible; it is the point x = 0.1103333330 within 1e-6, while bounds
+        // crossed by 1e-4 stay infeasible.
+        for (gap, feasible) in [(1.7e-9, true), (1e-4, false)] {
+            let mut m = ModelBuilder::new("crossed");
+            let f = m.family("f");
+            let x = m.add_var("x", 0.0, 1.0, VarKind::Continuous, f);
+            let b = m.add_var("b", 0.0, 1.0, VarKind::Binary, f);
+            let at = 0.110333332;
+            m.add_row("floor", f, &[(x, 2.0)], 2.0 * (at + gap), f64::INFINITY);
+            m.add_row("ceiling", f, &[(x, 1.0)], f64::NEG_INFINITY, at);
+            m.add_row("pick", f, &[(x, 1.0), (b, 1.0)], 1.0, f64::INFINITY);
+            m.set_objective(Sense::Minimize, &[(b, 1.0)], 0.0);
+            let model = m.build().expect("valid");
+            match presolve(&model) {
+                Presolved::Infeasible => assert!(!feasible, "gap {gap}: called infeasible"),
+                Presolved::Reduced {
+                    model: r,
+                    postsolve,
+                    ..
+                } => {
+                    assert!(feasible, "gap {gap}: not found infeasible");
+                    let best = enumerate(&r).expect("the presolved model is feasible");
+                    let full = postsolve.solution(&best.1);
+                    let tol = Tolerances::default();
+                    assert!(
+                        check_solution(&model, &full, &tol).is_feasible(&tol),
+                        "{full:?}"
+                    );
+                    assert_eq!(full[1], 1.0);
+                }
+            }
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@ use super::Work;
 use std::collections::HashMap;
 
 /// Relative tolerance of infeasibility decisions.
-const INFEAS_TOL: f64 = 1e-6;
+pub(super) const INFEAS_TOL: f64 = 1e-6;
 
 /// Relative tolerance of redundancy decisions.
 const REDUNDANT_TOL: f64 = 1e-12;
@@ -64,7 +64,8 @@ fn rows(w: &mut Work) {
         match w.rows[i].len() {
             0 => {
                 if violated(0.0, w.up[i]) || violated(-0.0, -w.lo[i]) {
-                    w.infeasible = true;
+                    let (lo, up) = (w.lo[i], w.up[i]);
+                    w.mark_infeasible(|| format!("empty row {i} with sides [{lo:e}, {up:e}]"));
                     return;
                 }
                 w.remove_row(i);
@@ -86,7 +87,9 @@ fn rows(w: &mut Work) {
         let (min, max, min_inf, max_inf) = w.activity(i);
         let (lo, up) = (w.lo[i], w.up[i]);
         if (min_inf == 0 && violated(min, up)) || (max_inf == 0 && violated(-max, -lo)) {
-            w.infeasible = true;
+            w.mark_infeasible(|| {
+                format!("row {i}: activity [{min:e}, {max:e}] misses its sides [{lo:e}, {up:e}]")
+            });
             return;
         }
         // Forcing rows: the activity can only meet the side at its extreme.
@@ -597,7 +600,9 @@ fn parallel_rows(w: &mut Work) {
                 let up = w.up[k].min(u);
                 if lo > up {
                     if violated(lo, up) {
-                        w.infeasible = true;
+                        w.mark_infeasible(|| {
+                            format!("rows {k} and {i} are parallel with sides {lo:e} > {up:e}")
+                        });
                         return;
                     }
                     let mid = 0.5 * (lo + up);
