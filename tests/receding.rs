@@ -387,3 +387,53 @@ fn past_two_windows_the_fixed_chain_receding_planner_races() {
         );
     }
 }
+
+/// The receding planner alone on `backend`, windows of two steps committing one: most windows
+/// then start from a state taken from the previous solve while the robots move.
+fn short_windows(s: &Scenario, backend: BackendKind) -> PlanOutcome {
+    let options = PipelineOptions {
+        backend,
+        time_limit: Duration::from_secs(40),
+        strategy: Strategy::Receding,
+        receding: RecedingOptions {
+            window: 2,
+            commit: 1,
+            ..RecedingOptions::default()
+        },
+        ..PipelineOptions::default()
+    };
+    run_pipeline(s, &options, &mut ()).unwrap_or_else(|e| panic!("{}: {e}", s.name))
+}
+
+/// Recursive feasibility (module docs of `rccs::pipeline::receding`): the tail of the committed
+/// window, ending at rest, is a point of the next window, so no window is infeasible and the
+/// encodings accept every committed state. A state is exact only to the solver's tolerance: an
+/// interior-point solve left the paper leader's speed at -4e-10 m/s (rejected as the next
+/// start) and its position 1.7e-9 m past a grown obstacle's edge (every line of that obstacle
+/// pruned: an empty row), and bnb's presolve called a window infeasible from bounds crossed by
+/// 1.7e-9.
+fn assert_no_window_infeasible(name: &str, out: &PlanOutcome) {
+    let summary = out.receding.as_ref().expect("a receding summary");
+    assert!(
+        !summary.ended.contains("reject"),
+        "{name}: {}",
+        summary.ended
+    );
+    for w in &summary.windows {
+        assert_ne!(w.status, SolveStatus::Infeasible, "{name}: {w:?}");
+    }
+    assert!(summary.windows.len() > 2, "{name}: {summary:?}");
+}
+
+#[test]
+fn no_window_from_a_committed_state_is_infeasible_on_highs() {
+    let s = scenario("paper_4x3.toml");
+    assert_no_window_infeasible("highs", &short_windows(&s, BackendKind::Highs));
+}
+
+#[cfg(feature = "bnb")]
+#[test]
+fn no_window_from_a_committed_state_is_infeasible_on_bnb() {
+    let s = scenario("paper_4x3.toml");
+    assert_no_window_infeasible("bnb", &short_windows(&s, BackendKind::Bnb));
+}

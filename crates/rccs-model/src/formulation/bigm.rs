@@ -37,6 +37,21 @@ impl Indicator {
     }
 }
 
+/// How far (in the row's units, metres for the geometric rows) a choice's row may stay out of
+/// reach over the bounds and the choice still be kept. A window of the receding planner starts
+/// from states committed from an earlier solve, exact only to that solver's tolerance: a leader
+/// left on a grown obstacle's edge sits `1e-10` inside it, and a strict test would prune every
+/// line of that obstacle, making the window infeasible. A kept row is then violated by at most
+/// this much, which every backend's feasibility tolerance (1e-7 for HiGHS, 1e-6 for the IR
+/// checker and the verifier) accepts.
+pub const PRUNE_TOL: f64 = 1e-7;
+
+/// Whether `Σ c·x ≥ side` cannot hold within [`PRUNE_TOL`] for any point within the current
+/// variable bounds of `b` (a choice that can be left out of the model).
+pub fn out_of_reach(b: &ModelBuilder, terms: &[(VarId, f64)], side: f64) -> bool {
+    max_activity(b, terms) < side - PRUNE_TOL
+}
+
 /// Maximal activity of `Σ c·x` over the current variable bounds of `b`.
 pub fn max_activity(b: &ModelBuilder, terms: &[(VarId, f64)]) -> f64 {
     terms
@@ -93,7 +108,10 @@ pub fn add_indicator_le(
         return Err(FormulationError::UnboundedIndicatorRow { row: name });
     }
     let m = act - rhs;
-    if m <= 1e-12 {
+    // Held within `PRUNE_TOL` at every point of the bounds: no row. A tinier M would only add a
+    // row that holds exactly for one value of the binary and within tolerance for both (a start
+    // state committed `1e-9` past a line), which a presolve reads as forcing the binary.
+    if m <= PRUNE_TOL {
         return Ok(None);
     }
     // Each live indicator contributes M when off:
@@ -135,5 +153,44 @@ pub fn clean(c: f64) -> f64 {
         0.0
     } else {
         c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ir::VarKind;
+
+    #[test]
+    fn a_row_held_within_the_tolerance_over_the_bounds_is_not_written() {
+        // A start x fixed 1.7e-9 past the line x ≤ 2.431 (a state committed from an interior-point
+        // solve): the row would be x + 1.7e-9·b ≤ 2.431 + 1.7e-9, which holds exactly only at b = 0
+        // and which a presolve reads as forcing b = 0; within the tolerance it holds for both.
+        let mut b = ModelBuilder::new("m");
+        let f = b.family("f");
+        let x = b.add_var("x", 2.431 + 1.7e-9, 2.431 + 1.7e-9, VarKind::Continuous, f);
+        let on = b.add_var("on", 0.0, 1.0, VarKind::Binary, f);
+        let row = add_indicator_le(
+            &mut b,
+            "past".into(),
+            f,
+            &[(x, 1.0)],
+            2.431,
+            &[Indicator::on(on)],
+        );
+        assert!(matches!(row, Ok(None)), "{row:?}");
+        assert!(!out_of_reach(&b, &[(x, -1.0)], -2.431));
+        // 1e-3 past it: a row with M = 1e-3 is written, and the choice is out of reach.
+        let y = b.add_var("y", 2.432, 2.432, VarKind::Continuous, f);
+        let row = add_indicator_le(
+            &mut b,
+            "far".into(),
+            f,
+            &[(y, 1.0)],
+            2.431,
+            &[Indicator::on(on)],
+        );
+        assert!(matches!(row, Ok(Some(_))), "{row:?}");
+        assert!(out_of_reach(&b, &[(y, -1.0)], -2.431));
     }
 }

@@ -13,7 +13,7 @@
 //!
 //! Faces that no position within the bounds can be beyond are not created.
 
-use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator};
 use super::segments::SweptCollision;
 use super::{CollisionEncoding, ConstraintFamily, FormulationContext, FormulationError};
 use crate::ir::VarKind;
@@ -55,7 +55,7 @@ impl ConstraintFamily for Collision {
                         .into_iter()
                         .filter(|t| t.1 != 0.0)
                         .collect();
-                        if max_activity(b, &terms) < h.offset - 1e-12 {
+                        if out_of_reach(b, &terms, h.offset) {
                             continue;
                         }
                         let bf = b.add_var(
@@ -95,7 +95,7 @@ impl ConstraintFamily for Collision {
                     ];
                     for (tag, p, q) in sides {
                         let terms = [(p, 1.0), (q, -1.0)];
-                        if max_activity(b, &terms) < side - 1e-12 {
+                        if out_of_reach(b, &terms, side) {
                             continue;
                         }
                         let bs = b.add_var(

@@ -139,6 +139,28 @@ impl FromStr for DynamicsEncoding {
     }
 }
 
+/// How far a rebuilt speed may leave `params.speed` through the solver's rounding and still be
+/// brought back onto the bound (m/s): the IR checker's absolute tolerance.
+const SPEED_SNAP: f64 = 1e-6;
+
+/// The acceleration `a` (already within its bounds) from speed `speed`, changed where the speed it
+/// gives after a step of `t` seconds leaves `[speed_min, speed_max]` by at most [`SPEED_SNAP`]:
+/// then the acceleration that ends exactly on the bound. A solver's accelerations are exact only
+/// to its tolerance (an interior-point solve returns `1e-10`-level noise), and summed over the
+/// steps they can leave the speed `-4e-10` m/s below a minimum of 0, which the receding planner's
+/// next window would reject as its start. A larger excursion is kept for the verifier to report.
+fn speed_keeping_accel(a: f64, speed: f64, t: f64, (speed_min, speed_max): (f64, f64)) -> f64 {
+    let next = speed + a * t;
+    let target = if next < speed_min && next >= speed_min - SPEED_SNAP {
+        speed_min
+    } else if next > speed_max && next <= speed_max + SPEED_SNAP {
+        speed_max
+    } else {
+        return a;
+    };
+    (target - speed) / t
+}
+
 /// The `dynamics` family.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Dynamics;
@@ -209,7 +231,12 @@ impl ConstraintFamily for Dynamics {
                     let a = if i == scenario.base_index() {
                         0.0
                     } else {
-                        ctx.value(v.accel[i][k]).clamp(p.accel_min, p.accel_max)
+                        speed_keeping_accel(
+                            ctx.value(v.accel[i][k]).clamp(p.accel_min, p.accel_max),
+                            speed,
+                            t,
+                            (p.speed_min, p.speed_max),
+                        )
                     };
                     let d = wrap_angle(
                         scenario.heading_angle(headings[k + 1])
@@ -595,4 +622,26 @@ fn add_hull_rows(
     b.add_row(format!("dyn_hull_x_{i}_{k}"), f, &sx, 0.0, 0.0);
     b.add_row(format!("dyn_hull_y_{i}_{k}"), f, &sy, 0.0, 0.0);
     cols
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounding_below_the_minimum_speed_ends_on_it() {
+        // 0.1 m/s braked at -0.2 m/s² for 0.5 s, with solver noise: -4e-10 m/s left.
+        let a = speed_keeping_accel(-0.2 - 8e-10, 0.1, 0.5, (0.0, 0.22));
+        let next = 0.1 + a * 0.5;
+        assert!(next.abs() <= 1e-15, "{next}");
+        let a = speed_keeping_accel(0.04 + 2e-10, 0.2, 0.5, (0.0, 0.22));
+        assert!((0.2 + a * 0.5 - 0.22).abs() <= 1e-15);
+    }
+
+    #[test]
+    fn speeds_inside_the_bounds_or_far_outside_are_left_alone() {
+        assert_eq!(speed_keeping_accel(0.1, 0.05, 0.5, (0.0, 0.22)), 0.1);
+        // 1e-3 m/s below the minimum: the verifier's to report, not rounding to hide.
+        assert_eq!(speed_keeping_accel(-0.202, 0.1, 0.5, (0.0, 0.22)), -0.202);
+    }
 }

@@ -18,7 +18,7 @@
 //! added; the transmitters of a chain sit behind their receivers, far beyond a radial side, so the
 //! margin seldom binds (measured: no optimum of the scenarios changed).
 
-use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator};
 use super::{
     ConstraintFamily, FormulationContext, FormulationError, InitialCheck, LinkWindow,
     NoFacingEncoding,
@@ -182,8 +182,11 @@ impl ConstraintFamily for NoFacing {
                         for si in 0..n_sides {
                             let possible = (0..cones.len()).any(|g| {
                                 live_heading(b, g)
-                                    && max_activity(b, &side_terms(v, i, j, k, &cones[g][si]))
-                                        >= cones[g][si].offset - 1e-12
+                                    && !out_of_reach(
+                                        b,
+                                        &side_terms(v, i, j, k, &cones[g][si]),
+                                        cones[g][si].offset,
+                                    )
                             });
                             if !possible {
                                 continue;
@@ -214,7 +217,7 @@ impl ConstraintFamily for NoFacing {
                             let mut chosen = Vec::new();
                             for (si, h) in sides.iter().enumerate() {
                                 let terms = side_terms(v, i, j, k, h);
-                                if max_activity(b, &terms) < h.offset - 1e-12 {
+                                if out_of_reach(b, &terms, h.offset) {
                                     continue;
                                 }
                                 let fr = b.add_var(

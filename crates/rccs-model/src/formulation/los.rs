@@ -18,7 +18,7 @@
 //! `los_dt_*`, the positions from [`super::segments::window_point`]): the link's line of sight
 //! stays clear through the turn. `sampled` (unsafe) gets no such rows.
 
-use super::bigm::{add_indicator_ge, clean, max_activity, Indicator};
+use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator};
 use super::segments::{combine, window_fraction, window_point};
 use super::{
     grid_directions, ConstraintFamily, FormulationContext, FormulationError, InitialCheck,
@@ -136,9 +136,9 @@ impl ConstraintFamily for LineOfSight {
                         (Some(dirs), _) => {
                             let mut chosen: Vec<(VarId, f64)> = Vec::new();
                             for (ui, &(u, h)) in dirs.iter().enumerate() {
-                                let possible = ends.iter().all(|&(x, y)| {
-                                    max_activity(b, &[(x, u.x), (y, u.y)]) >= h - 1e-12
-                                });
+                                let possible = ends
+                                    .iter()
+                                    .all(|&(x, y)| !out_of_reach(b, &[(x, u.x), (y, u.y)], h));
                                 if !possible {
                                     continue;
                                 }
@@ -207,7 +207,7 @@ impl ConstraintFamily for LineOfSight {
                                     .into_iter()
                                     .filter(|t| t.1 != 0.0)
                                     .collect();
-                                    if max_activity(b, &terms) < h.offset - 1e-12 {
+                                    if out_of_reach(b, &terms, h.offset) {
                                         continue;
                                     }
                                     let mu = b.add_var(

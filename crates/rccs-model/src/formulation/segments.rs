@@ -35,7 +35,7 @@
 //! ([`crate::verify::ViolationKind::SweptObstacleCollision`],
 //! [`crate::verify::ViolationKind::SweptRobotCollision`]) are the judge, with exact geometry.
 
-use super::bigm::{add_indicator_ge, add_indicator_le, clean, max_activity, Indicator};
+use super::bigm::{add_indicator_ge, add_indicator_le, clean, out_of_reach, Indicator};
 use super::{
     grid_directions, Assignment, CollisionEncoding, ConstraintFamily, FormulationContext,
     FormulationError, Variables,
@@ -155,7 +155,7 @@ impl ConstraintFamily for SweptCollision {
                                 .filter(|t| t.1 != 0.0)
                                 .collect()
                         };
-                        if ends.iter().any(|&e| max_activity(b, &terms(e)) < h - 1e-12) {
+                        if ends.iter().any(|&e| out_of_reach(b, &terms(e), h)) {
                             continue; // no position within the bounds is beyond this line
                         }
                         let bl = b.add_var(
@@ -234,7 +234,7 @@ impl ConstraintFamily for SweptCollision {
                                 t
                             })
                             .collect();
-                        if rows.iter().any(|t| max_activity(b, t) < side - 1e-12) {
+                        if rows.iter().any(|t| out_of_reach(b, t, side)) {
                             continue;
                         }
                         let bs = b.add_var(
