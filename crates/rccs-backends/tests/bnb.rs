@@ -580,3 +580,25 @@ fn farkas_rays_with_tiny_wrong_signs_prove_infeasibility() {
     let report = common::solve_checked(&BnbBackend::default(), &model, &SolveOptions::default());
     assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
 }
+
+/// A receding window of a generated mission (`rccs generate --relays 1 --targets 2 --obstacles 3
+/// --seed 1`, `--strategy receding --receding-window 3 --receding-commit 1`, the fourth window,
+/// exported as free MPS). Its row `x + 0.22000000000005282·b ≤ 0.2718202296123191` with `x` at
+/// least `0.0518202296123191` holds at `b = 1` only within 5e-14, and HiGHS's optimum 5.037615621
+/// (every row within 5.3e-14, checked outside this project with highspy) has `b = 1`. bnb proved
+/// 5.063726 "optimal": a c-MIR of that row whose only coefficient was the rounding noise
+/// `f_b − f₀ = 1.06e-13`, scaled to 1 by the cut's normalisation, read `b ≤ 0`. Without its root
+/// cuts bnb proved 5.037615591 then as well.
+#[test]
+fn a_row_held_within_rounding_is_not_cut_off_by_a_mir() {
+    let model = common::load_fixture("window_mir_noise.mps");
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(120)),
+        ..SolveOptions::default()
+    };
+    let report = BnbBackend::default()
+        .solve(&model, &options, &mut ())
+        .expect("solve");
+    common::check_report(&model, &report);
+    assert_optimal(&report, 5.037615621);
+}

@@ -17,6 +17,23 @@ use super::base::{Transformed, FEAS_TOL};
 const MAX_SCALE: f64 = 1e6;
 /// `f₀` must lie in `[F0_MIN, 1 − F0_MIN]`.
 const F0_MIN: f64 = 0.005;
+/// A fractional part `f_k` raises its coefficient only when it exceeds `f₀` by more than this
+/// (SCIP's `SCIPisSumGT`). A smaller excess is rounding noise: on a window model (row
+/// `x + 0.22000000000005282·b ≤ 0.2718202296123191` with `x ≥ 0.0518202296123191`) `f_b − f₀` was
+/// `1.06e-13`, the MIR `1.9e-13·b ≤ 0`, and scaled to a largest coefficient of 1 it read `b ≤ 0`,
+/// cutting off the optimum, which holds the row within `5e-14`.
+const F_EXCESS_TOL: f64 = 1e-6;
+
+/// The coefficient `⌊a⌋ + max(0, f − f₀)/(1 − f₀)` of an integer term `a = a_k/δ` in the MIR.
+fn mir_coef(a: f64, f0: f64, inv: f64) -> f64 {
+    let fl = (a + 1e-12).floor();
+    let f = a - fl;
+    if f > f0 + F_EXCESS_TOL {
+        fl + (f - f0) * inv
+    } else {
+        fl
+    }
+}
 
 /// Adds `coef · value` to the violation and `coef²` to the squared norm, except for a term at the
 /// bound that makes it harmless (HiGHS's `updateViolationAndNorm`).
@@ -48,10 +65,7 @@ fn efficacy(t: &Transformed, cont: (f64, f64), delta: f64) -> Option<f64> {
     let mut sqr = cs * cs * cont.1;
     let mut viol = cs * cont.0 - down;
     for k in &t.ints {
-        let a = k.coef * scale;
-        let fl = (a + 1e-12).floor();
-        let f = a - fl;
-        let coef = fl + ((f - f0) * inv).max(0.0);
+        let coef = mir_coef(k.coef * scale, f0, inv);
         add_term(coef, k.value, k.upper, &mut viol, &mut sqr);
     }
     (sqr > 0.0).then(|| viol / sqr.sqrt())
@@ -140,14 +154,7 @@ pub(crate) fn cmir(
     let f0 = b - down;
     let inv = 1.0 / (1.0 - f0);
     for k in &mut t.ints {
-        let a = k.coef * scale;
-        let fl = (a + 1e-12).floor();
-        let f = a - fl;
-        let mut coef = fl;
-        if f > f0 {
-            coef += (f - f0) * inv;
-        }
-        k.coef = coef * delta;
+        k.coef = mir_coef(k.coef * scale, f0, inv) * delta;
     }
     for c in &mut t.conts {
         c.coef *= inv;
@@ -191,6 +198,36 @@ mod tests {
             (k.coef, cut.rhs)
         };
         assert!((rhs / coef - 1.0).abs() < 1e-9, "{coef} x <= {rhs}");
+    }
+
+    #[test]
+    fn a_fractional_part_above_f0_by_rounding_only_adds_nothing() {
+        // 0.44000000000010564·b ≤ 0.44000000000000004 (b binary at 0.1077, scaled by 2 from a
+        // window model's row): with δ = 1, f_b − f₀ = 1.06e-13. Exactly, b = 1 violates the row
+        // by 1e-13, which every tolerance accepts; the MIR must not read "b ≤ 0".
+        let t = Transformed {
+            ints: vec![int(0, 0.44000000000010564, 1.0, 0.1077)],
+            conts: vec![],
+            rhs: 0.44000000000000004,
+        };
+        if let Some((cut, _)) = cmir(&t, 0.0, 2.0) {
+            let k = cut.ints[0];
+            let (coef, rhs) = if k.complemented {
+                (-k.coef, cut.rhs - k.coef * k.ub)
+            } else {
+                (k.coef, cut.rhs)
+            };
+            // As `finish` will: scaled to a largest coefficient of 1.
+            assert!(
+                coef <= 0.0 || (coef - rhs) / coef <= 1e-9,
+                "b = 1 cut off: {coef}·b ≤ {rhs}"
+            );
+        }
+        assert_eq!(
+            mir_coef(0.44000000000010564, 0.44000000000000004, 1.0 / 0.56),
+            0.0
+        );
+        assert!((mir_coef(0.75, 0.5, 2.0) - 0.5).abs() < 1e-12);
     }
 
     #[test]

@@ -32,6 +32,10 @@ use clique::CliqueTable;
 /// Rows in one aggregation path, at most.
 pub(crate) const MAX_PATH: usize = 6;
 
+/// A cut (in the model's variables) whose largest coefficient is below this share of its base
+/// row's largest is rejected as rounding noise.
+const NOISE_RATIO: f64 = 1e-9;
+
 /// Least efficacy (violation over the Euclidean norm, cut scaled to a largest coefficient of 1)
 /// of a cut that is kept.
 pub(crate) const MIN_EFFICACY: f64 = 1e-5;
@@ -275,7 +279,14 @@ fn generate(
         Some((c, _)) => (c, CutKind::Mir),
         None => (cover?.0, CutKind::Cover),
     };
+    let base_max = entries.iter().fold(0.0f64, |m, e| m.max(e.1.abs()));
     let (entries, rhs) = cut.untransform(acc);
+    // A cut whose coefficients are all far below the base row's is made of cancellations:
+    // scaled up by `finish`, its rounding noise would become a coefficient of 1.
+    let cut_max = entries.iter().fold(0.0f64, |m, e| m.max(e.1.abs()));
+    if cut_max < NOISE_RATIO * base_max {
+        return None;
+    }
     let (entries, rhs) = finish(ctx.root, entries, rhs)?;
     let (viol, eff) = violation(&entries, rhs, ctx.x);
     (viol > FEAS_TOL && eff > MIN_EFFICACY).then(|| Cut {
