@@ -388,16 +388,16 @@ fn past_two_windows_the_fixed_chain_receding_planner_races() {
     }
 }
 
-/// The receding planner alone on `backend`, windows of two steps committing one: most windows
-/// then start from a state taken from the previous solve while the robots move.
-fn short_windows(s: &Scenario, backend: BackendKind) -> PlanOutcome {
+/// The receding planner alone on `backend`, short windows (`window` steps committing `commit`):
+/// most windows then start from a state taken from the previous solve while the robots move.
+fn short_windows(s: &Scenario, backend: BackendKind, window: usize, commit: usize) -> PlanOutcome {
     let options = PipelineOptions {
         backend,
-        time_limit: Duration::from_secs(40),
+        time_limit: Duration::from_secs(25),
         strategy: Strategy::Receding,
         receding: RecedingOptions {
-            window: 2,
-            commit: 1,
+            window,
+            commit,
             ..RecedingOptions::default()
         },
         ..PipelineOptions::default()
@@ -409,8 +409,9 @@ fn short_windows(s: &Scenario, backend: BackendKind) -> PlanOutcome {
 /// window, ending at rest, is a point of the next window, so no window is infeasible and the
 /// encodings accept every committed state. A state is exact only to the solver's tolerance: an
 /// interior-point solve left the paper leader's speed at -4e-10 m/s (rejected as the next
-/// start) and its position 1.7e-9 m past a grown obstacle's edge (every line of that obstacle
-/// pruned: an empty row), and bnb's presolve called a window infeasible from bounds crossed by
+/// start), its position 1.7e-9 m past a grown obstacle's edge (every line of that obstacle
+/// pruned: an empty row) and a receiver just outside a shrunk cone polytope (the start check
+/// asked for 1e-9 m), and bnb's presolve called a window infeasible from bounds crossed by
 /// 1.7e-9.
 fn assert_no_window_infeasible(name: &str, out: &PlanOutcome) {
     let summary = out.receding.as_ref().expect("a receding summary");
@@ -428,12 +429,18 @@ fn assert_no_window_infeasible(name: &str, out: &PlanOutcome) {
 #[test]
 fn no_window_from_a_committed_state_is_infeasible_on_highs() {
     let s = scenario("paper_4x3.toml");
-    assert_no_window_infeasible("highs", &short_windows(&s, BackendKind::Highs));
+    for (window, commit) in [(2, 1), (3, 2)] {
+        let out = short_windows(&s, BackendKind::Highs, window, commit);
+        assert_no_window_infeasible(&format!("highs, {window}/{commit}"), &out);
+    }
 }
 
 #[cfg(feature = "bnb")]
 #[test]
 fn no_window_from_a_committed_state_is_infeasible_on_bnb() {
     let s = scenario("paper_4x3.toml");
-    assert_no_window_infeasible("bnb", &short_windows(&s, BackendKind::Bnb));
+    for (window, commit) in [(2, 1), (3, 2)] {
+        let out = short_windows(&s, BackendKind::Bnb, window, commit);
+        assert_no_window_infeasible(&format!("bnb, {window}/{commit}"), &out);
+    }
 }

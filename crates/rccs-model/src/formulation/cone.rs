@@ -29,7 +29,7 @@
 //!   those of the big-M rows.
 //!   The rows at kT + Δt ([`LinkWindow::Rotation`]) are big-M rows in both encodings.
 
-use super::bigm::{add_indicator_le, clean, Indicator};
+use super::bigm::{add_indicator_le, clean, Indicator, PRUNE_TOL};
 use super::segments::{combine, window_fraction, window_point};
 use super::{
     Assignment, ConstraintFamily, EncodeError, FormulationContext, FormulationError, InitialCheck,
@@ -128,7 +128,8 @@ impl ConstraintFamily for LightConeFamily {
     }
 
     /// The receiver must lie in the transmitter's shrunk cone polytope (what the rows encode), not
-    /// only in the exact shrunk sector ([`link_geometry`]'s polytope distance, within 1e-9 m).
+    /// only in the exact shrunk sector ([`link_geometry`]'s polytope distance, within
+    /// [`PRUNE_TOL`]: a window's start is a state committed from an earlier solve).
     fn check_initial_link(
         &self,
         check: &InitialCheck<'_>,
@@ -140,9 +141,9 @@ impl ConstraintFamily for LightConeFamily {
         let depth = g
             .polytope_distance
             .map_err(|e| format!("shrunk cone: {e}"))?;
-        if depth > 1e-9 {
+        if depth > PRUNE_TOL {
             return Err(format!(
-                "the receiver is inside the exact shrunk sector but {depth:.4} m outside the shrunk cone polytope ({} sides)",
+                "the receiver is inside the exact shrunk sector but {depth:.2e} m outside the shrunk cone polytope ({} sides)",
                 s.params.cone_sides
             ));
         }

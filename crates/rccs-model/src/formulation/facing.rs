@@ -18,7 +18,7 @@
 //! added; the transmitters of a chain sit behind their receivers, far beyond a radial side, so the
 //! margin seldom binds (measured: no optimum of the scenarios changed).
 
-use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator};
+use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator, PRUNE_TOL};
 use super::{
     ConstraintFamily, FormulationContext, FormulationError, InitialCheck, LinkWindow,
     NoFacingEncoding,
@@ -111,7 +111,7 @@ impl ConstraintFamily for NoFacing {
     }
 
     /// A relay receiver must not have the transmitter inside its own cone polytope at k = 0
-    /// ([`link_geometry`]'s facing depth; the rows accept the boundary, within 1e-9 m).
+    /// ([`link_geometry`]'s facing depth; the rows accept the boundary, within [`PRUNE_TOL`]).
     fn check_initial_link(
         &self,
         check: &InitialCheck<'_>,
@@ -120,7 +120,7 @@ impl ConstraintFamily for NoFacing {
     ) -> Result<(), String> {
         let s = check.scenario;
         let g = link_geometry(s, LinkEnd::initial(s, from), LinkEnd::initial(s, to));
-        if g.facing_depth.is_some_and(|depth| depth > 1e-9) {
+        if g.facing_depth.is_some_and(|depth| depth > PRUNE_TOL) {
             return Err(
                 "the transmitter is inside the receiver's cone polytope (facing)".to_string(),
             );
@@ -139,9 +139,9 @@ impl ConstraintFamily for NoFacing {
                         - window_margin_from(s, speeds0, from, to, 0, gi, h)
                 })
                 .fold(f64::NEG_INFINITY, f64::max);
-            if best < -1e-9 {
+            if best < -PRUNE_TOL {
                 return Err(format!(
-                    "the transmitter is {:.4} m too close to the receiver's cone polytope to stay outside it while both move during the first rotation window (links = \"rotation\"; \"samples\" checks kT only)",
+                    "the transmitter is {:.2e} m too close to the receiver's cone polytope to stay outside it while both move during the first rotation window (links = \"rotation\"; \"samples\" checks kT only)",
                     -best
                 ));
             }

@@ -18,7 +18,7 @@
 //! `los_dt_*`, the positions from [`super::segments::window_point`]): the link's line of sight
 //! stays clear through the turn. `sampled` (unsafe) gets no such rows.
 
-use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator};
+use super::bigm::{add_indicator_ge, clean, out_of_reach, Indicator, PRUNE_TOL};
 use super::segments::{combine, window_fraction, window_point};
 use super::{
     grid_directions, ConstraintFamily, FormulationContext, FormulationError, InitialCheck,
@@ -88,7 +88,7 @@ impl ConstraintFamily for LineOfSight {
                 Some(dirs) => {
                     if !dirs
                         .iter()
-                        .any(|&(u, h)| u.dot(&ri) >= h - 1e-9 && u.dot(&rj) >= h - 1e-9)
+                        .any(|&(u, h)| u.dot(&ri) >= h - PRUNE_TOL && u.dot(&rj) >= h - PRUNE_TOL)
                     {
                         return Err(format!(
                             "no separating line of the {los:?} LOS encoding has both ends beyond obstacles[{c}]"
@@ -100,7 +100,7 @@ impl ConstraintFamily for LineOfSight {
                         for t in 1..=points {
                             let lam = t as f64 / (points + 1) as f64;
                             let p = ri * (1.0 - lam) + rj * lam;
-                            if obstacle.signed_distance(p) < -1e-9 {
+                            if obstacle.signed_distance(p) < -PRUNE_TOL {
                                 return Err(format!(
                                     "sampled point {t} of {points} lies inside obstacles[{c}]"
                                 ));
