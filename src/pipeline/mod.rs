@@ -93,6 +93,7 @@
 //! ```
 
 pub mod horizon;
+mod model_files;
 pub mod observer;
 pub mod options;
 pub mod outcome;

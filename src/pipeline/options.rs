@@ -276,6 +276,11 @@ pub struct PipelineOptions {
     /// ([`formulate_within`](rccs_model::formulation::FamilySet::formulate_within),
     /// [`FormulationError::TooLarge`]).
     pub model_limit: ModelSizeLimit,
+    /// Write every model handed to a backend (each phase's, each receding window's, each item of
+    /// the horizon decomposition with its bounds applied) as free MPS into this directory, as
+    /// `NNNN-<phase>[-window<K>|-item<K>].mps` numbered in the order the solves start (module
+    /// `model_files`). MIP starts and cutoffs are not written. Default `None`.
+    pub write_models: Option<std::path::PathBuf>,
 }
 
 /// The default [`PipelineOptions::workers`]: the machine's cores (1 when unknown).
@@ -309,6 +314,7 @@ impl Default for PipelineOptions {
             node_limit: None,
             memory_limit: None,
             model_limit: ModelSizeLimit::default(),
+            write_models: None,
         }
     }
 }
@@ -418,6 +424,14 @@ pub enum PipelineError {
     /// Invalid pipeline options.
     #[error("invalid pipeline options: {0}")]
     Options(String),
+    /// A model file of [`PipelineOptions::write_models`] could not be written.
+    #[error("cannot write the model file {path}: {message}")]
+    WriteModel {
+        /// The file.
+        path: String,
+        /// Why.
+        message: String,
+    },
 }
 
 #[cfg(test)]

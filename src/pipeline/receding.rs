@@ -84,6 +84,7 @@
 //! length is continued standing still (it ends at rest), one that ends after is cut (its last
 //! state gets no input). The objective is recomputed from the whole plan: N + Σ effort.
 
+use super::model_files::write_model;
 use super::observer::PipelineObserver;
 use super::{PipelineError, PipelineOptions};
 use rccs_backends::{
@@ -627,6 +628,11 @@ pub(super) fn run_receding(
             observer.phase_started(phase, &stats);
             first_window = Some(stats.clone());
         }
+        write_model(
+            options,
+            &format!("{phase}-window{}", summary.windows.len()),
+            &window.formulation.model,
+        )?;
         let mip_start = window.standing_start(&tail.0, &tail.1);
         let has_start = mip_start.is_some();
         // This window's share of what is left: the windows still needed at `commit` steps each.

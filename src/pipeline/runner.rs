@@ -8,6 +8,7 @@
 //! [`run_phase`] solves one phase of a model and verifies what comes back; [`Tracker`] merges the
 //! phases into one [`PlanOutcome`].
 
+use super::model_files::write_model;
 use super::observer::{
     feasibility_report, MissionBound, PhaseContext, PhaseObserver, PipelineObserver,
 };
@@ -262,6 +263,7 @@ pub(super) fn run_phase(
     );
     // A portfolio of one is one solve (as `solve_portfolio` would run it); larger ones need a
     // backend per thread, built from the kind.
+    write_model(options, spec.name(), model)?;
     let report = match spec.solver {
         PhaseSolver::Single | PhaseSolver::Portfolio { members: ..=1 } => {
             backend.solve(model, &solve_options, &mut phase_observer)?
@@ -407,6 +409,14 @@ pub(super) fn run_queue_phase(
         objective_cutoff: tracker.best_objective(),
         ..SolveOptions::default()
     };
+    if options.write_models.is_some() {
+        for (k, item) in items.iter().enumerate() {
+            // An item whose bounds are empty is the worker's error to report, not a file.
+            if let Ok(model) = formulation.model.with_tightened_bounds(&item.bounds) {
+                write_model(options, &format!("{}-item{k}", spec.name()), &model)?;
+            }
+        }
+    }
     let queue: Vec<rccs_backends::queue::QueueItem<'_>> = items
         .iter()
         .map(|i| rccs_backends::queue::QueueItem {

@@ -697,3 +697,73 @@ fn a_closed_stdout_stops_quietly() {
     assert!(!err.contains("internal failure"), "{err}");
     assert_eq!(code(&out), 141, "{err}");
 }
+
+/// `--write-models` writes the model of every solve: for a small model solved whole (the probe
+/// phase) that is exactly the file `rccs export` writes; for the paper mission, the receding
+/// windows and the decomposition's items too, each a model `solve-mps` reads.
+#[cfg(feature = "highs")]
+#[test]
+fn plan_writes_the_model_of_every_solve() {
+    let dir = scratch("write-models");
+    let models = dir.join("models");
+    let o = rccs(&[
+        "plan",
+        "scenarios/no_relay.toml",
+        "--time-limit",
+        "20",
+        "--out",
+        s(&dir.join("out")),
+        "--write-models",
+        s(&models),
+    ]);
+    expect_code(&o, 0, "plan of no_relay");
+    let probe = models.join("0000-probe.mps");
+    let exported = dir.join("export.mps");
+    let e = rccs(&["export", "scenarios/no_relay.toml", "--mps", s(&exported)]);
+    expect_code(&e, 0, "export of no_relay");
+    let read =
+        |p: &Path| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    assert_eq!(read(&probe), read(&exported));
+
+    let paper = dir.join("paper");
+    let o = rccs(&[
+        "plan",
+        "scenarios/paper_4x3.toml",
+        "--time-limit",
+        "8",
+        "--out",
+        s(&dir.join("out-paper")),
+        "--write-models",
+        s(&paper),
+    ]);
+    assert!(code(&o) <= 1, "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&paper)
+        .expect("the models directory")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(
+        names.iter().any(|n| n.contains("-receding-window0.mps")),
+        "{names:?}"
+    );
+    for name in &names {
+        assert!(name.ends_with(".mps") && name[..4].bytes().all(|b| b.is_ascii_digit()));
+    }
+    let first = paper.join(&names[0]);
+    let solved = rccs(&["solve-mps", s(&first), "--time-limit", "5", "--json"]);
+    assert!(code(&solved) <= 1, "{}", stderr(&solved));
+
+    // A directory that cannot be created is bad input naming the flag.
+    let blocked = dir.join("file");
+    std::fs::write(&blocked, "not a directory").expect("write");
+    let o = rccs(&[
+        "plan",
+        "scenarios/no_relay.toml",
+        "--out",
+        s(&dir.join("out2")),
+        "--write-models",
+        s(&blocked.join("models")),
+    ]);
+    expect_code(&o, 2, "an impossible --write-models directory");
+    assert!(stderr(&o).contains("--write-models"), "{}", stderr(&o));
+}

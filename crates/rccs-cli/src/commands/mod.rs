@@ -54,6 +54,7 @@ pub fn pipeline_error(e: PipelineError, scenario: &Path) -> CliError {
             error: anyhow::Error::new(b).context("the solver backend failed"),
         },
         PipelineError::Options(o) => CliError::bad_input(o),
+        e @ PipelineError::WriteModel { .. } => CliError::bad_input(e.to_string()),
     }
 }
 

@@ -106,6 +106,12 @@ pub struct PlanArgs {
     /// Output directory (default `out/<scenario name>/`).
     #[arg(long, short = 'o', value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Also write every model handed to the solver (each phase's, receding window's and
+    /// decomposition item's) as free MPS into DIR, numbered in the order the solves start: solve
+    /// one with `rccs solve-mps`, or compare backends on all with `scripts/cross-check-models.py
+    /// DIR`. MIP starts and cutoffs are not written.
+    #[arg(long, value_name = "DIR")]
+    pub write_models: Option<PathBuf>,
     /// Print only the final summary (no live progress).
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -223,6 +229,7 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
         node_limit: args.solver.node_limit,
         memory_limit: args.solver.memory_limit,
         model_limit: args.formulation.model_limit,
+        write_models: args.write_models.clone(),
         ..defaults
     };
     let out = args
@@ -233,6 +240,14 @@ pub fn run(args: &PlanArgs) -> Result<Exit, CliError> {
     std::fs::create_dir_all(&out).or_exit_with(Exit::BadInput, || {
         format!("cannot create the output directory {}", out.display())
     })?;
+    if let Some(dir) = &args.write_models {
+        std::fs::create_dir_all(dir).or_exit_with(Exit::BadInput, || {
+            format!(
+                "--write-models: cannot create the directory {}",
+                dir.display()
+            )
+        })?;
+    }
     clear_earlier_run(&out)?;
 
     let mode = ProgressMode::detect(args.quiet);
