@@ -426,21 +426,22 @@ fn assert_no_window_infeasible(name: &str, out: &PlanOutcome) {
     assert!(summary.windows.len() > 2, "{name}: {summary:?}");
 }
 
-#[test]
-fn no_window_from_a_committed_state_is_infeasible_on_highs() {
+/// The paper mission's windows of 2 committing 1 and of 3 committing 2 on `backend`.
+fn assert_no_window_infeasible_on(backend: BackendKind) {
     let s = scenario("paper_4x3.toml");
     for (window, commit) in [(2, 1), (3, 2)] {
-        let out = short_windows(&s, BackendKind::Highs, window, commit);
-        assert_no_window_infeasible(&format!("highs, {window}/{commit}"), &out);
+        let out = short_windows(&s, backend, window, commit);
+        assert_no_window_infeasible(&format!("{backend}, {window}/{commit}"), &out);
     }
+}
+
+#[test]
+fn no_window_from_a_committed_state_is_infeasible_on_highs() {
+    assert_no_window_infeasible_on(BackendKind::Highs);
 }
 
 #[cfg(feature = "bnb")]
 #[test]
 fn no_window_from_a_committed_state_is_infeasible_on_bnb() {
-    let s = scenario("paper_4x3.toml");
-    for (window, commit) in [(2, 1), (3, 2)] {
-        let out = short_windows(&s, BackendKind::Bnb, window, commit);
-        assert_no_window_infeasible(&format!("bnb, {window}/{commit}"), &out);
-    }
+    assert_no_window_infeasible_on(BackendKind::Bnb);
 }

@@ -180,6 +180,16 @@ mod tests {
         }
     }
 
+    /// A one-integer cut in its variable x: `coef·x ≤ rhs`, after undoing a complementation.
+    fn in_x(cut: &Transformed) -> (f64, f64) {
+        let k = cut.ints[0];
+        if k.complemented {
+            (-k.coef, cut.rhs - k.coef * k.ub)
+        } else {
+            (k.coef, cut.rhs)
+        }
+    }
+
     #[test]
     fn mir_of_a_single_integer_row_is_the_rounded_row() {
         // 2x ≤ 3 with x integer in [0, 5] at x = 1.5: the MIR with δ = 2 is x ≤ 1.
@@ -190,13 +200,7 @@ mod tests {
         };
         let (cut, eff) = cmir(&t, 1e-6, 1.0).expect("a violated MIR");
         assert!(eff > 0.0);
-        let k = cut.ints[0];
-        // The cut in x: coef·x ≤ rhs, after undoing a complementation if any.
-        let (coef, rhs) = if k.complemented {
-            (-k.coef, cut.rhs - k.coef * k.ub)
-        } else {
-            (k.coef, cut.rhs)
-        };
+        let (coef, rhs) = in_x(&cut);
         assert!((rhs / coef - 1.0).abs() < 1e-9, "{coef} x <= {rhs}");
     }
 
@@ -211,12 +215,7 @@ mod tests {
             rhs: 0.44000000000000004,
         };
         if let Some((cut, _)) = cmir(&t, 0.0, 2.0) {
-            let k = cut.ints[0];
-            let (coef, rhs) = if k.complemented {
-                (-k.coef, cut.rhs - k.coef * k.ub)
-            } else {
-                (k.coef, cut.rhs)
-            };
+            let (coef, rhs) = in_x(&cut);
             // As `finish` will: scaled to a largest coefficient of 1.
             assert!(
                 coef <= 0.0 || (coef - rhs) / coef <= 1e-9,
