@@ -34,7 +34,9 @@ for t in "${targets[@]}"; do
   fi
 done
 source scripts/build-env.sh
-features=$(printf '%s\n' "${backends[@]}" | sed 's/@.*$//; s/^microlp$/good_lp/' | sort -u | paste -sd, -)
+# HiGHS (the default backend) is always built in, so that the shared `target/release/rccs` keeps
+# working with its default backend after a comparison of other backends.
+features=$(printf '%s\n' highs "${backends[@]}" | sed 's/@.*$//; s/^microlp$/good_lp/' | sort -u | paste -sd, -)
 cargo build --release --quiet -p rccs-cli --no-default-features --features "$features"
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates || echo ' (with uncommitted changes)'); $(date -u +%Y-%m-%dT%H:%MZ)"

@@ -278,8 +278,9 @@ pub struct PipelineOptions {
     pub model_limit: ModelSizeLimit,
     /// Write every model handed to a backend (each phase's, each receding window's, each item of
     /// the horizon decomposition with its bounds applied) as free MPS into this directory, as
-    /// `NNNN-<phase>[-window<K>|-item<K>].mps` numbered in the order the solves start (module
-    /// `model_files`). MIP starts and cutoffs are not written. Default `None`.
+    /// `NNNN-<phase>[-window<K>|-item<K>].mps` numbered in the order the solves start, after the
+    /// files already there (module `model_files`). MIP starts and cutoffs are not written.
+    /// Default `None`.
     pub write_models: Option<std::path::PathBuf>,
 }
 
