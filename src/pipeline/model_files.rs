@@ -45,16 +45,15 @@ pub(super) fn write_model(
     let Some(dir) = &options.write_models else {
         return Ok(());
     };
-    let failed = |path: &std::path::Path, message: String| PipelineError::WriteModel {
+    let failed = |path: &std::path::Path, e: &dyn std::fmt::Display| PipelineError::WriteModel {
         path: path.display().to_string(),
-        message,
+        message: e.to_string(),
     };
-    std::fs::create_dir_all(dir).map_err(|e| failed(dir, e.to_string()))?;
+    std::fs::create_dir_all(dir).map_err(|e| failed(dir, &e))?;
     NEXT.fetch_max(after_existing(dir), Ordering::Relaxed);
     let n = NEXT.fetch_add(1, Ordering::Relaxed);
     let path = dir.join(format!("{n:04}-{label}.mps"));
-    let failed = |message: String| failed(&path, message);
-    write_mps_file(model, &path).map_err(|e| failed(e.to_string()))?;
+    write_mps_file(model, &path).map_err(|e| failed(&path, &e))?;
     log::debug!("model written: {}", path.display());
     Ok(())
 }

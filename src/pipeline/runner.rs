@@ -261,9 +261,9 @@ pub(super) fn run_phase(
         offset_s,
         None,
     );
+    write_model(options, spec.name(), model)?;
     // A portfolio of one is one solve (as `solve_portfolio` would run it); larger ones need a
     // backend per thread, built from the kind.
-    write_model(options, spec.name(), model)?;
     let report = match spec.solver {
         PhaseSolver::Single | PhaseSolver::Portfolio { members: ..=1 } => {
             backend.solve(model, &solve_options, &mut phase_observer)?

@@ -307,16 +307,23 @@ impl Work {
             self.stats.bounds_tightened += 1;
             self.changed = true;
         }
-        if self.lb[j] > self.ub[j] {
-            let gap = self.lb[j] - self.ub[j];
-            if self.integer(j) || gap > reductions::INFEAS_TOL * self.ub[j].abs().max(1.0) {
-                let (lb, ub) = (self.lb[j], self.ub[j]);
-                self.mark_infeasible(|| format!("column {j}: bounds [{lb:e}, {ub:e}] empty"));
-            } else {
-                let mid = 0.5 * (self.lb[j] + self.ub[j]);
-                self.lb[j] = mid;
-                self.ub[j] = mid;
-            }
+        self.settle_crossed_bounds(j);
+    }
+
+    /// Column `j`'s bounds, if crossed: within [`reductions::INFEAS_TOL`] (a continuous column)
+    /// they become their middle point; beyond it, or on an integer column, the model is
+    /// infeasible.
+    fn settle_crossed_bounds(&mut self, j: usize) {
+        let (lb, ub) = (self.lb[j], self.ub[j]);
+        if lb <= ub {
+            return;
+        }
+        if self.integer(j) || lb - ub > reductions::INFEAS_TOL * ub.abs().max(1.0) {
+            self.mark_infeasible(|| format!("column {j}: bounds [{lb:e}, {ub:e}] empty"));
+        } else {
+            let mid = 0.5 * (lb + ub);
+            self.lb[j] = mid;
+            self.ub[j] = mid;
         }
     }
 
@@ -379,31 +386,27 @@ impl Work {
 /// Presolves `model` (see the module docs).
 pub(crate) fn presolve(model: &MilpModel) -> Presolved {
     let mut w = Work::new(model);
-    // Bounds crossed within the tolerance are a point (as in `Work::tighten`).
+    let infeasible = |w: &Work, when: &str| {
+        log::debug!(
+            "bnb presolve: infeasible {when}: {}",
+            w.infeasible_reason
+                .as_deref()
+                .unwrap_or("no reason recorded")
+        );
+        Presolved::Infeasible
+    };
     for j in 0..w.lb.len() {
-        let (l, u) = (w.lb[j], w.ub[j]);
-        if l > u {
-            if w.kind[j].is_integral() || l - u > reductions::INFEAS_TOL * u.abs().max(1.0) {
-                log::debug!("bnb presolve: infeasible: column {j}'s bounds [{l:e}, {u:e}]");
-                return Presolved::Infeasible;
-            }
-            let mid = 0.5 * (l + u);
-            (w.lb[j], w.ub[j]) = (mid, mid);
-        }
+        w.settle_crossed_bounds(j);
+    }
+    if w.infeasible {
+        return infeasible(&w, "in the model's bounds");
     }
     for round in 0..MAX_ROUNDS {
         w.changed = false;
         w.stats.rounds = round + 1;
         reductions::round(&mut w);
         if w.infeasible {
-            log::debug!(
-                "bnb presolve: infeasible in round {}: {}",
-                round + 1,
-                w.infeasible_reason
-                    .as_deref()
-                    .unwrap_or("no reason recorded")
-            );
-            return Presolved::Infeasible;
+            return infeasible(&w, &format!("in round {}", round + 1));
         }
         if !w.changed {
             break;
