@@ -581,6 +581,36 @@ fn farkas_rays_with_tiny_wrong_signs_prove_infeasibility() {
     assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
 }
 
+/// A random MILP of five columns (one free, one binary, three continuous with one-sided bounds)
+/// and six rows, three of them ranged, of the kind `scripts/random-milps.py` writes; HiGHS proves
+/// it infeasible. Node propagation raised two bounds geometrically, pass after pass, to about
+/// 1e308, and every node LP with those bound rows failed in clarabel (NumericalError at its first
+/// iteration): bnb reported `no_solution`. Bounds derived beyond `1e9` in magnitude are no longer
+/// applied (`bnb::domain`).
+#[test]
+fn bounds_propagated_without_end_leave_the_lps_solvable() {
+    let model = common::load_fixture("propagation_runaway.mps");
+    let report = common::solve_checked(&BnbBackend::default(), &model, &SolveOptions::default());
+    assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
+}
+
+/// `python3 scripts/random-milps.py DIR --seeds 920..921`: seven columns (two free), ten rows;
+/// HiGHS proves it infeasible. clarabel reports every node LP primal infeasible, but its rays
+/// carry coefficients on the free columns too large for the exact re-check over the box, so no
+/// node was ever proven infeasible: bnb branched for the whole limit (23486 nodes in 5 s) and
+/// reported `no_solution`. An unverified certificate is now solved again at the precise
+/// tolerances, whose ray passes the check.
+#[test]
+fn an_unverified_farkas_ray_is_solved_again_precisely() {
+    let model = common::load_fixture("farkas_retry.mps");
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(30)),
+        ..SolveOptions::default()
+    };
+    let report = common::solve_checked(&BnbBackend::default(), &model, &options);
+    assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
+}
+
 /// A receding window of a generated mission (`rccs generate --relays 1 --targets 2 --obstacles 3
 /// --seed 1`, `--strategy receding --receding-window 3 --receding-commit 1`, the fourth window,
 /// exported as free MPS). Its row `x + 0.22000000000005282·b ≤ 0.2718202296123191` with `x` at

@@ -6,12 +6,20 @@
 //! the node infeasible (`min > up` or `max < lo`, beyond a tolerance) or tighten a variable's bound
 //! by the residual activity of the others. Integer bounds are rounded (with [`INT_TOL`] slack);
 //! continuous bounds are only tightened by a significant amount and padded outward, so that
-//! propagation never cuts off a point the LP would accept within its tolerance.
+//! propagation never cuts off a point the LP would accept within its tolerance. A bound derived
+//! beyond [`MAX_PROPAGATED_BOUND`] in magnitude is not applied (the old one stays, which is always
+//! valid): on rows that push a variable without bound ever further (an infeasible cycle such as
+//! `x ≥ 2y + 1, y ≥ 2x`), each pass would grow it geometrically towards 1e308, and such bounds made
+//! every LP of the node fail in clarabel (NumericalError at its first iteration).
 
 use super::problem::{Problem, INT_TOL};
 
 /// Feasibility tolerance of propagation (relative to `max(1, |rhs|)`).
 const FEAS_TOL: f64 = 1e-6;
+
+/// Largest magnitude of a bound that propagation derives and applies; beyond it the variable
+/// keeps the bound it had (see the module docs). Bounds given by the model are not affected.
+pub(crate) const MAX_PROPAGATED_BOUND: f64 = 1e9;
 
 /// One bound change on the way from the root to a node: the new bounds of `var`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -222,6 +230,12 @@ fn propagate_rows(
                 }
             }
             let (old_lb, old_ub) = (d.lb[j], d.ub[j]);
+            if new_lb.abs() > MAX_PROPAGATED_BOUND {
+                new_lb = old_lb;
+            }
+            if new_ub.abs() > MAX_PROPAGATED_BOUND {
+                new_ub = old_ub;
+            }
             if problem.integer[j] {
                 new_lb = (new_lb - INT_TOL).ceil();
                 new_ub = (new_ub + INT_TOL).floor();
@@ -364,6 +378,27 @@ mod tests {
         assert!(propagate(&p, &mut d, 100));
         assert_eq!((d.ub[0], d.ub[1]), (5.0, 2.0));
         assert_eq!((d.lb[0], d.lb[1]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn bounds_pushed_ever_further_stop_below_the_cap() {
+        // x - 2y >= 1 and y - 2x >= 0 over x, y >= 0 without upper bounds has no point; each pass
+        // raises both lower bounds (x >= 1, y >= 2, x >= 5, y >= 10, ...), about fourfold per
+        // pair of rows: past 1e300 within the budget without the cap.
+        let p = integer_model(
+            &[f64::INFINITY, f64::INFINITY],
+            &[
+                (vec![1.0, -2.0], 1.0, f64::INFINITY),
+                (vec![-2.0, 1.0], 0.0, f64::INFINITY),
+            ],
+        );
+        let mut d = Domain::root(&p);
+        let _ = propagate(&p, &mut d, 10_000);
+        for j in 0..2 {
+            // Tightened, and far from the 1e308 it reached without the cap.
+            assert!(d.lb[j] >= 1.0 && d.lb[j] <= 1e12, "x{j} >= {}", d.lb[j]);
+            assert_eq!(d.ub[j], f64::INFINITY);
+        }
     }
 
     #[test]

@@ -36,7 +36,10 @@
 //! within a radius of 1e9 on those columns: see `LpWorker::farkas`); unboundedness only
 //! through a re-checked recession direction ([`LpStatus::Unbounded`]). Everything else —
 //! `MaxIterations`, `NumericalError`, `InsufficientProgress`, an unverified `Almost*Infeasible` — is
-//! [`LpStatus::Failed`], which never prunes a node.
+//! [`LpStatus::Failed`], which never prunes a node. (An infeasibility certificate that fails the
+//! re-check is first solved again at the precise tolerances (`LpWorker::solve_precise`): an
+//! interior-point ray is only nearly zero on columns without bound, and a tighter solve often
+//! gets it close enough.)
 
 use super::domain::Domain;
 use super::problem::Problem;
@@ -494,7 +497,14 @@ impl<'p> LpWorker<'p> {
     /// clarabel's objective, padded) is solved again with refinement: that fallback is only as
     /// good as the solution's accuracy.
     pub fn solve(&mut self, d: &Domain) -> LpResult {
+        let unverified = self.unverified;
         let r = self.solve_once(d);
+        if r.status == LpStatus::Failed && self.unverified > unverified && !self.precise {
+            // An infeasibility certificate that does not survive the exact re-check (its
+            // coefficients on columns without bound are not small enough): the same LP at
+            // tighter tolerances, with refinement, gives a cleaner ray or a solution.
+            return self.solve_precise(d);
+        }
         if !self.refine && r.status == LpStatus::Optimal && !r.lagrangian.is_finite() {
             self.refine = true;
             let again = self.solve_once(d);
