@@ -10,9 +10,12 @@ Usage: python3 scripts/cross-check-models.py [-t LIMIT_S] [-a BACKEND] [-b BACKE
 Each file is solved by both backends at once (`rccs solve-mps --json`, one thread each: the
 times are not comparable, the answers are). A pair is flagged when one backend proves the model
 infeasible while the other has a solution, when one's bound lies beyond the other's solution, or
-when both prove optima that differ by more than 1e-4 relative. Every solution itself has already
-passed the IR checker inside `rccs solve-mps`. Prints one line per file and a summary; exits 1 when
-anything is flagged, 2 on bad arguments.
+when both prove optima that differ by more than 1e-4 relative, or when one says unbounded and the
+other proves an optimum. Every solution itself has already passed the IR checker inside `rccs
+solve-mps`. A file where one backend proves its answer (optimal, infeasible, unbounded) and the
+other ends without a proof is not a contradiction; it is counted in the summary. Prints one line
+per file and a summary; exits 1 when anything is flagged, 2 on bad arguments. Random models with
+the format's awkward corners: `scripts/random-milps.py`.
 """
 import argparse
 import glob
@@ -53,6 +56,10 @@ def contradictions(a, b, names, maximise):
     for (x, y), (nx, ny) in (((a, b), names), ((b, a), names[::-1])):
         if x.get("status") == "infeasible" and y.get("objective") is not None:
             flags.append(f"{nx} infeasible, {ny} has a solution")
+        # Unbounded means "unbounded or infeasible" (a relaxation with a direction of descent):
+        # it contradicts a proven optimum, not a mere solution.
+        if x.get("status") == "unbounded" and y.get("status") == "optimal":
+            flags.append(f"{nx} unbounded, {ny} optimal")
         # Objectives and bounds are in the model's sense: a minimisation's bound lies below.
         xb, yo = x.get("bound"), y.get("objective")
         if xb is not None and yo is not None:
@@ -67,6 +74,15 @@ def contradictions(a, b, names, maximise):
         if r.get("status") == "error":
             flags.append(f"{n} failed: {r.get('error')}")
     return flags
+
+
+PROOFS = ("optimal", "infeasible", "unbounded")
+
+
+def weaker(a, b, names):
+    """Which backend (of `names`) ended without the proof the other one has, if any."""
+    pa, pb = a.get("status") in PROOFS, b.get("status") in PROOFS
+    return names[1] if pa and not pb else names[0] if pb and not pa else None
 
 
 def main():
@@ -93,15 +109,22 @@ def main():
         parser.error("no .mps file found")
     names = (args.a, args.b)
     flagged = 0
+    unproven = {n: 0 for n in names}
     with ThreadPoolExecutor(2) as pool:
         for path in files:
             ra, rb = pool.map(lambda n: solve(args.rccs, path, n, args.limit), names)
             flags = contradictions(ra, rb, names, maximises(path))
             flagged += bool(flags)
+            weak = weaker(ra, rb, names)
+            if weak:
+                unproven[weak] += 1
             show = lambda r: f"{r.get('status')} {r.get('objective')}"
             print(f"{os.path.basename(path)}: {names[0]} {show(ra)} | {names[1]} {show(rb)}"
-                  + ("".join(f"\n  FLAG {f}" for f in flags)), flush=True)
-    print(f"{len(files)} models, {flagged} flagged ({names[0]} against {names[1]}, {args.limit:g} s each)")
+                  + ("".join(f"\n  FLAG {f}" for f in flags))
+                  + (f"\n  unproven by {weak} (the other backend has a proof)" if weak else ""),
+                  flush=True)
+    print(f"{len(files)} models, {flagged} flagged ({names[0]} against {names[1]}, {args.limit:g} s each); "
+          + ", ".join(f"{n} without the other's proof on {k}" for n, k in unproven.items()))
     sys.exit(1 if flagged else 0)
 
 
