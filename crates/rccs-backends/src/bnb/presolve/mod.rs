@@ -16,7 +16,8 @@
 //! - bound tightening of integer columns from row activities, and coefficient tightening of
 //!   binaries in one-sided rows (a coefficient larger than the row can use is reduced with the
 //!   side, which keeps the integer points and shrinks the relaxation);
-//! - doubleton equations and implied-free column singletons (the column is substituted out);
+//! - doubleton equations and implied-free column singletons (the column is substituted out; a
+//!   free column alone in an inequality first makes it an equation at the side its cost favours);
 //! - parallel rows (merged into the tightest sides) and parallel columns (merged, split back by
 //!   postsolve), set-packing rows dominated by another clique row.
 //!
@@ -676,6 +677,53 @@ mod tests {
         let full = postsolve.solution(&best.1);
         assert_eq!(full, vec![2.0, 0.0]);
         assert!((model.objective_value(&full) - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_free_column_alone_in_an_inequality_is_substituted_at_its_tight_side() {
+        // min y − x over y free and x ∈ [0, 4] integer with y − 2x ≥ −3: y's cost pushes it down
+        // to the row's lower side, y = 2x − 3, so the objective is x − 3, least at x = 0, y = −3.
+        // No other reduction applies (the row and the costs pull x and y both ways), and only
+        // equations were solved for their free columns before: y stayed, a free column that
+        // left the node LPs without a Lagrangian bound (seed 609 of scripts/random-milps.py had
+        // one in an equation, seed 210 in an inequality).
+        let mut m = ModelBuilder::new("free-singleton");
+        let f = m.family("f");
+        let y = m.add_var(
+            "y",
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            VarKind::Continuous,
+            f,
+        );
+        let x = m.add_var("x", 0.0, 4.0, VarKind::Integer, f);
+        m.add_row("free-row", f, &[(y, 1.0), (x, -2.0)], -3.0, f64::INFINITY);
+        m.set_objective(Sense::Minimize, &[(y, 1.0), (x, -1.0)], 0.0);
+        let model = m.build().expect("valid");
+        let Presolved::Reduced {
+            model: r,
+            postsolve,
+            stats,
+        } = presolve(&model)
+        else {
+            panic!("feasible");
+        };
+        assert!(stats.substituted >= 1, "{stats:?}");
+        assert!(r
+            .vars()
+            .iter()
+            .all(|v| v.lower.is_finite() && v.upper.is_finite()));
+        let best = enumerate(&r).expect("feasible");
+        let full = postsolve.solution(&best.1);
+        assert!((full[0] + 3.0).abs() < 1e-12 && full[1] == 0.0, "{full:?}");
+        assert!((model.objective_value(&full) + 3.0).abs() < 1e-12);
+        // The side follows the cost; a cost towards an infinite side leaves the row alone.
+        use super::reductions::tight_side_for_free_singleton as side;
+        assert_eq!(side(1.0, 1.0, -3.0, f64::INFINITY), Some(-3.0));
+        assert_eq!(side(-1.0, 1.0, -3.0, f64::INFINITY), None);
+        assert_eq!(side(-1.0, -2.0, -3.0, 5.0), Some(-3.0));
+        assert_eq!(side(1.0, -2.0, -3.0, 5.0), Some(5.0));
+        assert_eq!(side(0.0, 1.0, f64::NEG_INFINITY, 5.0), Some(5.0));
     }
 
     #[test]

@@ -513,14 +513,27 @@ fn doubleton_equations(w: &mut Work) {
 }
 
 /// Continuous columns in a single equation whose row implies their bounds: solved from the row.
+/// A free column needs no implied bound, so the rest of its row may be unbounded too; and a free
+/// column whose only row is an inequality makes that row an equation first
+/// ([`tight_side_for_free_singleton`]).
 fn free_column_singletons(w: &mut Work) {
     for j in 0..w.cols.len() {
         if !w.col_alive[j] || w.integer(j) || w.cols[j].len() != 1 {
             continue;
         }
         let (i, a) = w.cols[j][0];
-        if !w.row_alive[i] || w.lo[i] != w.up[i] || w.rows[i].len() < 2 {
+        if !w.row_alive[i] || w.rows[i].len() < 2 {
             continue;
+        }
+        if w.lo[i] != w.up[i] {
+            let free = w.lb[j] == f64::NEG_INFINITY && w.ub[j] == f64::INFINITY;
+            match tight_side_for_free_singleton(w.c[j], a, w.lo[i], w.up[i]) {
+                Some(side) if free => {
+                    w.lo[i] = side;
+                    w.up[i] = side;
+                }
+                _ => continue,
+            }
         }
         let rhs = w.up[i];
         // Activity range of the rest of the row.
@@ -539,10 +552,11 @@ fn free_column_singletons(w: &mut Work) {
             rmax += hi;
             max_ratio = max_ratio.max((v / a).abs());
         }
-        if !rmin.is_finite() || !rmax.is_finite() || max_ratio > MAX_SUBST_RATIO {
+        if max_ratio > MAX_SUBST_RATIO {
             continue;
         }
-        // x_j = (rhs − rest)/a lies in this range.
+        // x_j = (rhs − rest)/a lies in this range (infinite where the rest is unbounded; then
+        // only a side without bound passes the check below).
         let (p, q) = ((rhs - rmax) / a, (rhs - rmin) / a);
         let (il, iu) = (p.min(q), p.max(q));
         let tol = |v: f64| 1e-9 * v.abs().max(1.0);
@@ -556,6 +570,26 @@ fn free_column_singletons(w: &mut Work) {
             .collect();
         w.substitute(j, i, rhs / a, &terms);
     }
+}
+
+/// The side `lo` or `up` at which the row `lo ≤ a·x_j + rest ≤ up` holds with equality in some
+/// optimal solution, for a free continuous column `x_j` of minimisation cost `c` whose only row it
+/// is: moving `x_j` alone keeps every other row and, towards the side its cost favours, never
+/// raises the objective, so every feasible point has one at least as good with the row tight
+/// there. `None` when that side is infinite (the model is then unbounded if feasible; left to the
+/// LP). With `c = 0` either finite side serves.
+pub(super) fn tight_side_for_free_singleton(c: f64, a: f64, lo: f64, up: f64) -> Option<f64> {
+    // Lowering a·x_j lowers the cost when c·a > 0: the row goes to its lower side.
+    let side = if c * a > 0.0 {
+        lo
+    } else if c * a < 0.0 {
+        up
+    } else if lo.is_finite() {
+        lo
+    } else {
+        up
+    };
+    side.is_finite().then_some(side)
 }
 
 /// A row's entries scaled so that the first (by column) is 1, as a hashable key, with the scale.
