@@ -611,6 +611,18 @@ fn an_unverified_farkas_ray_is_solved_again_precisely() {
     assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
 }
 
+/// An LP of five columns (three free) and six rows, three ranged, that HiGHS proves infeasible.
+/// clarabel's ray keeps coefficients on the free columns too large for the exact re-check, at its
+/// default tolerances and at the precise ones, so bnb reported `no_solution`. The ray's
+/// multipliers are now changed by the least amount that zeroes those coefficients (a projection)
+/// and the result checked again exactly: it proves infeasibility.
+#[test]
+fn a_farkas_ray_projected_off_the_free_columns_proves_infeasibility() {
+    let model = common::load_fixture("farkas_projection.mps");
+    let report = common::solve_checked(&BnbBackend::default(), &model, &SolveOptions::default());
+    assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
+}
+
 /// A receding window of a generated mission (`rccs generate --relays 1 --targets 2 --obstacles 3
 /// --seed 1`, `--strategy receding --receding-window 3 --receding-commit 1`, the fourth window,
 /// exported as free MPS). Its row `x + 0.22000000000005282·b ≤ 0.2718202296123191` with `x` at

@@ -688,7 +688,87 @@ impl<'p> LpWorker<'p> {
     /// satisfies the rows. That is accepted as infeasibility when `v / e` is at least
     /// [`FARKAS_RADIUS`] (and `max(1, |finite bounds|)` times it), far beyond the magnitudes a
     /// model's solution can have within the checker's tolerances.
+    ///
+    /// A ray that fails is projected once ([`LpWorker::projected_ray`]) and checked again.
     fn farkas(&self, d: &Domain, m: &Multipliers) -> bool {
+        self.farkas_once(d, m)
+            || self
+                .projected_ray(d, m)
+                .is_some_and(|projected| self.farkas_once(d, &projected))
+    }
+
+    /// The ray with its coefficients towards infinite bounds made zero by a least change of its
+    /// multipliers: with `F` those columns and `S` the rows whose multiplier is nonzero (and the
+    /// equations), `δ = M (MᵀM)⁻¹ (−r_F)` with `M = A[S, F]` is the least `δ` on `S` with
+    /// `(Aᵀ(y + δ))_F = 0`. The new multipliers must keep the sides they use (a positive one an
+    /// upper side, a negative one a lower side); the constant `-b·z` is recomputed from those
+    /// sides. `None` when there is nothing to project, `F` has more than [`PROJECT_MAX_COLUMNS`]
+    /// columns, `MᵀM` is singular, or a side is lost. Whatever it returns is only a candidate: the
+    /// exact check decides.
+    fn projected_ray(&self, d: &Domain, m: &Multipliers) -> Option<Multipliers> {
+        let p = self.problem;
+        let (_, r, _) = self.box_min(d, &m.y, None);
+        let cols: Vec<usize> = (0..p.n)
+            .filter(|&j| {
+                (r[j] > 0.0 && d.lb[j] == f64::NEG_INFINITY)
+                    || (r[j] < 0.0 && d.ub[j] == f64::INFINITY)
+            })
+            .collect();
+        if cols.is_empty() || cols.len() > PROJECT_MAX_COLUMNS {
+            return None;
+        }
+        let in_s = |i: usize| m.y[i] != 0.0 || p.row_lo[i] == p.row_up[i];
+        // Gram matrix G = MᵀM over the rows of S.
+        let k = cols.len();
+        let mut g = vec![vec![0.0; k]; k];
+        let mut entries: Vec<Vec<(usize, f64)>> = Vec::with_capacity(k);
+        for &j in &cols {
+            entries.push(p.col(j).filter(|&(i, _)| in_s(i)).collect());
+        }
+        for a in 0..k {
+            for b in a..k {
+                let mut dot = 0.0;
+                let (ea, eb) = (&entries[a], &entries[b]);
+                let (mut x, mut y) = (0, 0);
+                while x < ea.len() && y < eb.len() {
+                    match ea[x].0.cmp(&eb[y].0) {
+                        Cmp::Less => x += 1,
+                        Cmp::Greater => y += 1,
+                        Cmp::Equal => {
+                            dot += ea[x].1 * eb[y].1;
+                            x += 1;
+                            y += 1;
+                        }
+                    }
+                }
+                g[a][b] = dot;
+                g[b][a] = dot;
+            }
+        }
+        let rhs: Vec<f64> = cols.iter().map(|&j| -r[j]).collect();
+        let w = solve_dense(g, rhs)?;
+        let mut y = m.y.clone();
+        for (e, &wj) in entries.iter().zip(&w) {
+            for &(i, v) in e {
+                y[i] += v * wj;
+            }
+        }
+        let (mut constant, mut scale) = (0.0, 0.0);
+        for (i, &yi) in y.iter().enumerate() {
+            if yi == 0.0 {
+                continue;
+            }
+            let side = if yi > 0.0 { p.row_up[i] } else { p.row_lo[i] };
+            if !side.is_finite() || !yi.is_finite() {
+                return None;
+            }
+            constant -= yi * side;
+            scale += (yi * side).abs();
+        }
+        Some(Multipliers { y, constant, scale })
+    }
+
+    fn farkas_once(&self, d: &Domain, m: &Multipliers) -> bool {
         if m.y.iter().any(|v| !v.is_finite()) || !m.constant.is_finite() {
             return false;
         }
@@ -758,6 +838,45 @@ impl<'p> LpWorker<'p> {
     }
 }
 
+/// Most columns a Farkas ray is projected on (`LpWorker::projected_ray`): the projection solves a
+/// dense system of that size.
+const PROJECT_MAX_COLUMNS: usize = 64;
+
+/// The solution of the dense system `g w = rhs` by Gaussian elimination with partial pivoting;
+/// `None` when a pivot is below 1e-12 of the largest entry (singular for this purpose).
+fn solve_dense(mut g: Vec<Vec<f64>>, mut rhs: Vec<f64>) -> Option<Vec<f64>> {
+    let k = rhs.len();
+    let big = g.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return None;
+    }
+    for c in 0..k {
+        let piv = (c..k).max_by(|&a, &b| g[a][c].abs().total_cmp(&g[b][c].abs()))?;
+        if g[piv][c].abs() <= 1e-12 * big {
+            return None;
+        }
+        g.swap(c, piv);
+        rhs.swap(c, piv);
+        let (done, rest) = g.split_at_mut(c + 1);
+        let pivot_row = &done[c];
+        for (offset, row) in rest.iter_mut().enumerate() {
+            let f = row[c] / pivot_row[c];
+            if f != 0.0 {
+                for (v, &pv) in row[c..].iter_mut().zip(&pivot_row[c..]) {
+                    *v -= f * pv;
+                }
+                rhs[c + 1 + offset] -= f * rhs[c];
+            }
+        }
+    }
+    let mut w = vec![0.0; k];
+    for c in (0..k).rev() {
+        let tail: f64 = (c + 1..k).map(|j| g[c][j] * w[j]).sum();
+        w[c] = (rhs[c] - tail) / g[c][c];
+    }
+    w.iter().all(|v| v.is_finite()).then_some(w)
+}
+
 /// `min over the box d of r·x` and the sum of its terms' sizes (a zero coefficient adds nothing,
 /// also against an infinite bound).
 fn min_over_box(d: &Domain, r: &[f64]) -> (f64, f64) {
@@ -788,4 +907,26 @@ struct Multipliers {
 /// a NaN activity (an infinite bound times a zero), which never makes a row redundant.
 fn within(act: f64, rhs: f64, side: Cmp) -> bool {
     matches!(act.partial_cmp(&rhs), Some(o) if o == side || o == Cmp::Equal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dense_systems_are_solved_and_singular_ones_refused() {
+        // 2a + b = 3, a + 3b + c = 5, b + 4c = 5: a = b = c = 1 (a pivot swap on the way).
+        let g = vec![
+            vec![0.0, 1.0, 4.0],
+            vec![2.0, 1.0, 0.0],
+            vec![1.0, 3.0, 1.0],
+        ];
+        let w = solve_dense(g, vec![5.0, 3.0, 5.0]).expect("regular");
+        for v in w {
+            assert!((v - 1.0).abs() < 1e-12, "{v}");
+        }
+        let singular = vec![vec![1.0, 2.0], vec![2.0, 4.0]];
+        assert!(solve_dense(singular, vec![1.0, 2.0]).is_none());
+        assert!(solve_dense(vec![vec![0.0]], vec![1.0]).is_none());
+    }
 }
