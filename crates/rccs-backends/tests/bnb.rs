@@ -623,6 +623,24 @@ fn a_farkas_ray_projected_off_the_free_columns_proves_infeasibility() {
     assert_eq!(report.status, SolveStatus::Infeasible, "{report:?}");
 }
 
+/// `python3 scripts/random-milps.py DIR --seeds 1496..1497`: min x1 subject to
+/// x0 − 1.5 x1 − 2 x2 = −1 with x0 ≥ 2, x1 ∈ [−5, 2] and the integer x2 ≥ 3, both bounded on one
+/// side only; HiGHS proves −5 at once. The equation's multiplier must be exactly 0 for a finite
+/// Lagrangian bound (x0 and x2 push it both ways), clarabel's is ±1e-10, and the padded fallback
+/// never met the 1e-6 gap: bnb branched until the limit (`feasible`, 19484 nodes in 5 s). The dual
+/// projected off those columns now bounds the node (within the Farkas check's radius), and the
+/// root proves the optimum.
+#[test]
+fn a_dual_projected_off_one_sided_columns_bounds_the_node() {
+    let model = common::load_fixture("one_sided_dual.mps");
+    let options = SolveOptions {
+        time_limit: Some(Duration::from_secs(30)),
+        ..SolveOptions::default()
+    };
+    let report = common::solve_checked(&BnbBackend::default(), &model, &options);
+    assert_optimal(&report, -5.0);
+}
+
 /// A receding window of a generated mission (`rccs generate --relays 1 --targets 2 --obstacles 3
 /// --seed 1`, `--strategy receding --receding-window 3 --receding-commit 1`, the fourth window,
 /// exported as free MPS). Its row `x + 0.22000000000005282·b ≤ 0.2718202296123191` with `x` at

@@ -24,7 +24,11 @@
 //! `x` in the node box that satisfies the rows, `c·x ≥ (c + Aᵀz)·x - b·z ≥ min over the box of
 //! (c + Aᵀz)·x - b·z` (weak duality), where `A`, `b` are the *constraint* rows only; the minimum over
 //! the box is separable and exact. This Lagrangian bound ([`LpResult::bound`]) is valid whatever the
-//! accuracy of `z`; it is `-inf` when a reduced cost pushes towards an infinite bound. Only then, for a
+//! accuracy of `z`; it is `-inf` when a reduced cost pushes towards an infinite bound. Then the
+//! dual is first projected off those columns (the least change of `z` that zeroes their reduced
+//! costs, as for Farkas rays below), and the projected dual's bound, with the rounding left on
+//! those columns counted over the Farkas check's radius, is taken where it is finite. Only then,
+//! for a
 //! `Solved`/`AlmostSolved` LP whose reduced costs towards infinite bounds are at most
 //! `FALLBACK_DUAL_TOL` of the largest cost (dual feasible up to rounding; the LP is then solved
 //! again with clarabel's iterative refinement if it was off), the bound falls back to
@@ -635,6 +639,16 @@ impl<'p> LpWorker<'p> {
         let (boxmin, r, _) = self.box_min(d, &m.y, Some(&p.c));
         let lag = m.constant + boxmin + p.offset;
         let objective = p.objective(&x);
+        // Without a Lagrangian bound, the dual projected off the columns whose reduced cost
+        // points towards an infinite bound gives one within the Farkas check's radius.
+        let projected = if lag.is_finite() {
+            f64::NEG_INFINITY
+        } else {
+            self.projected_multipliers(d, m, Some(&p.c))
+                .map_or(f64::NEG_INFINITY, |m2| {
+                    self.lagrangian_within_radius(d, &m2)
+                })
+        };
         let bound = if lag.is_finite() {
             lag
         } else {
@@ -653,14 +667,17 @@ impl<'p> LpWorker<'p> {
                 .fold(0.0f64, f64::max);
             let cmax = p.c.iter().fold(1.0f64, |a, v| a.max(v.abs()));
             let raw = obj.min(obj_dual) + p.offset;
-            if raw.is_finite() && bad <= FALLBACK_DUAL_TOL * cmax {
+            let padded = if raw.is_finite() && bad <= FALLBACK_DUAL_TOL * cmax {
                 raw - 1e-6 * (1.0 + raw.abs())
             } else {
+                f64::NEG_INFINITY
+            };
+            if padded == f64::NEG_INFINITY && projected == f64::NEG_INFINITY {
                 log::debug!(
                     "bnb lp: no bound; reduced cost {bad:e} towards an infinite bound (max |c| {cmax:e})"
                 );
-                f64::NEG_INFINITY
             }
+            padded.max(projected)
         };
         LpResult {
             status: LpStatus::Optimal,
@@ -706,8 +723,18 @@ impl<'p> LpWorker<'p> {
     /// columns, `MᵀM` is singular, or a side is lost. Whatever it returns is only a candidate: the
     /// exact check decides.
     fn projected_ray(&self, d: &Domain, m: &Multipliers) -> Option<Multipliers> {
+        self.projected_multipliers(d, m, None)
+    }
+
+    /// [`LpWorker::projected_ray`] for `r = base + Aᵀy` (`base` the costs for a dual vector).
+    fn projected_multipliers(
+        &self,
+        d: &Domain,
+        m: &Multipliers,
+        base: Option<&[f64]>,
+    ) -> Option<Multipliers> {
         let p = self.problem;
-        let (_, r, _) = self.box_min(d, &m.y, None);
+        let (_, r, _) = self.box_min(d, &m.y, base);
         let cols: Vec<usize> = (0..p.n)
             .filter(|&j| {
                 (r[j] > 0.0 && d.lb[j] == f64::NEG_INFINITY)
@@ -766,6 +793,37 @@ impl<'p> LpWorker<'p> {
             scale += (yi * side).abs();
         }
         Some(Multipliers { y, constant, scale })
+    }
+
+    /// The Lagrangian bound `-b·z + min over the box of (c + Aᵀy)·x + offset` of dual multipliers
+    /// `m`, where reduced costs towards an infinite bound of at most [`FARKAS_DROP`] · `max |r|`
+    /// count as `-|r_j| · R` with `R` = [`FARKAS_RADIUS`] · `max(1, |finite bounds|)`: a bound of
+    /// every point within that radius on those columns, the convention of the Farkas check.
+    /// `-inf` when a larger one is left.
+    fn lagrangian_within_radius(&self, d: &Domain, m: &Multipliers) -> f64 {
+        let p = self.problem;
+        if m.y.iter().any(|v| !v.is_finite()) || !m.constant.is_finite() {
+            return f64::NEG_INFINITY;
+        }
+        let (_, mut r, _) = self.box_min(d, &m.y, Some(&p.c));
+        let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let (mut dropped, mut magnitude) = (0.0, 1.0f64);
+        for (j, rj) in r.iter_mut().enumerate() {
+            if *rj == 0.0 {
+                continue;
+            }
+            let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
+            if bound.is_finite() {
+                magnitude = magnitude.max(bound.abs());
+            } else if rj.abs() <= FARKAS_DROP * rmax {
+                dropped += rj.abs();
+                *rj = 0.0;
+            } else {
+                return f64::NEG_INFINITY;
+            }
+        }
+        let (total, _) = min_over_box(d, &r);
+        m.constant + total + p.offset - dropped * FARKAS_RADIUS * magnitude
     }
 
     fn farkas_once(&self, d: &Domain, m: &Multipliers) -> bool {
