@@ -806,22 +806,9 @@ impl<'p> LpWorker<'p> {
             return f64::NEG_INFINITY;
         }
         let (_, mut r, _) = self.box_min(d, &m.y, Some(&p.c));
-        let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let (mut dropped, mut magnitude) = (0.0, 1.0f64);
-        for (j, rj) in r.iter_mut().enumerate() {
-            if *rj == 0.0 {
-                continue;
-            }
-            let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
-            if bound.is_finite() {
-                magnitude = magnitude.max(bound.abs());
-            } else if rj.abs() <= FARKAS_DROP * rmax {
-                dropped += rj.abs();
-                *rj = 0.0;
-            } else {
-                return f64::NEG_INFINITY;
-            }
-        }
+        let Some((dropped, magnitude)) = drop_tiny_towards_infinity(d, &mut r) else {
+            return f64::NEG_INFINITY;
+        };
         let (total, _) = min_over_box(d, &r);
         m.constant + total + p.offset - dropped * FARKAS_RADIUS * magnitude
     }
@@ -838,23 +825,10 @@ impl<'p> LpWorker<'p> {
         if value.is_finite() {
             return margin(value, s2);
         }
-        // Drop the tiny coefficients that push towards an infinite bound.
-        let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let (mut kept, mut dropped, mut magnitude) = (r, 0.0, 1.0f64);
-        for (j, rj) in kept.iter_mut().enumerate() {
-            if *rj == 0.0 {
-                continue;
-            }
-            let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
-            if bound.is_finite() {
-                magnitude = magnitude.max(bound.abs());
-            } else if rj.abs() <= FARKAS_DROP * rmax {
-                dropped += rj.abs();
-                *rj = 0.0;
-            } else {
-                return false;
-            }
-        }
+        let mut kept = r;
+        let Some((dropped, magnitude)) = drop_tiny_towards_infinity(d, &mut kept) else {
+            return false;
+        };
         let (total, scale) = min_over_box(d, &kept);
         let value = m.constant + total;
         margin(value, scale) && value / dropped >= FARKAS_RADIUS * magnitude
@@ -894,6 +868,30 @@ impl<'p> LpWorker<'p> {
         }
         true
     }
+}
+
+/// Sets to zero the coefficients of `r` that push towards an infinite bound of the box `d` and are
+/// at most [`FARKAS_DROP`] · `max |r|`; returns the sum of their sizes and `max(1, |b|)` over the
+/// finite bounds `b` the other coefficients point to, or `None` when a larger such coefficient is
+/// left (the minimum over the box is then `-inf` whatever the radius).
+fn drop_tiny_towards_infinity(d: &Domain, r: &mut [f64]) -> Option<(f64, f64)> {
+    let rmax = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let (mut dropped, mut magnitude) = (0.0, 1.0f64);
+    for (j, rj) in r.iter_mut().enumerate() {
+        if *rj == 0.0 {
+            continue;
+        }
+        let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
+        if bound.is_finite() {
+            magnitude = magnitude.max(bound.abs());
+        } else if rj.abs() <= FARKAS_DROP * rmax {
+            dropped += rj.abs();
+            *rj = 0.0;
+        } else {
+            return None;
+        }
+    }
+    Some((dropped, magnitude))
 }
 
 /// Most columns a Farkas ray is projected on (`LpWorker::projected_ray`): the projection solves a
