@@ -477,6 +477,19 @@ mod tests {
         }
     }
 
+    /// The presolved model, its postsolve and statistics of a model presolve must not call
+    /// infeasible.
+    fn reduced(model: &MilpModel) -> (MilpModel, Postsolve, Stats) {
+        match presolve(model) {
+            Presolved::Reduced {
+                model,
+                postsolve,
+                stats,
+            } => (*model, postsolve, stats),
+            Presolved::Infeasible => panic!("presolve called a feasible model infeasible"),
+        }
+    }
+
     /// A random small pure-integer model: `(bounds, rows as (coefficients, lo, up), costs, max)`.
     type Spec = (Vec<(i32, i32)>, Vec<(Vec<i32>, f64, f64)>, Vec<i32>, bool);
 
@@ -601,12 +614,7 @@ mod tests {
         m.add_row("r", f, &[(b, 10.0), (x, 1.0)], f64::NEG_INFINITY, 12.0);
         m.set_objective(Sense::Maximize, &[(b, 1.0), (x, 1.0)], 0.0);
         let model = m.build().expect("valid");
-        let Presolved::Reduced {
-            model: r, stats, ..
-        } = presolve(&model)
-        else {
-            panic!("feasible");
-        };
+        let (r, _, stats) = reduced(&model);
         assert_eq!(stats.coefs_tightened, 1);
         assert_eq!(r.rows()[0].upper, 5.0);
         assert_eq!(r.csr().values, vec![3.0, 1.0]);
@@ -662,14 +670,7 @@ mod tests {
         m.add_row("other", f, &[(x, 1.0), (y, 3.0)], f64::NEG_INFINITY, 4.0);
         m.set_objective(Sense::Minimize, &[(x, 1.0), (y, 2.0)], 0.0);
         let model = m.build().expect("valid");
-        let Presolved::Reduced {
-            model: r,
-            postsolve,
-            stats,
-        } = presolve(&model)
-        else {
-            panic!("feasible");
-        };
+        let (r, postsolve, stats) = reduced(&model);
         assert!(stats.substituted >= 1, "{stats:?}");
         assert!(r.num_vars() <= 1);
         // The presolved optimum maps back: x = 2, y = 0 (cost 2) beats x = 1, y = 1 (cost 3).
@@ -700,14 +701,7 @@ mod tests {
         m.add_row("free-row", f, &[(y, 1.0), (x, -2.0)], -3.0, f64::INFINITY);
         m.set_objective(Sense::Minimize, &[(y, 1.0), (x, -1.0)], 0.0);
         let model = m.build().expect("valid");
-        let Presolved::Reduced {
-            model: r,
-            postsolve,
-            stats,
-        } = presolve(&model)
-        else {
-            panic!("feasible");
-        };
+        let (r, postsolve, stats) = reduced(&model);
         assert!(stats.substituted >= 1, "{stats:?}");
         assert!(r
             .vars()
@@ -791,12 +785,7 @@ mod tests {
             0.0,
         );
         let model = m.build().expect("valid");
-        let Presolved::Reduced {
-            model: r, stats, ..
-        } = presolve(&model)
-        else {
-            panic!("feasible");
-        };
+        let (r, _, stats) = reduced(&model);
         assert_eq!(stats.dominated_rows, 1, "{stats:?}");
         assert_eq!(r.num_rows(), 1);
         assert_eq!(r.rows()[0].name, "triple");
