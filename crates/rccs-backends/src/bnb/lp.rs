@@ -639,16 +639,6 @@ impl<'p> LpWorker<'p> {
         let (boxmin, r, _) = self.box_min(d, &m.y, Some(&p.c));
         let lag = m.constant + boxmin + p.offset;
         let objective = p.objective(&x);
-        // Without a Lagrangian bound, the dual projected off the columns whose reduced cost
-        // points towards an infinite bound gives one within the Farkas check's radius.
-        let projected = if lag.is_finite() {
-            f64::NEG_INFINITY
-        } else {
-            self.projected_multipliers(d, m, Some(&p.c))
-                .map_or(f64::NEG_INFINITY, |m2| {
-                    self.lagrangian_within_radius(d, &m2)
-                })
-        };
         let bound = if lag.is_finite() {
             lag
         } else {
@@ -660,9 +650,7 @@ impl<'p> LpWorker<'p> {
             // cost; perold's, 80bau3b's and test's, whose fallback bounds are right, are at most
             // 1.2e-9.
             let bad = (0..p.n)
-                .filter(|&j| {
-                    (r[j] > 0.0 && !d.lb[j].is_finite()) || (r[j] < 0.0 && !d.ub[j].is_finite())
-                })
+                .filter(|&j| towards_infinity(d, j, r[j]))
                 .map(|j| r[j].abs())
                 .fold(0.0f64, f64::max);
             let cmax = p.c.iter().fold(1.0f64, |a, v| a.max(v.abs()));
@@ -672,6 +660,13 @@ impl<'p> LpWorker<'p> {
             } else {
                 f64::NEG_INFINITY
             };
+            // The dual projected off the columns whose reduced cost points towards an infinite
+            // bound gives a Lagrangian bound within the Farkas check's radius.
+            let projected = self
+                .projected_multipliers(d, m, &r)
+                .map_or(f64::NEG_INFINITY, |m2| {
+                    self.lagrangian_within_radius(d, &m2)
+                });
             if padded == f64::NEG_INFINITY && projected == f64::NEG_INFINITY {
                 log::debug!(
                     "bnb lp: no bound; reduced cost {bad:e} towards an infinite bound (max |c| {cmax:e})"
@@ -706,41 +701,27 @@ impl<'p> LpWorker<'p> {
     /// [`FARKAS_RADIUS`] (and `max(1, |finite bounds|)` times it), far beyond the magnitudes a
     /// model's solution can have within the checker's tolerances.
     ///
-    /// A ray that fails is projected once ([`LpWorker::projected_ray`]) and checked again.
+    /// A ray that fails is projected once ([`LpWorker::projected_multipliers`]) and checked again.
     fn farkas(&self, d: &Domain, m: &Multipliers) -> bool {
-        self.farkas_once(d, m)
-            || self
-                .projected_ray(d, m)
+        self.farkas_once(d, m) || {
+            let (_, r, _) = self.box_min(d, &m.y, None);
+            self.projected_multipliers(d, m, &r)
                 .is_some_and(|projected| self.farkas_once(d, &projected))
+        }
     }
 
-    /// The ray with its coefficients towards infinite bounds made zero by a least change of its
-    /// multipliers: with `F` those columns and `S` the rows whose multiplier is nonzero (and the
-    /// equations), `δ = M (MᵀM)⁻¹ (−r_F)` with `M = A[S, F]` is the least `δ` on `S` with
+    /// The multipliers `m` (a Farkas ray, or a dual vector), whose coefficients `r` (`Aᵀy`, or
+    /// `c + Aᵀy`) point towards infinite bounds on some columns, changed the least to make those
+    /// coefficients zero: with `F` those columns and `S` the rows whose multiplier is nonzero (and
+    /// the equations), `δ = M (MᵀM)⁻¹ (−r_F)` with `M = A[S, F]` is the least `δ` on `S` with
     /// `(Aᵀ(y + δ))_F = 0`. The new multipliers must keep the sides they use (a positive one an
     /// upper side, a negative one a lower side); the constant `-b·z` is recomputed from those
     /// sides. `None` when there is nothing to project, `F` has more than [`PROJECT_MAX_COLUMNS`]
     /// columns, `MᵀM` is singular, or a side is lost. Whatever it returns is only a candidate: the
-    /// exact check decides.
-    fn projected_ray(&self, d: &Domain, m: &Multipliers) -> Option<Multipliers> {
-        self.projected_multipliers(d, m, None)
-    }
-
-    /// [`LpWorker::projected_ray`] for `r = base + Aᵀy` (`base` the costs for a dual vector).
-    fn projected_multipliers(
-        &self,
-        d: &Domain,
-        m: &Multipliers,
-        base: Option<&[f64]>,
-    ) -> Option<Multipliers> {
+    /// exact check (or bound) decides.
+    fn projected_multipliers(&self, d: &Domain, m: &Multipliers, r: &[f64]) -> Option<Multipliers> {
         let p = self.problem;
-        let (_, r, _) = self.box_min(d, &m.y, base);
-        let cols: Vec<usize> = (0..p.n)
-            .filter(|&j| {
-                (r[j] > 0.0 && d.lb[j] == f64::NEG_INFINITY)
-                    || (r[j] < 0.0 && d.ub[j] == f64::INFINITY)
-            })
-            .collect();
+        let cols: Vec<usize> = (0..p.n).filter(|&j| towards_infinity(d, j, r[j])).collect();
         if cols.is_empty() || cols.len() > PROJECT_MAX_COLUMNS {
             return None;
         }
@@ -870,6 +851,12 @@ impl<'p> LpWorker<'p> {
     }
 }
 
+/// Whether a coefficient `rj` of column `j` in `min over the box d` pushes it towards an infinite
+/// bound (the minimum is then `-inf`): positive with no lower bound, negative with no upper one.
+fn towards_infinity(d: &Domain, j: usize, rj: f64) -> bool {
+    (rj > 0.0 && !d.lb[j].is_finite()) || (rj < 0.0 && !d.ub[j].is_finite())
+}
+
 /// Sets to zero the coefficients of `r` that push towards an infinite bound of the box `d` and are
 /// at most [`FARKAS_DROP`] · `max |r|`; returns the sum of their sizes and `max(1, |b|)` over the
 /// finite bounds `b` the other coefficients point to, or `None` when a larger such coefficient is
@@ -881,9 +868,8 @@ fn drop_tiny_towards_infinity(d: &Domain, r: &mut [f64]) -> Option<(f64, f64)> {
         if *rj == 0.0 {
             continue;
         }
-        let bound = if *rj > 0.0 { d.lb[j] } else { d.ub[j] };
-        if bound.is_finite() {
-            magnitude = magnitude.max(bound.abs());
+        if !towards_infinity(d, j, *rj) {
+            magnitude = magnitude.max(if *rj > 0.0 { d.lb[j] } else { d.ub[j] }.abs());
         } else if rj.abs() <= FARKAS_DROP * rmax {
             dropped += rj.abs();
             *rj = 0.0;
@@ -894,7 +880,7 @@ fn drop_tiny_towards_infinity(d: &Domain, r: &mut [f64]) -> Option<(f64, f64)> {
     Some((dropped, magnitude))
 }
 
-/// Most columns a Farkas ray is projected on (`LpWorker::projected_ray`): the projection solves a
+/// Most columns a Farkas ray or a dual is projected on (`LpWorker::projected_multipliers`): the projection solves a
 /// dense system of that size.
 const PROJECT_MAX_COLUMNS: usize = 64;
 

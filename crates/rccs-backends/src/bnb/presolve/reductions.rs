@@ -525,17 +525,17 @@ fn free_column_singletons(w: &mut Work) {
         if !w.row_alive[i] || w.rows[i].len() < 2 {
             continue;
         }
-        if w.lo[i] != w.up[i] {
+        // The equation's side, or the side an inequality is tight at (the substitution removes
+        // the row, so its sides need no change).
+        let rhs = if w.lo[i] == w.up[i] {
+            w.up[i]
+        } else {
             let free = w.lb[j] == f64::NEG_INFINITY && w.ub[j] == f64::INFINITY;
             match tight_side_for_free_singleton(w.c[j], a, w.lo[i], w.up[i]) {
-                Some(side) if free => {
-                    w.lo[i] = side;
-                    w.up[i] = side;
-                }
+                Some(side) if free => side,
                 _ => continue,
             }
-        }
-        let rhs = w.up[i];
+        };
         // Activity range of the rest of the row.
         let (mut rmin, mut rmax) = (0.0, 0.0);
         let mut max_ratio = 0.0f64;
